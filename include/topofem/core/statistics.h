@@ -1,0 +1,51 @@
+#pragma once
+// The statistics table of a run: one row per step or cycle, named columns, kept
+// on disk after every row (written atomically) so a killed run loses nothing.
+#include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace topofem
+{
+  class Statistics
+  {
+  public:
+    // Rank 0 writes; other ranks keep the table in memory only.
+    Statistics(const std::filesystem::path &file, bool writes);
+
+    // Sets a column of the current row. Columns appear in the order first set.
+    void
+    add(const std::string &column, double value);
+    void
+    add(const std::string &column, const std::string &value);
+
+    // Closes the current row and rewrites the file.
+    void
+    end_row();
+
+    // Writes the table also as CSV (header line, comma-separated).
+    void
+    write_csv(const std::filesystem::path &file) const;
+
+    std::size_t
+    n_rows() const
+    {
+      return rows.size();
+    }
+
+    // Value of a column in a finished row (empty string if unset).
+    std::string
+    value(std::size_t row, const std::string &column) const;
+
+  private:
+    void
+    write() const;
+
+    std::filesystem::path                           file;
+    bool                                            writes;
+    std::vector<std::string>                        columns;
+    std::vector<std::map<std::string, std::string>> rows;
+    std::map<std::string, std::string>              current;
+  };
+} // namespace topofem

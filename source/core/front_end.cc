@@ -1,0 +1,268 @@
+#include <deal.II/base/mpi.h>
+#include <deal.II/base/parameter_handler.h>
+
+#include <topofem/core/front_end.h>
+#include <topofem/core/input_error.h>
+#include <topofem/core/model.h>
+#include <topofem/core/progress.h>
+#include <topofem/core/run_context.h>
+#include <topofem/core/scene_file.h>
+
+#include <chrono>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+namespace topofem
+{
+  namespace
+  {
+    void
+    declare_top_level(dealii::ParameterHandler &prm)
+    {
+      prm.declare_entry("Model",
+                        "Stokes",
+                        dealii::Patterns::Selection(ModelRegistry::names_pattern()),
+                        "The model to run." + ModelRegistry::documentation());
+      prm.declare_entry("Dimension",
+                        "2",
+                        dealii::Patterns::Integer(2, 3),
+                        "Space dimension of the simulation.");
+      prm.declare_entry("Output directory",
+                        "output",
+                        dealii::Patterns::DirectoryName(),
+                        "Directory (relative to the working directory) that receives every "
+                        "file of the run. Created if needed; files of an earlier run there are "
+                        "overwritten.");
+      ModelRegistry::declare_all_parameters(prm);
+    }
+
+    void
+    print_help()
+    {
+      std::cout
+        << "TopoFEM: finite elements for morphogenesis and active matter\n\n"
+           "Usage:\n"
+           "  topofem scene.prm                    run a scene\n"
+           "  mpirun -np N topofem scene.prm       run it on N processes\n"
+           "  topofem --validate scene.prm         check a scene without running it\n"
+           "  topofem --print-parameters [section] print every parameter (default, allowed\n"
+           "                                       values, documentation), or one section\n"
+           "                                       such as 'Mesh' or 'Mesh/Box'\n"
+           "  topofem --help                       this text\n\n"
+           "Models: "
+        << ModelRegistry::names_pattern() << "\n";
+    }
+
+    // Prints the subsection named by `path` ("A/B") from the PRM text of all parameters.
+    bool
+    print_section(const std::string &text, const std::string &path, std::ostream &out)
+    {
+      std::vector<std::string> wanted;
+      std::stringstream        p(path);
+      for (std::string part; std::getline(p, part, '/');)
+        wanted.push_back(part);
+      std::istringstream       in(text);
+      std::vector<std::string> stack;
+      bool                     printing = false, found = false;
+      std::size_t              print_depth = 0;
+      for (std::string line; std::getline(in, line);)
+        {
+          const auto first = line.find_first_not_of(' ');
+          const std::string stripped = first == std::string::npos ? "" : line.substr(first);
+          if (stripped.rfind("subsection ", 0) == 0)
+            {
+              stack.push_back(stripped.substr(11));
+              if (!printing && stack == wanted)
+                {
+                  printing    = true;
+                  found       = true;
+                  print_depth = stack.size();
+                }
+            }
+          if (printing)
+            out << line << '\n';
+          if (stripped == "end")
+            {
+              if (printing && stack.size() == print_depth)
+                printing = false;
+              if (!stack.empty())
+                stack.pop_back();
+            }
+        }
+      return found;
+    }
+
+    std::string
+    located_message(const InputError &error, const SceneFile &scene)
+    {
+      const std::string message = error.what();
+      // Messages from the scene reader already start with "file:line: ".
+      if (error.entry_path.empty() || message.find(".prm:") != std::string::npos)
+        return message;
+      return scene.where(error.entry_path) + "entry '" + error.entry_path + "': " + message;
+    }
+
+    void
+    write_run_header(const std::filesystem::path      &directory,
+                     const SceneFile                  &scene,
+                     const dealii::ParameterHandler   &prm)
+    {
+      std::filesystem::copy_file(scene.files().front(),
+                                 directory / "original.prm",
+                                 std::filesystem::copy_options::overwrite_existing);
+      std::ofstream text(directory / "parameters.prm");
+      prm.print_parameters(text, dealii::ParameterHandler::ShortPRM);
+      std::ofstream json(directory / "parameters.json");
+      prm.print_parameters(json, dealii::ParameterHandler::JSON);
+      if (!text || !json)
+        throw std::runtime_error("cannot write the parameters into '" + directory.string() + "'");
+    }
+  } // namespace
+
+  int
+  run_front_end(int argc, char **argv)
+  {
+    const MPI_Comm comm = MPI_COMM_WORLD;
+    const bool     root = dealii::Utilities::MPI::this_mpi_process(comm) == 0;
+    std::vector<std::string> args(argv + 1, argv + argc);
+
+    dealii::ParameterHandler prm;
+    declare_top_level(prm);
+
+    if (args.empty() || args[0] == "--help" || args[0] == "-h")
+      {
+        if (root)
+          print_help();
+        return args.empty() ? 1 : 0;
+      }
+    if (args[0] == "--print-parameters")
+      {
+        std::stringstream all;
+        prm.print_parameters(all, dealii::ParameterHandler::PRM);
+        if (args.size() == 1)
+          {
+            if (root)
+              std::cout << all.str();
+            return 0;
+          }
+        std::ostringstream section;
+        if (!print_section(all.str(), args[1], section))
+          {
+            if (root)
+              std::cerr << "topofem: there is no parameter section '" << args[1] << "'\n";
+            return 1;
+          }
+        if (root)
+          std::cout << section.str();
+        return 0;
+      }
+    const bool validate_only = args[0] == "--validate";
+    if (validate_only)
+      args.erase(args.begin());
+    if (args.size() != 1 || args[0].rfind("--", 0) == 0)
+      {
+        if (root)
+          std::cerr << "topofem: expected one scene file; see 'topofem --help'\n";
+        return 1;
+      }
+
+    SceneFile              scene;
+    std::unique_ptr<Model> model;
+    std::string            model_name;
+    unsigned int           dim = 2;
+    std::filesystem::path  output;
+    try
+      {
+        scene.read(args[0], prm);
+        model_name = prm.get("Model");
+        dim        = prm.get_integer("Dimension");
+        output     = prm.get("Output directory");
+        try
+          {
+            model = ModelRegistry::create(model_name, dim);
+          }
+        catch (const InputError &e)
+          {
+            throw InputError("Model", e.what());
+          }
+        model->parse_parameters(prm);
+      }
+    catch (const InputError &e)
+      {
+        if (root)
+          std::cerr << "topofem: error: " << located_message(e, scene) << std::endl;
+        return 1;
+      }
+
+    if (validate_only)
+      {
+        if (root)
+          std::cout << args[0] << ": valid (" << model_name << ", " << dim << "D)\n";
+        return 0;
+      }
+
+    int status = 0;
+    try
+      {
+        if (root)
+          {
+            std::error_code error;
+            std::filesystem::create_directories(output, error);
+            if (error || !std::filesystem::is_directory(output))
+              throw InputError("Output directory",
+                               "cannot create the output directory '" + output.string() + "'");
+            write_run_header(output, scene, prm);
+          }
+        // Let the other ranks see the directory before they write into it.
+        status = dealii::Utilities::MPI::max(status, comm);
+      }
+    catch (const InputError &e)
+      {
+        if (root)
+          std::cerr << "topofem: error: " << located_message(e, scene) << std::endl;
+        status = 1;
+      }
+    catch (const std::exception &e)
+      {
+        if (root)
+          std::cerr << "topofem: error: " << e.what() << std::endl;
+        status = 1;
+      }
+    status = dealii::Utilities::MPI::max(status, comm);
+    if (status != 0)
+      return status;
+
+    const auto start = std::chrono::steady_clock::now();
+    try
+      {
+        RunContext context(comm, output);
+        context.log() << "TopoFEM: model '" << model_name << "', " << dim << "D, "
+                      << dealii::Utilities::MPI::n_mpi_processes(comm) << " MPI process(es), scene "
+                      << args[0] << "\n  output directory: " << output.string() << std::endl;
+        model->run(context);
+        const double wall =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        context.log() << "TopoFEM: finished in " << format_duration(wall) << "; results in "
+                      << output.string() << "/";
+        if (!context.get_main_result().empty())
+          context.log() << " (open " << (output / context.get_main_result()).string() << " first)";
+        context.log() << std::endl;
+      }
+    catch (const InputError &e)
+      {
+        if (root)
+          std::cerr << "topofem: error: " << located_message(e, scene) << std::endl;
+        return 1;
+      }
+    catch (const std::exception &e)
+      {
+        // Errors raised on one rank only cannot be returned collectively.
+        std::cerr << "topofem: error while running: " << e.what() << std::endl;
+        if (dealii::Utilities::MPI::n_mpi_processes(comm) > 1)
+          MPI_Abort(comm, 2);
+        return 2;
+      }
+    return 0;
+  }
+} // namespace topofem
