@@ -1,0 +1,68 @@
+#include <topofem/spring_lattice/relaxer.h>
+
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+namespace topofem::spring_lattice
+{
+  namespace
+  {
+    double
+    now()
+    {
+      return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
+        .count();
+    }
+  } // namespace
+
+  RelaxationMonitor::RelaxationMonitor(const StoppingRules &rules, RelaxationResult &result)
+    : rules(rules)
+    , result(result)
+    , start(now())
+    , previous_energy(std::numeric_limits<double>::quiet_NaN())
+  {
+    result = RelaxationResult();
+  }
+
+  bool
+  RelaxationMonitor::record(const unsigned int         k,
+                            const double               energy,
+                            const std::vector<double> &gradient,
+                            const double               step,
+                            const unsigned int         evaluations,
+                            const std::vector<double> &x)
+  {
+    const double max_force = max_nodal_norm(gradient);
+    result.seconds         = now() - start;
+    result.history.push_back({k, energy, max_force, step, evaluations, result.seconds});
+    result.iterations  = k;
+    result.evaluations = evaluations;
+    result.energy      = energy;
+    result.max_force   = max_force;
+    if (rules.on_frame && rules.frame_interval > 0 && k % rules.frame_interval == 0)
+      rules.on_frame(k, x);
+
+    bool done = false;
+    if (!std::isfinite(energy))
+      result.reason = "the energy is not finite", done = true;
+    else if (max_force <= rules.force_tolerance)
+      result.converged = true, result.reason = "max force below tolerance", done = true;
+    else if (k > 0 && rules.energy_tolerance > 0. &&
+             std::abs(previous_energy - energy) <= rules.energy_tolerance * std::abs(energy))
+      result.converged = true, result.reason = "relative energy change below tolerance", done = true;
+    else if (k >= rules.max_iterations)
+      result.reason = "iteration cap reached", done = true;
+    previous_energy = energy;
+    if (done && rules.on_frame && rules.frame_interval > 0 && k % rules.frame_interval != 0)
+      rules.on_frame(k, x);
+    return done;
+  }
+
+  void
+  RelaxationMonitor::stop(const std::string &reason)
+  {
+    result.converged = false;
+    result.reason    = reason;
+  }
+} // namespace topofem::spring_lattice
