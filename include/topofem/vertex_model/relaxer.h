@@ -1,0 +1,38 @@
+#pragma once
+// Passive relaxation of the vertex model: gradient descent on W with a
+// backtracking (Armijo) line search. Every accepted iterate lowers W by at least
+// 1e-4 s |g|^2, so the descent is guaranteed; the step s grows by 1.5 after an
+// acceptance and halves on each rejection. With the sphere constraint the
+// gradient is projected on the tangent planes and iterates are retracted onto
+// the sphere (radial projection).
+
+#include <topofem/vertex_model/work_function.h>
+
+#include <functional>
+
+namespace topofem::vertex_model
+{
+  struct RelaxationParameters
+  {
+    unsigned int max_iterations     = 10000;
+    double       gradient_tolerance = 1e-8; // stop when max_m |g_m| is below
+    double       initial_step       = 0.1;
+    double       sphere_radius      = 0;    // > 0: junctions constrained to this sphere
+  };
+
+  struct RelaxationResult
+  {
+    unsigned int iterations     = 0;
+    double       initial_energy = 0, energy = 0, gradient_norm = 0;
+    bool         converged      = false;
+  };
+
+  // Relaxes x in place; `monitor(iteration, energy, gradient_norm)` is called
+  // after every accepted iterate if given.
+  RelaxationResult
+  relax(const Network                                          &network,
+        std::vector<Vec3>                                      &x,
+        const MechanicalParameters                             &mechanics,
+        const RelaxationParameters                             &parameters,
+        const std::function<void(unsigned int, double, double)> &monitor = {});
+} // namespace topofem::vertex_model

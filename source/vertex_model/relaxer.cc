@@ -1,0 +1,78 @@
+#include <topofem/vertex_model/relaxer.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace topofem::vertex_model
+{
+  RelaxationResult
+  relax(const Network                                          &network,
+        std::vector<Vec3>                                      &x,
+        const MechanicalParameters                             &mechanics,
+        const RelaxationParameters                             &parameters,
+        const std::function<void(unsigned int, double, double)> &monitor)
+  {
+    const double R = parameters.sphere_radius;
+    auto projected_gradient = [&](const std::vector<Vec3> &y, std::vector<Vec3> &g) {
+      const double W = work_function(network, y, mechanics, &g);
+      if (R > 0)
+        for (std::size_t m = 0; m < y.size(); ++m)
+          g[m] = tangential(g[m], normalized(y[m]));
+      return W;
+    };
+    auto max_norm = [](const std::vector<Vec3> &g) {
+      double n = 0;
+      for (const Vec3 &v : g)
+        n = std::max(n, norm(v));
+      return n;
+    };
+
+    RelaxationResult  result;
+    std::vector<Vec3> g, trial(x.size()), g_trial;
+    double            W    = projected_gradient(x, g);
+    double            step = parameters.initial_step;
+    result.initial_energy  = W;
+    while (result.iterations < parameters.max_iterations)
+      {
+        result.gradient_norm = max_norm(g);
+        if (result.gradient_norm < parameters.gradient_tolerance)
+          {
+            result.converged = true;
+            break;
+          }
+        double g2 = 0;
+        for (const Vec3 &v : g)
+          g2 += dot(v, v);
+        bool accepted = false;
+        while (step > 1e-300)
+          {
+            for (std::size_t m = 0; m < x.size(); ++m)
+              {
+                trial[m] = x[m] - step * g[m];
+                if (R > 0)
+                  trial[m] = R * normalized(trial[m]);
+              }
+            const double W_trial = work_function(network, trial, mechanics);
+            if (W_trial <= W - 1e-4 * step * g2)
+              {
+                accepted = true;
+                break;
+              }
+            step *= 0.5;
+          }
+        if (!accepted)
+          break; // no descent possible at round-off level: a minimum to machine precision
+        x.swap(trial);
+        W = projected_gradient(x, g);
+        ++result.iterations;
+        step *= 1.5;
+        if (monitor)
+          monitor(result.iterations, W, max_norm(g));
+      }
+    result.energy        = W;
+    result.gradient_norm = max_norm(g);
+    if (result.gradient_norm < parameters.gradient_tolerance)
+      result.converged = true;
+    return result;
+  }
+} // namespace topofem::vertex_model

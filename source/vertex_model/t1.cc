@@ -1,0 +1,153 @@
+#include <CGAL/boost/graph/Euler_operations.h>
+
+#include <topofem/vertex_model/t1.h>
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace topofem::vertex_model
+{
+  bool
+  needs_t1(const Network &network, const std::vector<Vec3> &x, const T1Parameters &parameters)
+  {
+    const double c2 = parameters.cutoff * parameters.cutoff;
+    for (const auto &b : network.bonds)
+      {
+        const Vec3 d = x[b.v1] - x[b.v0];
+        if (dot(d, d) < c2)
+          return true;
+      }
+    return false;
+  }
+
+  namespace
+  {
+    using Halfedge = Mesh::Halfedge_index;
+    using Face     = Mesh::Face_index;
+    using Vertex   = Mesh::Vertex_index;
+
+    Vec3
+    face_centre(const Mesh &mesh, const Face f)
+    {
+      Vec3         c;
+      unsigned int n = 0;
+      for (const auto v : mesh.vertices_around_face(mesh.halfedge(f)))
+        {
+          c += to_vec3(mesh.point(v));
+          ++n;
+        }
+      return (1.0 / n) * c;
+    }
+
+    bool
+    are_neighbours(const Mesh &mesh, const Face f, const Face g)
+    {
+      for (const auto h : mesh.halfedges_around_face(mesh.halfedge(f)))
+        if (mesh.face(mesh.opposite(h)) == g)
+          return true;
+      return false;
+    }
+
+    // Tries the T1 on the edge of h; returns false if it is not allowed.
+    bool
+    try_t1(Mesh &mesh, const Halfedge h, const T1Parameters &parameters, const double radius)
+    {
+      const Halfedge o = mesh.opposite(h);
+      if (mesh.is_border(h) || mesh.is_border(o))
+        return false;
+      const Vertex a = mesh.source(h), b = mesh.target(h);
+      if (mesh.degree(a) != 3 || mesh.degree(b) != 3)
+        return false;
+      const Face c1 = mesh.face(h), c2 = mesh.face(o);
+      if (mesh.degree(c1) <= 3 || mesh.degree(c2) <= 3)
+        return false;
+      const Face cb = mesh.face(mesh.opposite(mesh.next(h)));
+      const Face ca = mesh.face(mesh.opposite(mesh.prev(h)));
+      if (ca == Mesh::null_face() || cb == Mesh::null_face() || ca == cb || ca == c1 ||
+          ca == c2 || cb == c1 || cb == c2 || are_neighbours(mesh, ca, cb))
+        return false;
+
+      const Vec3 xa = to_vec3(mesh.point(a)), xb = to_vec3(mesh.point(b));
+      const Vec3 mid = 0.5 * (xa + xb);
+      const Vec3 normal =
+        radius > 0 ? normalized(mid) : normalized(cross(xb - xa, face_centre(mesh, c1) - mid));
+      // Direction of the new bond: perpendicular to the old one in the tangent plane.
+      const Vec3 d = normalized(cross(normal, xb - xa));
+      const Vec3 toward_c1 = face_centre(mesh, c1) - mid;
+
+      // Collapse a into b; then split b so that the new edge lies between ca and cb.
+      CGAL::Euler::join_vertex(h, mesh);
+      Halfedge into_ca, into_cb;
+      bool     found_a = false, found_b = false;
+      for (const auto g : mesh.halfedges_around_target(mesh.halfedge(b)))
+        {
+          if (mesh.face(g) == ca)
+            into_ca = g, found_a = true;
+          if (mesh.face(g) == cb)
+            into_cb = g, found_b = true;
+        }
+      if (!found_a || !found_b)
+        throw std::logic_error("T1: the collapsed junction lost one of its cells");
+      const Halfedge hnew = CGAL::Euler::split_vertex(into_ca, into_cb, mesh);
+      const Vertex   v_old = mesh.target(hnew), v_new = mesh.source(hnew);
+
+      // Each end of the new bond belongs to exactly one of c1, c2.
+      auto touches = [&](const Vertex v, const Face f) {
+        for (const auto g : mesh.halfedges_around_target(mesh.halfedge(v)))
+          if (mesh.face(g) == f)
+            return true;
+        return false;
+      };
+      const double s     = dot(d, toward_c1) >= 0 ? 1.0 : -1.0;
+      const Vec3   to_c1 = mid + (0.5 * parameters.opening * s) * d;
+      const Vec3   to_c2 = mid - (0.5 * parameters.opening * s) * d;
+      const bool   old_at_c1 = touches(v_old, c1);
+      if (old_at_c1 == touches(v_new, c1) || touches(v_old, c2) == old_at_c1)
+        throw std::logic_error("T1: the new junctions do not separate the two cells");
+      Vec3 p_old = old_at_c1 ? to_c1 : to_c2, p_new = old_at_c1 ? to_c2 : to_c1;
+      if (radius > 0)
+        {
+          p_old = radius * normalized(p_old);
+          p_new = radius * normalized(p_new);
+        }
+      mesh.point(v_old) = Point(p_old.x, p_old.y, p_old.z);
+      mesh.point(v_new) = Point(p_new.x, p_new.y, p_new.z);
+      return true;
+    }
+  } // namespace
+
+  unsigned int
+  perform_t1_transitions(Tissue &tissue, const T1Parameters &parameters, const double sphere_radius)
+  {
+    Mesh        &mesh = tissue.mesh;
+    unsigned int done = 0;
+    // Collect candidates first (edges change during the edits), shortest first.
+    std::vector<std::pair<double, Mesh::Edge_index>> candidates;
+    for (const auto e : mesh.edges())
+      {
+        const auto   h = mesh.halfedge(e);
+        const double l = norm(to_vec3(mesh.point(mesh.target(h))) - to_vec3(mesh.point(mesh.source(h))));
+        if (l < parameters.cutoff)
+          candidates.emplace_back(l, e);
+      }
+    std::sort(candidates.begin(), candidates.end());
+    for (const auto &[length, e] : candidates)
+      {
+        if (mesh.is_removed(e))
+          continue;
+        const auto   h = mesh.halfedge(e);
+        const double l = norm(to_vec3(mesh.point(mesh.target(h))) - to_vec3(mesh.point(mesh.source(h))));
+        if (l >= parameters.cutoff)
+          continue;
+        if (try_t1(mesh, h, parameters, sphere_radius))
+          {
+            ++done;
+            const std::string problem = tissue.check_invariants();
+            if (!problem.empty())
+              throw std::logic_error("invariant violated after a T1 transition: " + problem);
+          }
+      }
+    tissue.collect_garbage();
+    return done;
+  }
+} // namespace topofem::vertex_model

@@ -1,0 +1,270 @@
+// The run of the vertex model: time integration or passive relaxation, with a
+// statistics row and a frame per output interval.
+
+#include <topofem/core/progress.h>
+#include <topofem/core/run_context.h>
+#include <topofem/core/time_series.h>
+#include <topofem/vertex_model/analysis.h>
+#include <topofem/vertex_model/integrators.h>
+#include <topofem/vertex_model/vertex_model.h>
+#include <topofem/vertex_model/vtp_output.h>
+
+#include <chrono>
+#include <cmath>
+#include <iomanip>
+#include <sstream>
+
+namespace topofem::vertex_model
+{
+  namespace
+  {
+    std::string
+    frame_name(const unsigned int k)
+    {
+      std::ostringstream s;
+      s << "frames/tissue_" << std::setw(5) << std::setfill('0') << k << ".vtp";
+      return s.str();
+    }
+
+    double
+    wall_seconds(const std::chrono::steady_clock::time_point start)
+    {
+      return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    }
+  } // namespace
+
+  void
+  VertexModel::run(RunContext &context)
+  {
+    context.log() << "Vertex model: " << tissue.n_cells() << " cells, " << tissue.n_vertices()
+                  << " junctions, " << tissue.n_bonds() << " bonds";
+    if (params.active.sphere_constraint)
+      context.log() << ", on the sphere R = " << params.active.sphere_radius;
+    context.log() << std::endl;
+    if (params.mode == RunMode::relaxation)
+      run_relaxation(context);
+    else
+      run_dynamics(context);
+  }
+
+  void
+  VertexModel::run_dynamics(RunContext &context)
+  {
+    const auto wall_start = std::chrono::steady_clock::now();
+    Dynamics   dynamics(params.mechanics, params.active);
+    dynamics.set_network(tissue.network());
+    State s;
+    s.x = tissue.positions();
+    s.p = initial_polarity(s.x);
+    dynamics.project(s);
+
+    std::unique_ptr<Integrator> integrator;
+    if (params.integrator == IntegratorKind::dormand_prince)
+      integrator = std::make_unique<DormandPrince>(params.tolerance,
+                                                   std::sqrt(params.mechanics.preferred_area),
+                                                   params.dt_min, params.dt_max);
+    else
+      integrator = std::make_unique<ExplicitEuler>();
+
+    std::mt19937_64 rng(params.seed + 0x9e3779b97f4a7c15ULL);
+    TimeSeriesIndex pvd(context.output_path("tissue.pvd"));
+    if (params.write_frames)
+      context.set_main_result("tissue.pvd");
+    Progress progress(context.log(), 0, params.end_time);
+
+    double        t = 0, dt = params.time_step, last_dt = 0;
+    unsigned long step = 0;
+    unsigned int  t1_total = 0, t1_since = 0, frame = 0, rejected = 0;
+    double        max_torque_residual = 0, last_frame_time = 0;
+    State         rate;
+    const double  eps = 1e-9 * std::max(1.0, params.end_time);
+
+    auto record = [&]() {
+      dynamics.evaluate(s, rate);
+      max_torque_residual = std::max(max_torque_residual, dynamics.torque_residual());
+      const CellGeometry &g = dynamics.geometry();
+      if (params.write_frames || true)
+        tissue.set_positions(s.x); // the analysis walks the mesh
+      const FrameAnalysis a = analyse_frame(tissue, dynamics, s, rate.x, g);
+      double mean_area = 0, area_dev = 0;
+      for (const double A : g.area)
+        {
+          mean_area += A;
+          area_dev += (A - params.mechanics.preferred_area) * (A - params.mechanics.preferred_area);
+        }
+      mean_area /= g.area.size();
+      area_dev = std::sqrt(area_dev / g.area.size());
+      Statistics &st = context.statistics();
+      st.add("time", t);
+      st.add("step", static_cast<double>(step));
+      st.add("time step", last_dt);
+      st.add("energy", dynamics.energy());
+      st.add("Omega_x", a.omega.x);
+      st.add("Omega_y", a.omega.y);
+      st.add("Omega_z", a.omega.z);
+      st.add("|Omega|", norm(a.omega));
+      st.add("rotational order", a.rotational_order);
+      st.add("polarity order", a.polarity_order);
+      st.add("defects", a.n_defects);
+      st.add("total winding", a.total_winding);
+      st.add("mean shape index", a.shape_index_mean);
+      st.add("shape index std", a.shape_index_std);
+      st.add("mean area", mean_area);
+      st.add("rms area deviation", area_dev);
+      st.add("T1 total", t1_total);
+      st.add("T1 rate", t > last_frame_time ? t1_since / (t - last_frame_time) : 0.);
+      st.add("max torque residual", max_torque_residual);
+      st.add("rejected steps", rejected);
+      st.add("force evaluations", static_cast<double>(dynamics.n_evaluations()));
+      st.add("wall seconds", wall_seconds(wall_start));
+      st.end_row();
+      t1_since            = 0;
+      max_torque_residual = 0;
+      last_frame_time     = t;
+      if (params.write_frames)
+        {
+          update_properties(tissue, s, g, rate.x, rate.x);
+          // force = f - dW/dX, velocity = rate.x
+          std::vector<Vec3> f(s.x.size());
+          for (std::size_t m = 0; m < f.size(); ++m)
+            f[m] = dynamics.traction()[m] + dynamics.passive_force()[m];
+          update_properties(tissue, s, g, f, rate.x);
+          const std::string name = frame_name(frame);
+          write_vtp(context.output_path(name), tissue, t);
+          pvd.add_frame(t, name);
+        }
+      ++frame;
+    };
+
+    double next_frame = 0;
+    while (true)
+      {
+        if (t >= next_frame - eps)
+          {
+            record();
+            next_frame = params.frame_interval > 0 ? next_frame + params.frame_interval : t;
+            while (next_frame <= t + eps && params.frame_interval > 0)
+              next_frame += params.frame_interval;
+          }
+        if (t >= params.end_time - eps)
+          break;
+        // Land on frame times and the end time exactly, without disturbing the
+        // step-size controller's proposal.
+        double dt_try = std::min(dt, params.end_time - t);
+        if (params.frame_interval > 0)
+          dt_try = std::min(dt_try, next_frame - t);
+        const StepResult r = integrator->step(dynamics, s, dt_try);
+        max_torque_residual = std::max(max_torque_residual, dynamics.torque_residual());
+        t += r.dt_taken;
+        last_dt = r.dt_taken;
+        rejected += r.rejected;
+        if (params.integrator == IntegratorKind::dormand_prince && r.dt_taken >= dt_try * (1 - 1e-12))
+          dt = r.dt_next;
+        ++step;
+        if (params.noise_off_time < 0 || t < params.noise_off_time)
+          dynamics.apply_noise(s, r.dt_taken, rng);
+
+        if (params.t1_enabled && needs_t1(dynamics.network(), s.x, params.t1))
+          {
+            tissue.set_positions(s.x);
+            tissue.set_polarities(s.p);
+            const unsigned int n = perform_t1_transitions(
+              tissue, params.t1, params.active.sphere_constraint ? params.active.sphere_radius : 0.);
+            if (n > 0)
+              {
+                t1_total += n;
+                t1_since += n;
+                s.x = tissue.positions();
+                s.p = tissue.polarities();
+                dynamics.set_network(tissue.network());
+                dynamics.project(s);
+              }
+          }
+        for (const Vec3 &x : s.x)
+          if (!std::isfinite(x.x + x.y + x.z))
+            throw std::runtime_error("the vertex model diverged at t = " + std::to_string(t) +
+                                     " (non-finite positions); reduce the time step");
+        progress.report(step, t, r.dt_taken);
+      }
+    tissue.set_positions(s.x);
+    tissue.set_polarities(s.p);
+    const double wall = wall_seconds(wall_start);
+    context.log() << "Vertex model: " << step << " steps (" << rejected << " rejected), "
+                  << dynamics.n_evaluations() << " force evaluations, " << t1_total
+                  << " T1 transitions, " << std::setprecision(3) << 1e3 * wall / std::max(1ul, step)
+                  << " ms per step (output included)" << std::endl;
+  }
+
+  void
+  VertexModel::run_relaxation(RunContext &context)
+  {
+    const auto        wall_start = std::chrono::steady_clock::now();
+    const Network     net        = tissue.network();
+    std::vector<Vec3> x          = tissue.positions();
+    Dynamics          dynamics(params.mechanics, params.active);
+    dynamics.set_network(net);
+    State s{x, initial_polarity(x)};
+    TimeSeriesIndex pvd(context.output_path("tissue.pvd"));
+    unsigned int    frame = 0;
+
+    auto row = [&](unsigned int iteration, double W, double gradient) {
+      CellGeometry g;
+      compute_geometry(net, x, g);
+      double q = 0;
+      for (unsigned int a = 0; a < net.n_cells; ++a)
+        q += g.perimeter[a] / std::sqrt(g.area[a]);
+      Statistics &st = context.statistics();
+      st.add("iteration", iteration);
+      st.add("energy", W);
+      st.add("max gradient", gradient);
+      st.add("mean shape index", q / net.n_cells);
+      st.add("wall seconds", wall_seconds(wall_start));
+      st.end_row();
+    };
+    auto write_frame = [&](double label) {
+      if (!params.write_frames)
+        return;
+      s.x = x;
+      State rate;
+      dynamics.evaluate(s, rate);
+      update_properties(tissue, s, dynamics.geometry(), dynamics.passive_force(), rate.x);
+      const std::string name = frame_name(frame++);
+      write_vtp(context.output_path(name), tissue, label);
+      pvd.add_frame(label, name);
+      context.set_main_result("tissue.pvd");
+    };
+
+    {
+      std::vector<Vec3> g;
+      const double      W = work_function(net, x, params.mechanics, &g);
+      double            gmax = 0;
+      for (std::size_t m = 0; m < g.size(); ++m)
+        gmax = std::max(gmax, norm(params.active.sphere_constraint ? tangential(g[m], normalized(x[m])) : g[m]));
+      row(0, W, gmax);
+    }
+    write_frame(0);
+    const unsigned int every = 100;
+    const RelaxationResult r =
+      relax(net, x, params.mechanics, params.relaxation, [&](unsigned int it, double W, double gmax) {
+        if (it % every == 0)
+          row(it, W, gmax);
+      });
+    if (r.iterations % every != 0 || r.iterations == 0)
+      row(r.iterations, r.energy, r.gradient_norm);
+    write_frame(r.iterations);
+    tissue.set_positions(x);
+    context.log() << "Vertex model: relaxation " << (r.converged ? "converged" : "stopped") << " after "
+                  << r.iterations << " iterations, W " << r.initial_energy << " -> " << r.energy
+                  << ", max |grad W| = " << r.gradient_norm << std::endl;
+  }
+} // namespace topofem::vertex_model
+
+TOPOFEM_REGISTER_MODEL("vertex model",
+                       "The active vertex model on a sphere (physics.md §2): polygonal cells "
+                       "with polarity, alignment, rotational noise and traction, overdamped "
+                       "junctions, T1 transitions; TopoSPAM's organoid model made exact. "
+                       "Dimension = 3 only.",
+                       [](unsigned int) -> std::unique_ptr<topofem::Model> {
+                         return std::make_unique<topofem::vertex_model::VertexModel>();
+                       },
+                       &topofem::vertex_model::VertexModel::declare_parameters)
