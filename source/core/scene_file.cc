@@ -283,11 +283,17 @@ namespace topofem
             throw InputError(entry_path(e.subsections, e.name), message);
           }
 
+        // File names are relative to the scene file that sets them.
+        std::string value = e.value;
+        if (entry->second.rfind("[FileName", 0) == 0 && !value.empty() &&
+            std::filesystem::path(value).is_relative())
+          value = (std::filesystem::path(e.where.file).parent_path() / value).lexically_normal().string();
+
         for (const std::string &sub : e.subsections)
           prm.enter_subsection(sub);
         try
           {
-            prm.set(e.name, e.value);
+            prm.set(e.name, value);
           }
         catch (...)
           {

@@ -100,6 +100,6 @@ namespace topofem
 #define TOPOFEM_REGISTER(RegistryType, ...)                                            \
   namespace                                                                              \
   {                                                                                      \
-    [[maybe_unused]] const bool TOPOFEM_CONCAT(topofem_registered_, __LINE__) =          \
+    [[maybe_unused]] const bool TOPOFEM_CONCAT(topofem_registered_, __COUNTER__) =          \
       RegistryType::add(__VA_ARGS__);                                                    \
   }

@@ -1,0 +1,31 @@
+#pragma once
+// muparser expressions from a scene: scalar or vector ("a; b; c") functions of
+// x, y (, z) and t, with pi and e defined. A bad expression is an InputError
+// naming the entry.
+#include <deal.II/base/function_parser.h>
+#include <deal.II/base/point.h>
+
+#include <memory>
+#include <string>
+
+namespace topofem
+{
+  template <int dim>
+  std::unique_ptr<dealii::FunctionParser<dim>>
+  parse_expression(const std::string &entry,
+                   const std::string &text,
+                   unsigned int       n_components);
+
+  // Splits "a; b; c" at ';' and trims the parts.
+  std::vector<std::string>
+  split_list(const std::string &text, char separator);
+
+  // "0, 1, 2" -> {0, 1, 2}; InputError naming `entry` if an id is not an integer in [0, 255].
+  std::vector<unsigned int>
+  parse_boundary_ids(const std::string &entry, const std::string &text);
+
+  // "1, 2 [, 3]" -> a point; InputError naming `entry` unless there are dim numbers.
+  template <int dim>
+  dealii::Point<dim>
+  parse_point(const std::string &entry, const std::string &text);
+} // namespace topofem

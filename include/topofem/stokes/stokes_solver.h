@@ -1,0 +1,186 @@
+#pragma once
+// The Taylor–Hood Stokes core, reused by every fluid model:
+//
+//   -div(2 eta eps(u)) + grad p = f,   div u = 0,
+//
+// with Q(k+1)/Q(k) elements on a distributed mesh, boundary conditions per
+// boundary id (no-slip, prescribed velocity, free slip, traction, periodic,
+// and the natural zero traction on every other boundary), and two solvers:
+// FGMRES with a block upper-triangular preconditioner (AMG on the velocity
+// block, the viscosity-scaled pressure mass matrix for the Schur complement),
+// or a sparse direct solver for small problems.
+#include <deal.II/base/function.h>
+#include <deal.II/base/parameter_handler.h>
+#include <deal.II/distributed/tria.h>
+#include <deal.II/dofs/dof_handler.h>
+#include <deal.II/fe/fe_system.h>
+#include <deal.II/fe/mapping.h>
+#include <deal.II/lac/affine_constraints.h>
+#include <deal.II/lac/trilinos_block_sparse_matrix.h>
+#include <deal.II/lac/trilinos_parallel_block_vector.h>
+#include <deal.II/lac/trilinos_sparse_matrix.h>
+
+#include <topofem/mesh/mesh.h>
+
+#include <functional>
+#include <set>
+
+namespace topofem
+{
+  // Velocity boundary conditions by boundary id (subsection "Boundary conditions").
+  template <int dim>
+  struct VelocityBoundaryConditions
+  {
+    static void
+    declare_parameters(dealii::ParameterHandler &prm);
+    // Reads the subsection; prm at the top level.
+    void
+    parse_parameters(dealii::ParameterHandler &prm);
+
+    std::set<dealii::types::boundary_id> no_slip, prescribed, free_slip, traction;
+    // dim + 1 components (the last, pressure, is ignored); time is the variable t.
+    std::shared_ptr<dealii::Function<dim>> prescribed_velocity;
+    // Traction t(x, n) on traction boundaries: (sigma - p I) n = t.
+    std::function<dealii::Tensor<1, dim>(const dealii::Point<dim> &, const dealii::Tensor<1, dim> &)>
+      traction_function;
+  };
+
+  struct StokesSolverParameters
+  {
+    static void
+    declare_parameters(dealii::ParameterHandler &prm);
+    // Reads subsection "Solver" of the current subsection.
+    void
+    parse_parameters(dealii::ParameterHandler &prm);
+
+    bool         direct                  = false;
+    double       relative_tolerance      = 1e-10;
+    unsigned int maximum_iterations      = 1000;
+    bool         inner_cg_velocity_block = false;
+    bool         verbose                 = false;
+  };
+
+  // What the last solve did, for logs and statistics.
+  struct StokesSolveReport
+  {
+    unsigned int outer_iterations = 0;
+    unsigned int inner_velocity_iterations = 0;
+    unsigned int inner_schur_iterations = 0;
+    double       initial_residual = 0, final_residual = 0;
+  };
+
+  template <int dim>
+  class StokesSolver
+  {
+  public:
+    using BlockVector = dealii::TrilinosWrappers::MPI::BlockVector;
+
+    // Coefficients and data of one solve.
+    struct Data
+    {
+      std::function<double(const dealii::Point<dim> &)>                 viscosity;
+      std::function<dealii::Tensor<1, dim>(const dealii::Point<dim> &)> body_force;
+    };
+
+    StokesSolver(const dealii::parallel::distributed::Triangulation<dim> &triangulation,
+                 const dealii::Mapping<dim>                              &mapping,
+                 unsigned int                                             velocity_degree,
+                 const VelocityBoundaryConditions<dim>                   &boundary_conditions,
+                 const std::vector<PeriodicPair>                         &periodic_pairs,
+                 const StokesSolverParameters                            &parameters);
+
+    // Distributes DoFs (velocity block, pressure block) and builds the constraints
+    // and matrices. Boundary data are evaluated at `time`.
+    void
+    setup_dofs(double time = 0);
+
+    void
+    assemble(const Data &data);
+
+    // Solves with the current solution as the initial guess; throws
+    // std::runtime_error naming initial, final and required residual on failure.
+    StokesSolveReport
+    solve();
+
+    const dealii::DoFHandler<dim> &
+    get_dof_handler() const
+    {
+      return dof_handler;
+    }
+    const dealii::FESystem<dim> &
+    get_fe() const
+    {
+      return fe;
+    }
+    // Ghosted solution (velocity block 0, pressure block 1).
+    const BlockVector &
+    solution() const
+    {
+      return ghosted_solution;
+    }
+    // Replaces the solution (e.g. by one transferred from an earlier mesh).
+    void
+    set_solution(const BlockVector &owned);
+
+    const std::vector<dealii::IndexSet> &
+    owned_partitioning() const
+    {
+      return owned;
+    }
+    const std::vector<dealii::IndexSet> &
+    relevant_partitioning() const
+    {
+      return relevant;
+    }
+
+    // True if only velocity boundary conditions are prescribed, so that the
+    // pressure is determined up to a constant (normalised to mean zero).
+    bool
+    pressure_has_nullspace() const
+    {
+      return pressure_nullspace;
+    }
+
+    dealii::types::global_dof_index
+    n_dofs() const
+    {
+      return dof_handler.n_dofs();
+    }
+
+  private:
+    void
+    make_constraints(double time);
+
+    template <typename MatrixType, typename VectorType>
+    void
+    assemble_into(const Data &data, MatrixType &matrix, VectorType &rhs, bool with_mass_matrix);
+
+    StokesSolveReport
+    solve_iteratively();
+    StokesSolveReport
+    solve_directly();
+
+    void
+    normalise_pressure(BlockVector &owned_solution) const;
+
+    MPI_Comm                                                 communicator;
+    const dealii::parallel::distributed::Triangulation<dim> &triangulation;
+    const dealii::Mapping<dim>                              &mapping;
+    const VelocityBoundaryConditions<dim>                   &boundary_conditions;
+    const std::vector<PeriodicPair>                         &periodic_pairs;
+    const StokesSolverParameters                             parameters;
+
+    dealii::FESystem<dim>             fe;
+    dealii::DoFHandler<dim>           dof_handler;
+    dealii::AffineConstraints<double> constraints;
+    std::vector<dealii::IndexSet>     owned, relevant;
+    bool                              pressure_nullspace = false;
+    dealii::types::global_dof_index   pinned_pressure_dof = dealii::numbers::invalid_dof_index;
+
+    dealii::TrilinosWrappers::BlockSparseMatrix system_matrix;
+    dealii::TrilinosWrappers::BlockSparseMatrix schur_preconditioner_matrix; // 1/eta pressure mass
+    dealii::TrilinosWrappers::SparseMatrix      monolithic_matrix;           // direct solver only
+    dealii::TrilinosWrappers::MPI::Vector       monolithic_rhs;
+    BlockVector                                 system_rhs, owned_solution, ghosted_solution;
+  };
+} // namespace topofem

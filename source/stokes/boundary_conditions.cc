@@ -1,0 +1,122 @@
+#include <deal.II/base/parameter_handler.h>
+
+#include <topofem/core/input_error.h>
+#include <topofem/fem/expression.h>
+#include <topofem/stokes/stokes_solver.h>
+
+namespace topofem
+{
+  using namespace dealii;
+
+  template <int dim>
+  void
+  VelocityBoundaryConditions<dim>::declare_parameters(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Boundary conditions");
+    prm.declare_entry("No-slip boundaries", "", Patterns::Anything(),
+                      "Comma-separated boundary ids with v = 0.");
+    prm.declare_entry("Prescribed velocity boundaries", "", Patterns::Anything(),
+                      "Comma-separated boundary ids with v = 'Prescribed velocity' (or the "
+                      "exact solution in a convergence study).");
+    prm.declare_entry("Prescribed velocity", "0; 0; 0", Patterns::Anything(),
+                      "Velocity on the prescribed boundaries: 'Dimension' expressions in x, y, "
+                      "(z,) t separated by ';'.");
+    prm.declare_entry("Free-slip boundaries", "", Patterns::Anything(),
+                      "Comma-separated boundary ids with v.n = 0 and zero tangential traction.");
+    prm.declare_entry("Traction boundaries", "", Patterns::Anything(),
+                      "Comma-separated boundary ids with (sigma - p I) n = 'Traction'. Every "
+                      "boundary not listed anywhere (and not periodic) is traction-free.");
+    prm.declare_entry("Traction", "0; 0; 0", Patterns::Anything(),
+                      "Traction on the traction boundaries: 'Dimension' expressions in x, y, (z,) t.");
+    prm.leave_subsection();
+  }
+
+  namespace
+  {
+    // Drops the components beyond dim so that 2D scenes may keep 3D defaults.
+    std::string
+    first_components(const std::string &text, unsigned int n)
+    {
+      const auto parts = split_list(text, ';');
+      if (parts.size() <= n)
+        return text;
+      std::string s;
+      for (unsigned int i = 0; i < n; ++i)
+        s += (i ? "; " : "") + parts[i];
+      return s;
+    }
+  } // namespace
+
+  template <int dim>
+  void
+  VelocityBoundaryConditions<dim>::parse_parameters(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Boundary conditions");
+    std::map<types::boundary_id, std::string> owner;
+    auto read_ids = [&](const std::string &entry, std::set<types::boundary_id> &ids) {
+      for (const unsigned int id : parse_boundary_ids("Boundary conditions/" + entry, prm.get(entry)))
+        {
+          if (owner.count(id))
+            throw InputError("Boundary conditions/" + entry,
+                             "boundary " + std::to_string(id) + " is also listed in '" + owner[id] +
+                               "'; each boundary takes one condition");
+          owner[id] = entry;
+          ids.insert(id);
+        }
+    };
+    read_ids("No-slip boundaries", no_slip);
+    read_ids("Prescribed velocity boundaries", prescribed);
+    read_ids("Free-slip boundaries", free_slip);
+    read_ids("Traction boundaries", traction);
+
+    const std::string velocity = first_components(prm.get("Prescribed velocity"), dim);
+    // Checked with dim components; evaluated with a zero pressure component appended.
+    parse_expression<dim>("Boundary conditions/Prescribed velocity", velocity, dim);
+    prescribed_velocity = parse_expression<dim>("Boundary conditions/Prescribed velocity",
+                                                velocity + "; 0", dim + 1);
+    std::shared_ptr<FunctionParser<dim>> traction_expression =
+      parse_expression<dim>("Boundary conditions/Traction", first_components(prm.get("Traction"), dim), dim);
+    traction_function = [traction_expression](const Point<dim> &x, const Tensor<1, dim> &) {
+      Tensor<1, dim> t;
+      for (unsigned int d = 0; d < dim; ++d)
+        t[d] = traction_expression->value(x, d);
+      return t;
+    };
+    prm.leave_subsection();
+  }
+
+  void
+  StokesSolverParameters::declare_parameters(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Solver");
+    prm.declare_entry("Type", "iterative", Patterns::Selection("iterative|direct"),
+                      "'iterative': FGMRES with a block preconditioner (AMG on the velocity "
+                      "block, viscosity-scaled pressure mass matrix for the Schur complement); "
+                      "'direct': sparse LU, for small problems.");
+    prm.declare_entry("Relative tolerance", "1e-10", Patterns::Double(0, 1),
+                      "Outer residual reduction required of the iterative solver.");
+    prm.declare_entry("Maximum iterations", "1000", Patterns::Integer(1),
+                      "Outer iterations after which the solve fails with a report.");
+    prm.declare_entry("Velocity block", "V-cycle", Patterns::Selection("V-cycle|CG"),
+                      "Approximate inverse of the velocity block inside the preconditioner: one "
+                      "AMG V-cycle (cheap) or AMG-preconditioned CG to 1e-2 (fewer outer "
+                      "iterations on hard problems).");
+    prm.declare_entry("Verbose", "false", Patterns::Bool(), "Log every solve's iterations.");
+    prm.leave_subsection();
+  }
+
+  void
+  StokesSolverParameters::parse_parameters(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Solver");
+    direct                  = prm.get("Type") == "direct";
+    relative_tolerance      = prm.get_double("Relative tolerance");
+    maximum_iterations      = prm.get_integer("Maximum iterations");
+    inner_cg_velocity_block = prm.get("Velocity block") == "CG";
+    verbose                 = prm.get_bool("Verbose");
+    prm.leave_subsection();
+  }
+
+  template struct VelocityBoundaryConditions<2>;
+  template struct VelocityBoundaryConditions<3>;
+} // namespace topofem

@@ -1,0 +1,441 @@
+#pragma once
+#include <deal.II/base/quadrature_lib.h>
+#include <deal.II/base/timer.h>
+#include <deal.II/distributed/grid_refinement.h>
+#include <deal.II/distributed/solution_transfer.h>
+#include <deal.II/fe/mapping_q.h>
+#include <deal.II/numerics/data_postprocessor.h>
+#include <deal.II/numerics/error_estimator.h>
+#include <deal.II/numerics/vector_tools.h>
+
+#include <topofem/core/input_error.h>
+#include <topofem/core/run_context.h>
+#include <topofem/fem/expression.h>
+#include <topofem/fem/field_output.h>
+#include <topofem/stokes/exact_solution.h>
+#include <topofem/stokes/stokes_model.h>
+#include <topofem/stokes/stokes_solver.h>
+
+#include <cmath>
+#include <iomanip>
+
+namespace topofem
+{
+  using namespace dealii;
+
+  namespace internal
+  {
+    inline const std::string stokes_fields = "velocity|pressure|vorticity|partition|error";
+
+    // Vorticity: scalar curl in 2D, the curl vector in 3D.
+    template <int dim>
+    class Vorticity : public DataPostprocessor<dim>
+    {
+    public:
+      void
+      evaluate_vector_field(const DataPostprocessorInputs::Vector<dim> &in,
+                            std::vector<Vector<double>>                &out) const override
+      {
+        for (unsigned int q = 0; q < in.solution_gradients.size(); ++q)
+          {
+            const auto &g = in.solution_gradients[q];
+            if (dim == 2)
+              out[q](0) = g[1][0] - g[0][1];
+            else
+              for (unsigned int d = 0; d < 3; ++d)
+                out[q](d) = g[(d + 2) % 3][(d + 1) % 3] - g[(d + 1) % 3][(d + 2) % 3];
+          }
+      }
+      std::vector<std::string>
+      get_names() const override
+      {
+        return std::vector<std::string>(dim == 2 ? 1 : dim, "vorticity");
+      }
+      std::vector<DataComponentInterpretation::DataComponentInterpretation>
+      get_data_component_interpretation() const override
+      {
+        return std::vector<DataComponentInterpretation::DataComponentInterpretation>(
+          dim == 2 ? 1 : dim,
+          dim == 2 ? DataComponentInterpretation::component_is_scalar
+                   : DataComponentInterpretation::component_is_part_of_vector);
+      }
+      UpdateFlags
+      get_needed_update_flags() const override
+      {
+        return update_gradients;
+      }
+    };
+  } // namespace internal
+
+  template <int dim>
+  class StokesModel : public Model
+  {
+  public:
+    void
+    parse_parameters(ParameterHandler &prm) override;
+    void
+    run(RunContext &context) override;
+
+  private:
+    struct Errors
+    {
+      double velocity_l2 = 0, velocity_h1 = 0, pressure_l2 = 0;
+    };
+
+    Errors
+    compute_errors(const StokesSolver<dim> &solver) const;
+    void
+    refine(StokesSolver<dim> &solver, parallel::distributed::Triangulation<dim> &triangulation);
+    void
+    output(const StokesSolver<dim> &solver, unsigned int cycle, RunContext &context);
+
+    Mesh<dim>                       mesh;
+    VelocityBoundaryConditions<dim> boundary_conditions;
+    StokesSolverParameters          solver_parameters;
+    FieldOutput<dim>                field_output;
+    unsigned int                    velocity_degree = 2;
+    std::shared_ptr<FunctionParser<dim>> viscosity_expression, body_force_expression;
+    double                          constant_viscosity = 1; // for exact solutions
+    std::unique_ptr<ExactStokesSolution<dim>> exact;
+    std::shared_ptr<FunctionParser<dim>>      exact_expression; // "expressions"
+    unsigned int cycles = 1;
+    bool         adaptive = false;
+    double       refine_fraction = 0.3, coarsen_fraction = 0.0;
+    unsigned int min_level = 0, max_level = 12;
+    std::unique_ptr<Mapping<dim>> mapping;
+  };
+
+  // An exact solution given as expressions: u (dim) and p.
+  template <int dim>
+  class ExpressionSolution : public ExactStokesSolution<dim>
+  {
+  public:
+    explicit ExpressionSolution(std::shared_ptr<FunctionParser<dim>> f)
+      : f(std::move(f))
+    {}
+    double
+    value(const Point<dim> &x, const unsigned int c) const override
+    {
+      return f->value(x, c);
+    }
+    Tensor<1, dim>
+    gradient(const Point<dim> &x, const unsigned int c) const override
+    {
+      return f->gradient(x, c);
+    }
+    Tensor<1, dim>
+    body_force(const Point<dim> &, double) const override
+    {
+      return Tensor<1, dim>(); // the scene's "Body force" is used instead
+    }
+
+  private:
+    std::shared_ptr<FunctionParser<dim>> f;
+  };
+
+  template <int dim>
+  void
+  StokesModel<dim>::parse_parameters(ParameterHandler &prm)
+  {
+    mesh.parse_parameters(prm);
+    boundary_conditions.parse_parameters(prm);
+    field_output.parse_parameters(prm, internal::stokes_fields);
+
+    prm.enter_subsection("Stokes");
+    velocity_degree = prm.get_integer("Velocity degree");
+    const std::string viscosity = prm.get("Viscosity");
+    viscosity_expression = parse_expression<dim>("Stokes/Viscosity", viscosity, 1);
+    {
+      auto parts = split_list(prm.get("Body force"), ';');
+      parts.resize(std::min<std::size_t>(parts.size(), dim));
+      std::string text;
+      for (std::size_t i = 0; i < parts.size(); ++i)
+        text += (i ? "; " : "") + parts[i];
+      body_force_expression = parse_expression<dim>("Stokes/Body force", text, dim);
+    }
+    solver_parameters.parse_parameters(prm);
+
+    prm.enter_subsection("Mesh refinement");
+    cycles           = prm.get_integer("Cycles");
+    adaptive         = prm.get("Strategy") == "adaptive";
+    refine_fraction  = prm.get_double("Refine fraction");
+    coarsen_fraction = prm.get_double("Coarsen fraction");
+    min_level        = prm.get_integer("Minimum level");
+    max_level        = prm.get_integer("Maximum level");
+    prm.leave_subsection();
+    if (refine_fraction + coarsen_fraction > 1)
+      throw InputError("Stokes/Mesh refinement/Refine fraction",
+                       "refine and coarsen fractions must add up to at most 1");
+
+    prm.enter_subsection("Convergence study");
+    const std::string name = prm.get("Exact solution");
+    if (name == "expressions")
+      {
+        auto u = split_list(prm.get("Exact velocity"), ';');
+        if (u.size() < dim)
+          throw InputError("Stokes/Convergence study/Exact velocity",
+                           "needs " + std::to_string(dim) + " expressions separated by ';'");
+        u.resize(dim);
+        std::string text;
+        for (const auto &s : u)
+          text += s + "; ";
+        exact_expression = parse_expression<dim>("Stokes/Convergence study/Exact velocity",
+                                                 text + prm.get("Exact pressure"), dim + 1);
+        exact_expression->set_formula(FunctionParser<dim>::FourthOrder);
+        exact = std::make_unique<ExpressionSolution<dim>>(exact_expression);
+      }
+    else if (name != "none")
+      {
+        if (!ExactSolutionRegistry<dim>::all().count(name))
+          throw InputError("Stokes/Convergence study/Exact solution",
+                           "'" + name + "' is not available in " + std::to_string(dim) + "D");
+        exact = ExactSolutionRegistry<dim>::create(name);
+        // Named solutions are derived for a constant viscosity.
+        constant_viscosity = viscosity_expression->value(Point<dim>());
+        if (std::abs(viscosity_expression->value(Point<dim>::unit_vector(0)) - constant_viscosity) > 0)
+          throw InputError("Stokes/Viscosity", "named exact solutions need a constant viscosity");
+      }
+    prm.leave_subsection();
+    prm.leave_subsection();
+  }
+
+  template <int dim>
+  typename StokesModel<dim>::Errors
+  StokesModel<dim>::compute_errors(const StokesSolver<dim> &solver) const
+  {
+    Errors                            e;
+    const DoFHandler<dim>            &dof   = solver.get_dof_handler();
+    const auto                       &tria  = dof.get_triangulation();
+    const QGauss<dim>                 quadrature(velocity_degree + 2);
+    const ComponentSelectFunction<dim> velocity_mask(std::make_pair(0, dim), dim + 1);
+    const ComponentSelectFunction<dim> pressure_mask(dim, dim + 1);
+    Vector<double>                    cellwise(tria.n_active_cells());
+
+    VectorTools::integrate_difference(*mapping, dof, solver.solution(), *exact, cellwise, quadrature,
+                                      VectorTools::L2_norm, &velocity_mask);
+    e.velocity_l2 = VectorTools::compute_global_error(tria, cellwise, VectorTools::L2_norm);
+    VectorTools::integrate_difference(*mapping, dof, solver.solution(), *exact, cellwise, quadrature,
+                                      VectorTools::H1_seminorm, &velocity_mask);
+    e.velocity_h1 = VectorTools::compute_global_error(tria, cellwise, VectorTools::H1_seminorm);
+
+    // The pressure is compared up to a constant when the problem fixes it only so.
+    typename StokesSolver<dim>::BlockVector shifted(solver.owned_partitioning(),
+                                                    solver.get_dof_handler().get_communicator());
+    shifted = solver.solution();
+    if (solver.pressure_has_nullspace())
+      {
+        // mean of the exact pressure
+        FEValues<dim> fe_values(*mapping, solver.get_fe(), quadrature, update_quadrature_points | update_JxW_values);
+        double        integral = 0, volume = 0;
+        for (const auto &cell : dof.active_cell_iterators())
+          if (cell->is_locally_owned())
+            {
+              fe_values.reinit(cell);
+              for (unsigned int q = 0; q < quadrature.size(); ++q)
+                {
+                  integral += exact->value(fe_values.quadrature_point(q), dim) * fe_values.JxW(q);
+                  volume += fe_values.JxW(q);
+                }
+            }
+        integral = Utilities::MPI::sum(integral, dof.get_communicator());
+        volume   = Utilities::MPI::sum(volume, dof.get_communicator());
+        const double mean_h =
+          VectorTools::compute_mean_value(*mapping, dof, quadrature, solver.solution(), dim);
+        shifted.block(1).add(integral / volume - mean_h);
+      }
+    typename StokesSolver<dim>::BlockVector ghosted(solver.owned_partitioning(), solver.relevant_partitioning(),
+                                                    dof.get_communicator());
+    ghosted = shifted;
+    VectorTools::integrate_difference(*mapping, dof, ghosted, *exact, cellwise, quadrature,
+                                      VectorTools::L2_norm, &pressure_mask);
+    e.pressure_l2 = VectorTools::compute_global_error(tria, cellwise, VectorTools::L2_norm);
+    return e;
+  }
+
+  template <int dim>
+  void
+  StokesModel<dim>::refine(StokesSolver<dim> &solver, parallel::distributed::Triangulation<dim> &triangulation)
+  {
+    if (adaptive)
+      {
+        Vector<float> indicators(triangulation.n_active_cells());
+        const FEValuesExtractors::Vector velocities(0);
+        KellyErrorEstimator<dim>::estimate(*mapping, solver.get_dof_handler(), QGauss<dim - 1>(velocity_degree + 1),
+                                           {}, solver.solution(), indicators,
+                                           solver.get_fe().component_mask(velocities));
+        parallel::distributed::GridRefinement::refine_and_coarsen_fixed_number(
+          triangulation, indicators, refine_fraction, coarsen_fraction);
+      }
+    else
+      for (const auto &cell : triangulation.active_cell_iterators())
+        if (cell->is_locally_owned())
+          cell->set_refine_flag();
+    for (const auto &cell : triangulation.active_cell_iterators())
+      if (cell->is_locally_owned())
+        {
+          if (cell->level() >= int(max_level))
+            cell->clear_refine_flag();
+          if (cell->level() <= int(min_level))
+            cell->clear_coarsen_flag();
+        }
+
+    // The solution on the new mesh is the initial guess of the next solve.
+    parallel::distributed::SolutionTransfer<dim, typename StokesSolver<dim>::BlockVector> transfer(
+      solver.get_dof_handler());
+    triangulation.prepare_coarsening_and_refinement();
+    transfer.prepare_for_coarsening_and_refinement(solver.solution());
+    triangulation.execute_coarsening_and_refinement();
+    solver.setup_dofs();
+    typename StokesSolver<dim>::BlockVector transferred(solver.owned_partitioning(),
+                                                        triangulation.get_communicator());
+    transfer.interpolate(transferred);
+    solver.set_solution(transferred);
+  }
+
+  template <int dim>
+  void
+  StokesModel<dim>::output(const StokesSolver<dim> &solver, const unsigned int cycle, RunContext &context)
+  {
+    if (!field_output.enabled())
+      return;
+    DataOut<dim> data_out;
+    data_out.attach_dof_handler(solver.get_dof_handler());
+    std::vector<std::string> names(dim, "velocity");
+    names.emplace_back("pressure");
+    std::vector<DataComponentInterpretation::DataComponentInterpretation> kinds(
+      dim, DataComponentInterpretation::component_is_part_of_vector);
+    kinds.push_back(DataComponentInterpretation::component_is_scalar);
+    if (!field_output.wants("velocity"))
+      std::fill(names.begin(), names.begin() + dim, "unused_velocity");
+    if (field_output.wants("velocity") || field_output.wants("pressure"))
+      data_out.add_data_vector(solver.solution(), names, DataOut<dim>::type_dof_data, kinds);
+    internal::Vorticity<dim> vorticity;
+    if (field_output.wants("vorticity"))
+      data_out.add_data_vector(solver.solution(), vorticity);
+    Vector<float> partition(solver.get_dof_handler().get_triangulation().n_active_cells());
+    if (field_output.wants("partition"))
+      {
+        partition = Utilities::MPI::this_mpi_process(context.communicator());
+        data_out.add_data_vector(partition, "partition");
+      }
+    data_out.build_patches(*mapping, field_output.patch_subdivisions(velocity_degree),
+                           DataOut<dim>::curved_inner_cells);
+    field_output.write(data_out, cycle, context);
+  }
+
+  template <int dim>
+  void
+  StokesModel<dim>::run(RunContext &context)
+  {
+    std::ostream &log = context.log();
+    parallel::distributed::Triangulation<dim> triangulation(
+      context.communicator(), typename Triangulation<dim>::MeshSmoothing(Triangulation<dim>::smoothing_on_refinement |
+                                                                         Triangulation<dim>::smoothing_on_coarsening));
+    mesh.create(triangulation);
+    mapping = std::make_unique<MappingQ<dim>>(mesh.mapping_degree(velocity_degree));
+
+    // A named exact solution supplies the body force and the velocity on the
+    // prescribed boundaries (and the traction on traction boundaries).
+    if (exact)
+      {
+        boundary_conditions.prescribed_velocity =
+          std::shared_ptr<Function<dim>>(exact.get(), [](Function<dim> *) {});
+        if (!exact_expression)
+          boundary_conditions.traction_function = [this](const Point<dim> &x, const Tensor<1, dim> &n) {
+            return exact->traction(x, n, constant_viscosity);
+          };
+      }
+    for (const auto id : triangulation.get_boundary_ids())
+      (void)id;
+
+    StokesSolver<dim> solver(triangulation, *mapping, velocity_degree, boundary_conditions,
+                             mesh.periodic_pairs(), solver_parameters);
+    typename StokesSolver<dim>::Data data;
+    data.viscosity = [this](const Point<dim> &x) { return viscosity_expression->value(x); };
+    if (exact && !exact_expression)
+      data.body_force = [this](const Point<dim> &x) { return exact->body_force(x, constant_viscosity); };
+    else
+      data.body_force = [this](const Point<dim> &x) {
+        Tensor<1, dim> f;
+        for (unsigned int d = 0; d < dim; ++d)
+          f[d] = body_force_expression->value(x, d);
+        return f;
+      };
+
+    log << "  mesh: " << mesh.description() << ", " << triangulation.n_global_active_cells()
+        << " cells, mapping degree " << mesh.mapping_degree(velocity_degree) << "; Q"
+        << velocity_degree << "/Q" << velocity_degree - 1 << " elements; "
+        << (solver_parameters.direct ? "direct solver" : "FGMRES + block AMG preconditioner")
+        << "; " << cycles << (adaptive ? " adaptive" : " global") << " cycle(s)" << std::endl;
+
+    Statistics &stats = context.statistics();
+    Errors       previous{};
+    double       previous_dofs = 0;
+    Timer        wall;
+    for (unsigned int cycle = 0; cycle < cycles; ++cycle)
+      {
+        Timer timer;
+        if (cycle == 0)
+          solver.setup_dofs();
+        else
+          refine(solver, triangulation);
+        const double setup_time = timer.wall_time();
+        timer.restart();
+        solver.assemble(data);
+        const double assembly_time = timer.wall_time();
+        timer.restart();
+        const StokesSolveReport report = solver.solve();
+        const double solve_time = timer.wall_time();
+
+        const double dofs = solver.n_dofs();
+        stats.add("Cycle", cycle);
+        stats.add("Cells", double(triangulation.n_global_active_cells()));
+        stats.add("DoFs", dofs);
+        log << "cycle " << cycle << ": " << triangulation.n_global_active_cells() << " cells, "
+            << solver.n_dofs() << " DoFs; " << report.outer_iterations << " outer iterations ("
+            << report.inner_velocity_iterations << " velocity, " << report.inner_schur_iterations
+            << " Schur inner)";
+        if (exact)
+          {
+            const Errors e = compute_errors(solver);
+            // Observed rates in terms of h ~ DoFs^(-1/dim).
+            auto rate = [&](double now, double before) {
+              return cycle == 0 ? std::nan("") : -dim * std::log(now / before) / std::log(dofs / previous_dofs);
+            };
+            stats.add("u L2 error", e.velocity_l2);
+            stats.add("u L2 rate", rate(e.velocity_l2, previous.velocity_l2));
+            stats.add("u H1 error", e.velocity_h1);
+            stats.add("u H1 rate", rate(e.velocity_h1, previous.velocity_h1));
+            stats.add("p L2 error", e.pressure_l2);
+            stats.add("p L2 rate", rate(e.pressure_l2, previous.pressure_l2));
+            log << std::scientific << std::setprecision(3) << "; errors u L2 " << e.velocity_l2 << ", u H1 "
+                << e.velocity_h1 << ", p L2 " << e.pressure_l2 << std::defaultfloat;
+            previous = e;
+          }
+        log << std::endl;
+        stats.add("Outer iterations", report.outer_iterations);
+        stats.add("Inner velocity iterations", report.inner_velocity_iterations);
+        stats.add("Setup time", setup_time);
+        stats.add("Assembly time", assembly_time);
+        stats.add("Solve time", solve_time);
+        stats.add("Wall time", wall.wall_time());
+        stats.end_row();
+        previous_dofs = dofs;
+        output(solver, cycle, context);
+      }
+
+    if (exact)
+      {
+        stats.write_csv(context.output_directory() / "convergence.csv");
+        if (context.is_root() && std::filesystem::exists("/usr/bin/python3"))
+          {
+            const std::string command = "/usr/bin/python3 " TOPOFEM_SOURCE_DIR "/scripts/plot_convergence.py '" +
+                                        context.output_directory().string() + "' > /dev/null 2>&1";
+            if (std::system(command.c_str()) != 0)
+              log << "  (could not draw the convergence plots: " << command << ")" << std::endl;
+          }
+        if (!field_output.enabled())
+          context.set_main_result("convergence.csv");
+      }
+  }
+} // namespace topofem

@@ -1,0 +1,453 @@
+#pragma once
+// Implementation of StokesSolver; instantiated in stokes_solver_2d.cc and _3d.cc.
+#include <deal.II/base/quadrature_lib.h>
+#include <deal.II/dofs/dof_renumbering.h>
+#include <deal.II/dofs/dof_tools.h>
+#include <deal.II/fe/fe_q.h>
+#include <deal.II/fe/fe_values.h>
+#include <deal.II/lac/block_sparsity_pattern.h>
+#include <deal.II/lac/dynamic_sparsity_pattern.h>
+#include <deal.II/lac/solver_cg.h>
+#include <deal.II/lac/solver_control.h>
+#include <deal.II/lac/solver_gmres.h>
+#include <deal.II/lac/sparsity_tools.h>
+#include <deal.II/lac/trilinos_precondition.h>
+#include <deal.II/lac/trilinos_solver.h>
+#include <deal.II/numerics/vector_tools.h>
+
+#include <topofem/stokes/stokes_solver.h>
+
+#include <sstream>
+
+namespace topofem
+{
+  using namespace dealii;
+
+  namespace internal
+  {
+    // Block upper-triangular preconditioner for [A B^T; B 0]:
+    //   P = [A B^T; 0 -S],  S ~ M_p(1/eta) (spectrally equivalent to the Schur
+    //   complement B A^-1 B^T for Stokes), applied as
+    //   z_p = -S^-1 r_p,  z_u = A^-1 (r_u - B^T z_p).
+    // With exact inner solves FGMRES converges in two iterations; with one AMG
+    // V-cycle for A^-1 the count is mesh independent.
+    class BlockSchurPreconditioner : public Subscriptor
+    {
+    public:
+      BlockSchurPreconditioner(const TrilinosWrappers::BlockSparseMatrix &system,
+                               const TrilinosWrappers::SparseMatrix      &pressure_mass,
+                               const TrilinosWrappers::PreconditionAMG   &velocity_amg,
+                               const TrilinosWrappers::PreconditionJacobi &mass_jacobi,
+                               const bool                                 cg_velocity_block)
+        : system(system)
+        , pressure_mass(pressure_mass)
+        , velocity_amg(velocity_amg)
+        , mass_jacobi(mass_jacobi)
+        , cg_velocity_block(cg_velocity_block)
+      {}
+
+      void
+      vmult(TrilinosWrappers::MPI::BlockVector &dst, const TrilinosWrappers::MPI::BlockVector &src) const
+      {
+        {
+          SolverControl control(1000, 1e-6 * src.block(1).l2_norm());
+          SolverCG<TrilinosWrappers::MPI::Vector> cg(control);
+          dst.block(1) = 0;
+          if (src.block(1).l2_norm() > 0)
+            cg.solve(pressure_mass, dst.block(1), src.block(1), mass_jacobi);
+          schur_iterations += control.last_step();
+          dst.block(1) *= -1.0;
+        }
+        TrilinosWrappers::MPI::Vector rhs(src.block(0));
+        system.block(0, 1).vmult(tmp_u_init(src), dst.block(1));
+        rhs.add(-1.0, tmp_u);
+        if (cg_velocity_block)
+          {
+            SolverControl control(1000, 1e-2 * rhs.l2_norm());
+            SolverCG<TrilinosWrappers::MPI::Vector> cg(control);
+            dst.block(0) = 0;
+            cg.solve(system.block(0, 0), dst.block(0), rhs, velocity_amg);
+            velocity_iterations += control.last_step();
+          }
+        else
+          {
+            velocity_amg.vmult(dst.block(0), rhs);
+            velocity_iterations += 1;
+          }
+      }
+
+      mutable unsigned int velocity_iterations = 0, schur_iterations = 0;
+
+    private:
+      TrilinosWrappers::MPI::Vector &
+      tmp_u_init(const TrilinosWrappers::MPI::BlockVector &src) const
+      {
+        if (tmp_u.size() != src.block(0).size())
+          tmp_u.reinit(src.block(0));
+        return tmp_u;
+      }
+
+      const TrilinosWrappers::BlockSparseMatrix  &system;
+      const TrilinosWrappers::SparseMatrix       &pressure_mass;
+      const TrilinosWrappers::PreconditionAMG    &velocity_amg;
+      const TrilinosWrappers::PreconditionJacobi &mass_jacobi;
+      const bool                                  cg_velocity_block;
+      mutable TrilinosWrappers::MPI::Vector       tmp_u;
+    };
+  } // namespace internal
+
+  template <int dim>
+  StokesSolver<dim>::StokesSolver(const parallel::distributed::Triangulation<dim> &triangulation,
+                                  const Mapping<dim>                              &mapping,
+                                  const unsigned int                               velocity_degree,
+                                  const VelocityBoundaryConditions<dim> &boundary_conditions,
+                                  const std::vector<PeriodicPair>       &periodic_pairs,
+                                  const StokesSolverParameters          &parameters)
+    : communicator(triangulation.get_communicator())
+    , triangulation(triangulation)
+    , mapping(mapping)
+    , boundary_conditions(boundary_conditions)
+    , periodic_pairs(periodic_pairs)
+    , parameters(parameters)
+    , fe(FE_Q<dim>(velocity_degree), dim, FE_Q<dim>(velocity_degree - 1), 1)
+    , dof_handler(triangulation)
+  {}
+
+  template <int dim>
+  void
+  StokesSolver<dim>::make_constraints(const double time)
+  {
+    const IndexSet relevant_dofs = DoFTools::extract_locally_relevant_dofs(dof_handler);
+    constraints.clear();
+    constraints.reinit(relevant_dofs);
+    DoFTools::make_hanging_node_constraints(dof_handler, constraints);
+    for (const PeriodicPair &pair : periodic_pairs)
+      DoFTools::make_periodicity_constraints(dof_handler, pair.boundary_1, pair.boundary_2,
+                                             pair.direction, constraints);
+
+    const FEValuesExtractors::Vector velocities(0);
+    const ComponentMask              velocity_mask = fe.component_mask(velocities);
+    const Functions::ZeroFunction<dim> zero(dim + 1);
+    for (const types::boundary_id id : boundary_conditions.no_slip)
+      VectorTools::interpolate_boundary_values(mapping, dof_handler, id, zero, constraints, velocity_mask);
+    if (!boundary_conditions.prescribed.empty())
+      {
+        boundary_conditions.prescribed_velocity->set_time(time);
+        for (const types::boundary_id id : boundary_conditions.prescribed)
+          VectorTools::interpolate_boundary_values(mapping, dof_handler, id,
+                                                   *boundary_conditions.prescribed_velocity,
+                                                   constraints, velocity_mask);
+      }
+    if (!boundary_conditions.free_slip.empty())
+      VectorTools::compute_no_normal_flux_constraints(dof_handler, 0, boundary_conditions.free_slip,
+                                                      constraints, mapping);
+
+    // The pressure is fixed only by traction (or natural) boundaries.
+    std::set<types::boundary_id> constrained = boundary_conditions.no_slip;
+    constrained.insert(boundary_conditions.prescribed.begin(), boundary_conditions.prescribed.end());
+    constrained.insert(boundary_conditions.free_slip.begin(), boundary_conditions.free_slip.end());
+    for (const PeriodicPair &pair : periodic_pairs)
+      {
+        constrained.insert(pair.boundary_1);
+        constrained.insert(pair.boundary_2);
+      }
+    pressure_nullspace = true;
+    for (const types::boundary_id id : triangulation.get_boundary_ids())
+      if (!constrained.count(id))
+        pressure_nullspace = false;
+
+    // A direct solver needs a nonsingular matrix: pin the first pressure DoF
+    // (mean-zero normalisation follows the solve).
+    pinned_pressure_dof = numbers::invalid_dof_index;
+    if (pressure_nullspace && parameters.direct)
+      {
+        pinned_pressure_dof = owned[0].size();
+        if (relevant_dofs.is_element(pinned_pressure_dof) && !constraints.is_constrained(pinned_pressure_dof))
+          constraints.add_line(pinned_pressure_dof);
+      }
+    constraints.close();
+  }
+
+  template <int dim>
+  void
+  StokesSolver<dim>::setup_dofs(const double time)
+  {
+    dof_handler.distribute_dofs(fe);
+    std::vector<unsigned int> block_of_component(dim + 1, 0);
+    block_of_component[dim] = 1;
+    DoFRenumbering::component_wise(dof_handler, block_of_component);
+    const std::vector<types::global_dof_index> dofs_per_block =
+      DoFTools::count_dofs_per_fe_block(dof_handler, block_of_component);
+    const types::global_dof_index n_u = dofs_per_block[0], n_p = dofs_per_block[1];
+
+    const IndexSet owned_dofs    = dof_handler.locally_owned_dofs();
+    const IndexSet relevant_dofs = DoFTools::extract_locally_relevant_dofs(dof_handler);
+    owned    = {owned_dofs.get_view(0, n_u), owned_dofs.get_view(n_u, n_u + n_p)};
+    relevant = {relevant_dofs.get_view(0, n_u), relevant_dofs.get_view(n_u, n_u + n_p)};
+
+    make_constraints(time);
+
+    Table<2, DoFTools::Coupling> coupling(dim + 1, dim + 1), mass_coupling(dim + 1, dim + 1);
+    for (unsigned int c = 0; c < dim + 1; ++c)
+      for (unsigned int d = 0; d < dim + 1; ++d)
+        {
+          // The symmetric gradient couples all velocity components.
+          coupling[c][d]      = (c == dim && d == dim) ? DoFTools::none : DoFTools::always;
+          mass_coupling[c][d] = (c == dim && d == dim) ? DoFTools::always : DoFTools::none;
+        }
+
+    if (parameters.direct)
+      {
+        DynamicSparsityPattern dsp(relevant_dofs);
+        DoFTools::make_sparsity_pattern(dof_handler, coupling, dsp, constraints, false);
+        SparsityTools::distribute_sparsity_pattern(dsp, owned_dofs, communicator, relevant_dofs);
+        monolithic_matrix.reinit(owned_dofs, owned_dofs, dsp, communicator);
+        monolithic_rhs.reinit(owned_dofs, communicator);
+        system_matrix.clear();
+        schur_preconditioner_matrix.clear();
+      }
+    else
+      {
+        BlockDynamicSparsityPattern dsp(relevant);
+        DoFTools::make_sparsity_pattern(dof_handler, coupling, dsp, constraints, false);
+        SparsityTools::distribute_sparsity_pattern(dsp, owned_dofs, communicator, relevant_dofs);
+        system_matrix.reinit(owned, dsp, communicator);
+
+        BlockDynamicSparsityPattern mass_dsp(relevant);
+        DoFTools::make_sparsity_pattern(dof_handler, mass_coupling, mass_dsp, constraints, false);
+        SparsityTools::distribute_sparsity_pattern(mass_dsp, owned_dofs, communicator, relevant_dofs);
+        schur_preconditioner_matrix.reinit(owned, mass_dsp, communicator);
+      }
+    system_rhs.reinit(owned, communicator);
+    owned_solution.reinit(owned, communicator);
+    ghosted_solution.reinit(owned, relevant, communicator);
+  }
+
+  template <int dim>
+  template <typename MatrixType, typename VectorType>
+  void
+  StokesSolver<dim>::assemble_into(const Data &data, MatrixType &matrix, VectorType &rhs,
+                                   const bool with_mass_matrix)
+  {
+    matrix = 0;
+    rhs    = 0;
+    if (with_mass_matrix)
+      schur_preconditioner_matrix = 0;
+
+    const unsigned int degree = fe.degree;
+    const QGauss<dim>     quadrature(degree + 1);
+    const QGauss<dim - 1> face_quadrature(degree + 1);
+    FEValues<dim>         fe_values(mapping, fe, quadrature,
+                            update_values | update_gradients | update_quadrature_points |
+                              update_JxW_values);
+    FEFaceValues<dim>     fe_face_values(mapping, fe, face_quadrature,
+                                     update_values | update_quadrature_points |
+                                       update_normal_vectors | update_JxW_values);
+
+    const unsigned int dofs_per_cell = fe.n_dofs_per_cell();
+    const unsigned int n_q           = quadrature.size();
+    FullMatrix<double> cell_matrix(dofs_per_cell, dofs_per_cell), cell_mass(dofs_per_cell, dofs_per_cell);
+    Vector<double>     cell_rhs(dofs_per_cell);
+    std::vector<types::global_dof_index> dof_indices(dofs_per_cell);
+
+    std::vector<SymmetricTensor<2, dim>> eps_phi(dofs_per_cell);
+    std::vector<double>                  div_phi(dofs_per_cell), phi_p(dofs_per_cell);
+    std::vector<Tensor<1, dim>>          phi_u(dofs_per_cell);
+    const FEValuesExtractors::Vector     velocities(0);
+    const FEValuesExtractors::Scalar     pressure(dim);
+
+    for (const auto &cell : dof_handler.active_cell_iterators())
+      if (cell->is_locally_owned())
+        {
+          fe_values.reinit(cell);
+          cell_matrix = 0;
+          cell_mass   = 0;
+          cell_rhs    = 0;
+          for (unsigned int q = 0; q < n_q; ++q)
+            {
+              const Point<dim>    &x   = fe_values.quadrature_point(q);
+              const double         eta = data.viscosity(x);
+              const Tensor<1, dim> f   = data.body_force(x);
+              const double         JxW = fe_values.JxW(q);
+              for (unsigned int k = 0; k < dofs_per_cell; ++k)
+                {
+                  eps_phi[k] = fe_values[velocities].symmetric_gradient(k, q);
+                  div_phi[k] = fe_values[velocities].divergence(k, q);
+                  phi_u[k]   = fe_values[velocities].value(k, q);
+                  phi_p[k]   = fe_values[pressure].value(k, q);
+                }
+              for (unsigned int i = 0; i < dofs_per_cell; ++i)
+                {
+                  for (unsigned int j = 0; j <= i; ++j)
+                    {
+                      cell_matrix(i, j) += (2 * eta * (eps_phi[i] * eps_phi[j]) -
+                                            div_phi[i] * phi_p[j] - phi_p[i] * div_phi[j]) * JxW;
+                      if (with_mass_matrix)
+                        cell_mass(i, j) += phi_p[i] * phi_p[j] / eta * JxW;
+                    }
+                  cell_rhs(i) += phi_u[i] * f * JxW;
+                }
+            }
+          for (unsigned int i = 0; i < dofs_per_cell; ++i)
+            for (unsigned int j = i + 1; j < dofs_per_cell; ++j)
+              {
+                cell_matrix(i, j) = cell_matrix(j, i);
+                cell_mass(i, j)   = cell_mass(j, i);
+              }
+
+          if (!boundary_conditions.traction.empty())
+            for (const unsigned int f : cell->face_indices())
+              if (cell->face(f)->at_boundary() &&
+                  boundary_conditions.traction.count(cell->face(f)->boundary_id()))
+                {
+                  fe_face_values.reinit(cell, f);
+                  for (unsigned int q = 0; q < face_quadrature.size(); ++q)
+                    {
+                      const Tensor<1, dim> t = boundary_conditions.traction_function(
+                        fe_face_values.quadrature_point(q), fe_face_values.normal_vector(q));
+                      for (unsigned int i = 0; i < dofs_per_cell; ++i)
+                        cell_rhs(i) += fe_face_values[velocities].value(i, q) * t * fe_face_values.JxW(q);
+                    }
+                }
+
+          cell->get_dof_indices(dof_indices);
+          constraints.distribute_local_to_global(cell_matrix, cell_rhs, dof_indices, matrix, rhs);
+          if (with_mass_matrix)
+            constraints.distribute_local_to_global(cell_mass, dof_indices, schur_preconditioner_matrix);
+        }
+    matrix.compress(VectorOperation::add);
+    rhs.compress(VectorOperation::add);
+    if (with_mass_matrix)
+      schur_preconditioner_matrix.compress(VectorOperation::add);
+  }
+
+  template <int dim>
+  void
+  StokesSolver<dim>::assemble(const Data &data)
+  {
+    if (parameters.direct)
+      assemble_into(data, monolithic_matrix, monolithic_rhs, false);
+    else
+      assemble_into(data, system_matrix, system_rhs, true);
+  }
+
+  template <int dim>
+  void
+  StokesSolver<dim>::set_solution(const BlockVector &solution)
+  {
+    owned_solution   = solution;
+    ghosted_solution = owned_solution;
+  }
+
+  template <int dim>
+  void
+  StokesSolver<dim>::normalise_pressure(BlockVector &solution) const
+  {
+    if (!pressure_nullspace)
+      return;
+    BlockVector ghosted(owned, relevant, communicator);
+    ghosted = solution;
+    const double mean =
+      VectorTools::compute_mean_value(mapping, dof_handler, QGauss<dim>(fe.degree + 1), ghosted, dim);
+    solution.block(1).add(-mean);
+  }
+
+  namespace internal
+  {
+    inline std::string
+    failure_message(const SolverControl::NoConvergence &e, const double initial, const double required)
+    {
+      std::ostringstream s;
+      s << "the Stokes solver did not converge in " << e.last_step
+        << " iterations: initial residual " << initial << ", final residual " << e.last_residual
+        << ", required " << required
+        << ". Try 'Solver/Velocity block = CG', more iterations, or a direct solver for small problems.";
+      return s.str();
+    }
+  } // namespace internal
+
+  template <int dim>
+  StokesSolveReport
+  StokesSolver<dim>::solve_iteratively()
+  {
+    StokesSolveReport report;
+
+    TrilinosWrappers::PreconditionAMG velocity_amg;
+    {
+      TrilinosWrappers::PreconditionAMG::AdditionalData amg;
+      DoFTools::extract_constant_modes(dof_handler, fe.component_mask(FEValuesExtractors::Vector(0)),
+                                       amg.constant_modes);
+      amg.elliptic              = true;
+      amg.higher_order_elements = true;
+      amg.smoother_sweeps       = 2;
+      amg.aggregation_threshold = 0.02;
+      velocity_amg.initialize(system_matrix.block(0, 0), amg);
+    }
+    TrilinosWrappers::PreconditionJacobi mass_jacobi;
+    mass_jacobi.initialize(schur_preconditioner_matrix.block(1, 1));
+
+    const internal::BlockSchurPreconditioner preconditioner(system_matrix,
+                                                            schur_preconditioner_matrix.block(1, 1),
+                                                            velocity_amg, mass_jacobi,
+                                                            parameters.inner_cg_velocity_block);
+
+    // Start from the current solution, made consistent with the constraints.
+    constraints.set_zero(owned_solution);
+    BlockVector residual(owned, communicator);
+    {
+      BlockVector initial(owned, communicator);
+      initial = owned_solution;
+      system_matrix.vmult(residual, initial);
+      residual.sadd(-1.0, 1.0, system_rhs);
+    }
+    report.initial_residual = residual.l2_norm();
+    const double required   = parameters.relative_tolerance * system_rhs.l2_norm();
+
+    SolverControl control(parameters.maximum_iterations, std::max(required, 1e-300));
+    SolverFGMRES<BlockVector> solver(control, SolverFGMRES<BlockVector>::AdditionalData(100));
+    try
+      {
+        if (report.initial_residual > required)
+          solver.solve(system_matrix, owned_solution, system_rhs, preconditioner);
+      }
+    catch (const SolverControl::NoConvergence &e)
+      {
+        throw std::runtime_error(internal::failure_message(e, report.initial_residual, required));
+      }
+    report.outer_iterations          = control.last_step();
+    report.final_residual            = control.last_value();
+    report.inner_velocity_iterations = preconditioner.velocity_iterations;
+    report.inner_schur_iterations    = preconditioner.schur_iterations;
+
+    constraints.distribute(owned_solution);
+    normalise_pressure(owned_solution);
+    ghosted_solution = owned_solution;
+    return report;
+  }
+
+  template <int dim>
+  StokesSolveReport
+  StokesSolver<dim>::solve_directly()
+  {
+    StokesSolveReport                  report;
+    TrilinosWrappers::MPI::Vector      x(monolithic_rhs);
+    SolverControl                      control(1, 0);
+    TrilinosWrappers::SolverDirect     direct(control);
+    direct.solve(monolithic_matrix, x, monolithic_rhs);
+    for (const auto i : x.locally_owned_elements())
+      owned_solution(i) = x(i);
+    owned_solution.compress(VectorOperation::insert);
+    constraints.distribute(owned_solution);
+    normalise_pressure(owned_solution);
+    ghosted_solution = owned_solution;
+    report.outer_iterations = 1;
+    return report;
+  }
+
+  template <int dim>
+  StokesSolveReport
+  StokesSolver<dim>::solve()
+  {
+    return parameters.direct ? solve_directly() : solve_iteratively();
+  }
+} // namespace topofem
