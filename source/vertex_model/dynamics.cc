@@ -93,14 +93,23 @@ namespace topofem::vertex_model
                                             (act.sphere_constraint ? act.sphere_radius : 1.0) * nv;
     torque_error = scale > 0 ? norm(torque_v - torque_f) / scale : 0.;
 
-    rate.p.assign(nc, Vec3{});
+    polarity_rate(s, rate.x, geom, rate.p);
+  }
+
+  void
+  Dynamics::polarity_rate(const State &s, const std::vector<Vec3> &velocity, const CellGeometry &g,
+                          std::vector<Vec3> &dp_dt)
+  {
+    const unsigned int nc = net.n_cells;
+    cell_velocity.resize(nc);
+    dp_dt.assign(nc, Vec3{});
     for (unsigned int a = 0; a < nc; ++a)
       {
         const unsigned int begin = net.cell_start[a], end = net.cell_start[a + 1], m = end - begin;
-        const Vec3        &c = geom.centre[a];
+        const Vec3        &c = g.centre[a];
         Vec3               vc;
         for (unsigned int k = begin; k < end; ++k)
-          vc += rate.x[net.corner_vertex[k]];
+          vc += velocity[net.corner_vertex[k]];
         vc *= 1.0 / m;
         cell_velocity[a] = vc;
         if (!act.dynamic_polarity)
@@ -113,7 +122,7 @@ namespace topofem::vertex_model
         for (unsigned int k = begin; k < end; ++k)
           {
             const unsigned int j = net.corner_vertex[k];
-            const Vec3         r = s.x[j] - c, u = rate.x[j] - vc;
+            const Vec3         r = s.x[j] - c, u = velocity[j] - vc;
             const double       r2 = dot(r, r);
             const double       rv[3] = {r.x, r.y, r.z};
             for (int i = 0; i < 3; ++i)
@@ -122,7 +131,7 @@ namespace topofem::vertex_model
             b += cross(r, u);
           }
         const Vec3 omega = solve_3x3(M, b);
-        const Vec3 n     = cell_normal(geom, a);
+        const Vec3 n     = cell_normal(g, a);
         const Vec3 &p    = s.p[a];
         Vec3        dp   = dot(omega, n) * cross(n, p) - dot(p, cross(omega, n)) * n;
 
@@ -141,7 +150,7 @@ namespace topofem::vertex_model
           target += act.velocity_alignment_rate * normalized(tangential(vc, n));
         target = tangential(target, n);
         dp += target - dot(target, p) * p;
-        rate.p[a] = dp;
+        dp_dt[a] = dp;
       }
   }
 

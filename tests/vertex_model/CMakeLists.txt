@@ -22,3 +22,6 @@ function(vertex_scene_test name scene)
     set_tests_properties(${name} PROPERTIES LABELS "${T_LABELS}")
   endif()
 endfunction()
+
+topofem_add_unit_test(vertex_geometry_and_forces geometry_and_forces.cc LIBRARIES ${VM_LIBS})
+topofem_add_unit_test(vertex_rotation rotation.cc LIBRARIES ${VM_LIBS})

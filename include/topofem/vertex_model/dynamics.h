@@ -81,6 +81,12 @@ namespace topofem::vertex_model
     void
     evaluate(const State &state, State &rate);
 
+    // The polarity part of evaluate(): dp/dt for the junction velocities v
+    // (co-rotation with each cell, alignment), using the geometry g of s.x.
+    void
+    polarity_rate(const State &s, const std::vector<Vec3> &v, const CellGeometry &g,
+                  std::vector<Vec3> &dp_dt);
+
     // Puts a state back on the constraints: junctions on the sphere (if
     // constrained), polarities of unit length and tangent to their cell.
     void
