@@ -49,7 +49,8 @@ namespace topofem::vertex_model
   } // namespace
 
   Tissue
-  read_topospam_tissue(const std::filesystem::path &file, const double merge_tolerance)
+  read_topospam_tissue(const std::filesystem::path &file, const double merge_tolerance,
+                       std::vector<std::string> *warnings)
   {
     std::ifstream in(file);
     if (!in)
@@ -109,13 +110,22 @@ namespace topofem::vertex_model
         for (const Vec3 &p : corners)
           cells[c].push_back(merger.index(p));
       }
-    // Anything after the last cell other than blank lines is an error.
+    // TopoSPAM reads the announced number of cells and ignores the rest (one
+    // shipped file, thomson256.txt, has three stray lines at its end): so do
+    // we, with a warning.
+    unsigned int trailing = 0;
+    const unsigned int last_cell_line = line_number;
     while (std::getline(in, line))
       {
         ++line_number;
         if (line.find_first_not_of(" \t\r") != std::string::npos)
-          fail("the end of the file (the first line says " + std::to_string(n_cells) + " cells)");
+          ++trailing;
       }
+    if (trailing > 0 && warnings)
+      warnings->push_back(file.string() + ": ignored " + std::to_string(trailing) +
+                          " non-blank line(s) after line " + std::to_string(last_cell_line) +
+                          ", where the " + std::to_string(n_cells) +
+                          " cells announced by the first line end (as TopoSPAM does)");
 
     Tissue t;
     try

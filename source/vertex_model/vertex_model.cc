@@ -41,6 +41,8 @@ namespace topofem::vertex_model
     if (params.active.sphere_constraint)
       context.log() << ", on the sphere R = " << params.active.sphere_radius;
     context.log() << std::endl;
+    for (const std::string &w : input_warnings)
+      context.log() << "Warning: " << w << std::endl;
     if (params.mode == RunMode::relaxation)
       run_relaxation(context);
     else

@@ -286,7 +286,7 @@ namespace topofem::vertex_model
                                                       "' does not exist (looked in the working directory and in " +
                                                       TOPOFEM_SOURCE_DIR ")");
             tissue = source == "TopoSPAM file" ?
-                       read_topospam_tissue(file, prm.get_double("Merge tolerance")) :
+                       read_topospam_tissue(file, prm.get_double("Merge tolerance"), &input_warnings) :
                        read_mesh_tissue(file, prm.get_bool("Dual of mesh"));
           }
         else if (source == "generated")

@@ -25,3 +25,5 @@ endfunction()
 
 topofem_add_unit_test(vertex_geometry_and_forces geometry_and_forces.cc LIBRARIES ${VM_LIBS})
 topofem_add_unit_test(vertex_rotation rotation.cc LIBRARIES ${VM_LIBS})
+topofem_add_unit_test(vertex_t1_transitions t1_transitions.cc LIBRARIES ${VM_LIBS})
+topofem_add_unit_test(vertex_readers readers.cc LIBRARIES ${VM_LIBS})

@@ -5,6 +5,8 @@
 #include <topofem/vertex_model/tissue.h>
 
 #include <filesystem>
+#include <string>
+#include <vector>
 
 namespace topofem::vertex_model
 {
@@ -12,9 +14,12 @@ namespace topofem::vertex_model
   // its vertex count n followed by n lines "x y z" (clockwise seen from outside).
   // Junctions closer than merge_tolerance are merged; each cell is oriented
   // counter-clockwise about the outward direction of its centre. The result is
-  // checked to be a closed surface with V - E + F = 2.
+  // checked to be a closed surface with V - E + F = 2. Lines after the
+  // announced cells are ignored (as TopoSPAM does) with a warning.
   Tissue
-  read_topospam_tissue(const std::filesystem::path &file, double merge_tolerance = 1e-10);
+  read_topospam_tissue(const std::filesystem::path &file,
+                       double                       merge_tolerance = 1e-10,
+                       std::vector<std::string>    *warnings        = nullptr);
 
   // A polygon surface mesh in any format CGAL reads (OFF, OBJ, PLY, STL, VTP...).
   // With `dual`, the mesh must be a triangulation and its (circumcentre) dual is

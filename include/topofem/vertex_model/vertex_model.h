@@ -88,6 +88,7 @@ namespace topofem::vertex_model
     run_relaxation(RunContext &context);
 
     Parameters                                 params;
+    std::vector<std::string>                   input_warnings; // printed by run()
     Tissue                                     tissue;
     std::unique_ptr<dealii::FunctionParser<3>> polarity_expression;
   };
