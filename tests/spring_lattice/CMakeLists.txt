@@ -4,8 +4,8 @@ set(libs topofem_spring_lattice topofem_core)
 topofem_add_unit_test(lattice_topospam_dome topospam_dome.cc LIBRARIES ${libs})
 topofem_add_unit_test(lattice_topospam_replay topospam_replay.cc LIBRARIES ${libs})
 
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/explore_tmp.cc)
-  add_executable(explore_tmp explore_tmp.cc)
-  deal_ii_setup_target(explore_tmp)
-  target_link_libraries(explore_tmp ${libs})
-endif()
+
+add_executable(lattice_scene_driver scene_driver.cc)
+deal_ii_setup_target(lattice_scene_driver)
+target_link_libraries(lattice_scene_driver -Wl,--no-as-needed ${libs} -Wl,--as-needed)
+topofem_add_unit_test(lattice_affine affine.cc LIBRARIES ${libs})

@@ -1,0 +1,56 @@
+// Reading triangulated surfaces with CGAL (OFF, STL, OBJ, PLY).
+#include <topofem/spring_lattice/lattice_source.h>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_mesh_processing/IO/polygon_mesh_io.h>
+#include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
+#include <CGAL/Surface_mesh.h>
+
+#include <stdexcept>
+
+namespace topofem::spring_lattice
+{
+  SampledSurface
+  read_surface_file(const std::filesystem::path &file, const double scale)
+  {
+    using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+    using Mesh   = CGAL::Surface_mesh<Kernel::Point_3>;
+    Mesh mesh;
+    if (!CGAL::Polygon_mesh_processing::IO::read_polygon_mesh(file.string(), mesh) || mesh.is_empty())
+      throw std::runtime_error("cannot read a polygon surface from '" + file.string() + "'");
+    if (!CGAL::is_triangle_mesh(mesh))
+      CGAL::Polygon_mesh_processing::triangulate_faces(mesh);
+
+    SampledSurface s;
+    std::vector<unsigned int> index(mesh.number_of_vertices() + mesh.number_of_removed_vertices());
+    for (const auto v : mesh.vertices())
+      {
+        index[v.idx()] = s.points.size();
+        const auto &p  = mesh.point(v);
+        s.points.push_back(Vec3{{scale * p.x(), scale * p.y(), scale * p.z()}});
+        s.normals.push_back(Vec3());
+      }
+    for (const auto f : mesh.faces())
+      {
+        std::array<unsigned int, 3> t{};
+        unsigned int                k = 0;
+        for (const auto v : CGAL::vertices_around_face(mesh.halfedge(f), mesh))
+          t[k++ % 3] = index[v.idx()];
+        s.triangles.push_back(t);
+        // Area-weighted vertex normals: add the (unnormalised) face normal.
+        const Vec3 n = dealii::cross_product_3d(s.points[t[1]] - s.points[t[0]],
+                                                s.points[t[2]] - s.points[t[0]]);
+        for (unsigned int v : t)
+          s.normals[v] += n;
+      }
+    for (unsigned int i = 0; i < s.points.size(); ++i)
+      {
+        const double l = s.normals[i].norm();
+        if (l == 0.)
+          throw std::runtime_error("'" + file.string() + "' has a vertex without a face");
+        s.normals[i] /= l;
+        s.arc_length.push_back(s.points[i].norm());
+      }
+    return s;
+  }
+} // namespace topofem::spring_lattice
