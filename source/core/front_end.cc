@@ -54,45 +54,6 @@ namespace topofem
         << ModelRegistry::names_pattern() << "\n";
     }
 
-    // Prints the subsection named by `path` ("A/B") from the PRM text of all parameters.
-    bool
-    print_section(const std::string &text, const std::string &path, std::ostream &out)
-    {
-      std::vector<std::string> wanted;
-      std::stringstream        p(path);
-      for (std::string part; std::getline(p, part, '/');)
-        wanted.push_back(part);
-      std::istringstream       in(text);
-      std::vector<std::string> stack;
-      bool                     printing = false, found = false;
-      std::size_t              print_depth = 0;
-      for (std::string line; std::getline(in, line);)
-        {
-          const auto first = line.find_first_not_of(' ');
-          const std::string stripped = first == std::string::npos ? "" : line.substr(first);
-          if (stripped.rfind("subsection ", 0) == 0)
-            {
-              stack.push_back(stripped.substr(11));
-              if (!printing && stack == wanted)
-                {
-                  printing    = true;
-                  found       = true;
-                  print_depth = stack.size();
-                }
-            }
-          if (printing)
-            out << line << '\n';
-          if (stripped == "end")
-            {
-              if (printing && stack.size() == print_depth)
-                printing = false;
-              if (!stack.empty())
-                stack.pop_back();
-            }
-        }
-      return found;
-    }
-
     std::string
     located_message(const InputError &error, const SceneFile &scene)
     {
@@ -138,23 +99,15 @@ namespace topofem
       }
     if (args[0] == "--print-parameters")
       {
-        std::stringstream all;
-        prm.print_parameters(all, dealii::ParameterHandler::PRM);
-        if (args.size() == 1)
-          {
-            if (root)
-              std::cout << all.str();
-            return 0;
-          }
-        std::ostringstream section;
-        if (!print_section(all.str(), args[1], section))
+        std::ostringstream text;
+        if (!print_documented_parameters(prm, text, args.size() > 1 ? args[1] : ""))
           {
             if (root)
               std::cerr << "topofem: there is no parameter section '" << args[1] << "'\n";
             return 1;
           }
         if (root)
-          std::cout << section.str();
+          std::cout << text.str();
         return 0;
       }
     const bool validate_only = args[0] == "--validate";

@@ -40,10 +40,16 @@ namespace topofem
     }
 
     // The declared parameters as a tree of subsections and entries.
+    struct DeclaredEntry
+    {
+      std::string pattern, default_value, documentation;
+    };
+
     struct DeclaredSection
     {
       std::map<std::string, DeclaredSection> subsections;
       std::map<std::string, std::string>     entries; // name -> pattern description
+      std::map<std::string, DeclaredEntry>   details;
     };
 
     void
@@ -53,9 +59,53 @@ namespace topofem
         {
           const std::string name = demangle(key);
           if (child.get_child_optional("value"))
-            section.entries[name] = child.get<std::string>("pattern_description", "");
+            {
+              section.entries[name] = child.get<std::string>("pattern_description", "");
+              section.details[name] = {section.entries[name],
+                                       child.get<std::string>("default_value", ""),
+                                       child.get<std::string>("documentation", "")};
+            }
           else
             build_declared(child, section.subsections[name]);
+        }
+    }
+
+    // Wraps text into '# ' comment lines of at most 78 characters.
+    void
+    print_comment(std::ostream &out, const std::string &indent, const std::string &text)
+    {
+      std::istringstream in(text);
+      for (std::string paragraph; std::getline(in, paragraph);)
+        {
+          std::istringstream words(paragraph);
+          std::string        line;
+          for (std::string w; words >> w;)
+            {
+              if (!line.empty() && indent.size() + line.size() + w.size() + 3 > 78)
+                {
+                  out << indent << "# " << line << '\n';
+                  line.clear();
+                }
+              line += (line.empty() ? "" : " ") + w;
+            }
+          out << indent << "# " << line << '\n';
+        }
+    }
+
+    void
+    print_section(std::ostream &out, const DeclaredSection &section, const std::string &indent)
+    {
+      for (const auto &[name, entry] : section.details)
+        {
+          print_comment(out, indent, entry.documentation);
+          print_comment(out, indent, "Allowed: " + entry.pattern);
+          out << indent << "set " << name << " = " << entry.default_value << "\n\n";
+        }
+      for (const auto &[name, sub] : section.subsections)
+        {
+          out << indent << "subsection " << name << "\n";
+          print_section(out, sub, indent + "  ");
+          out << indent << "end\n\n";
         }
     }
 
@@ -121,6 +171,34 @@ namespace topofem
       return s;
     }
   } // namespace
+
+  bool
+  print_documented_parameters(const dealii::ParameterHandler &prm, std::ostream &out,
+                              const std::string &section_path)
+  {
+    const DeclaredSection  all     = declared_parameters(prm);
+    const DeclaredSection *section = &all;
+    std::vector<std::string> path;
+    std::stringstream      p(section_path);
+    for (std::string part; std::getline(p, part, '/');)
+      {
+        const auto it = section->subsections.find(part);
+        if (it == section->subsections.end())
+          return false;
+        section = &it->second;
+        path.push_back(part);
+      }
+    std::string indent;
+    for (const auto &name : path)
+      {
+        out << indent << "subsection " << name << "\n";
+        indent += "  ";
+      }
+    print_section(out, *section, indent);
+    for (std::size_t i = path.size(); i-- > 0;)
+      out << std::string(2 * i, ' ') << "end\n";
+    return true;
+  }
 
   std::string
   entry_path(const std::vector<std::string> &subsections, const std::string &name)
@@ -200,6 +278,8 @@ namespace topofem
             if (rest.empty())
               throw InputError("", here + "'subsection' needs a name");
             subsections.push_back(rest);
+            // An entry without a name: checks that the subsection exists even if empty.
+            entries.push_back({subsections, "", "", {file.string(), first_line}});
           }
         else if (keyword == "end")
           {
@@ -269,6 +349,8 @@ namespace topofem
             section = &it->second;
             path += (path.empty() ? "" : "/") + sub;
           }
+        if (e.name.empty())
+          continue;
         const auto entry = section->entries.find(e.name);
         if (entry == section->entries.end())
           {

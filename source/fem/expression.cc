@@ -2,6 +2,7 @@
 #include <topofem/core/input_error.h>
 #include <topofem/fem/expression.h>
 
+#include <iostream>
 #include <map>
 #include <sstream>
 
@@ -83,6 +84,9 @@ namespace topofem
                          std::to_string(parts.size()) + " in '" + text + "'");
     const std::string variables = dim == 2 ? "x,y,t" : "x,y,z,t";
     auto              function  = std::make_unique<dealii::FunctionParser<dim>>(n_components);
+    // deal.II prints muparser's complaint to std::cerr: keep it for our message.
+    std::ostringstream complaint;
+    std::streambuf    *cerr_buffer = std::cerr.rdbuf(complaint.rdbuf());
     try
       {
         function->initialize(variables, parts, {{"pi", M_PI}, {"e", M_E}}, true);
@@ -90,15 +94,16 @@ namespace topofem
         dealii::Vector<double> value(n_components);
         function->vector_value(dealii::Point<dim>(), value);
       }
-    catch (const std::exception &e)
+    catch (const std::exception &)
       {
-        std::string why = e.what();
-        const auto  pos = why.find("Additional information:");
-        if (pos != std::string::npos)
-          why = why.substr(pos + 23, why.find("Stacktrace") - pos - 23);
+        std::cerr.rdbuf(cerr_buffer);
+        std::string why   = complaint.str();
+        const auto  begin = why.find("Message:");
+        why = begin == std::string::npos ? "syntax error" : why.substr(begin + 8, why.find('\n', begin) - begin - 8);
         throw InputError(entry, "cannot evaluate the expression '" + text + "' (variables " +
-                                  variables + ", constants pi, e): " + why);
+                                  variables + ", constants pi, e):" + why);
       }
+    std::cerr.rdbuf(cerr_buffer);
     return function;
   }
 

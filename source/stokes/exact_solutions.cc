@@ -303,10 +303,12 @@ namespace topofem
         return Tensor<1, 2>({co * d_dr - s * d_dphi, s * d_dr + co * d_dphi});
       }
 
+      // Zero for eta = 1; for another viscosity -eta Laplace(u) + grad p = (1 - eta) grad p,
+      // since Laplace(u) = grad p.
       Tensor<1, 2>
-      body_force(const Point<2> &, double) const override
+      body_force(const Point<2> &x, const double eta) const override
       {
-        return Tensor<1, 2>();
+        return (1 - eta) * gradient(x, 2);
       }
     };
 

@@ -44,6 +44,11 @@ namespace topofem
                       "also supplies the body force and the data on prescribed-velocity and "
                       "traction boundaries; with 'expressions' give the velocity and pressure "
                       "below and the body force in 'Body force'.");
+    prm.declare_entry("Exact boundary data", "true", Patterns::Bool(),
+                      "true: a named exact solution supplies the body force and the boundary "
+                      "data; false: they come from 'Body force' and the boundary conditions, and "
+                      "the exact solution only measures the error (e.g. to see the geometry "
+                      "error of a straight-sided mapping).");
     prm.declare_entry("Exact velocity", "0; 0; 0", Patterns::Anything(),
                       "'expressions': exact velocity, 'Dimension' expressions in x, y, (z,) t.");
     prm.declare_entry("Exact pressure", "0", Patterns::Anything(),

@@ -85,6 +85,8 @@ namespace topofem
     Errors
     compute_errors(const StokesSolver<dim> &solver) const;
     void
+    check_boundary_ids(const Triangulation<dim> &triangulation) const;
+    void
     refine(StokesSolver<dim> &solver, parallel::distributed::Triangulation<dim> &triangulation);
     void
     output(const StokesSolver<dim> &solver, unsigned int cycle, RunContext &context);
@@ -98,6 +100,7 @@ namespace topofem
     double                          constant_viscosity = 1; // for exact solutions
     std::unique_ptr<ExactStokesSolution<dim>> exact;
     std::shared_ptr<FunctionParser<dim>>      exact_expression; // "expressions"
+    bool exact_boundary_data = true;
     unsigned int cycles = 1;
     bool         adaptive = false;
     double       refine_fraction = 0.3, coarsen_fraction = 0.0;
@@ -169,6 +172,7 @@ namespace topofem
 
     prm.enter_subsection("Convergence study");
     const std::string name = prm.get("Exact solution");
+    exact_boundary_data    = prm.get_bool("Exact boundary data");
     if (name == "expressions")
       {
         auto u = split_list(prm.get("Exact velocity"), ';');
@@ -250,6 +254,27 @@ namespace topofem
                                       VectorTools::L2_norm, &pressure_mask);
     e.pressure_l2 = VectorTools::compute_global_error(tria, cellwise, VectorTools::L2_norm);
     return e;
+  }
+
+  template <int dim>
+  void
+  StokesModel<dim>::check_boundary_ids(const Triangulation<dim> &triangulation) const
+  {
+    const std::vector<types::boundary_id> present = triangulation.get_boundary_ids();
+    std::string                           list;
+    for (const auto id : present)
+      list += (list.empty() ? "" : ", ") + std::to_string(id);
+    auto check = [&](const std::set<types::boundary_id> &ids, const std::string &entry) {
+      for (const auto id : ids)
+        if (std::find(present.begin(), present.end(), id) == present.end())
+          throw InputError("Boundary conditions/" + entry,
+                           "boundary id " + std::to_string(id) + " does not occur in the mesh (" +
+                             mesh.description() + "), whose boundary ids are " + list);
+    };
+    check(boundary_conditions.no_slip, "No-slip boundaries");
+    check(boundary_conditions.prescribed, "Prescribed velocity boundaries");
+    check(boundary_conditions.free_slip, "Free-slip boundaries");
+    check(boundary_conditions.traction, "Traction boundaries");
   }
 
   template <int dim>
@@ -336,7 +361,7 @@ namespace topofem
 
     // A named exact solution supplies the body force and the velocity on the
     // prescribed boundaries (and the traction on traction boundaries).
-    if (exact)
+    if (exact && exact_boundary_data)
       {
         boundary_conditions.prescribed_velocity =
           std::shared_ptr<Function<dim>>(exact.get(), [](Function<dim> *) {});
@@ -345,14 +370,13 @@ namespace topofem
             return exact->traction(x, n, constant_viscosity);
           };
       }
-    for (const auto id : triangulation.get_boundary_ids())
-      (void)id;
+    check_boundary_ids(triangulation);
 
     StokesSolver<dim> solver(triangulation, *mapping, velocity_degree, boundary_conditions,
                              mesh.periodic_pairs(), solver_parameters);
     typename StokesSolver<dim>::Data data;
     data.viscosity = [this](const Point<dim> &x) { return viscosity_expression->value(x); };
-    if (exact && !exact_expression)
+    if (exact && !exact_expression && exact_boundary_data)
       data.body_force = [this](const Point<dim> &x) { return exact->body_force(x, constant_viscosity); };
     else
       data.body_force = [this](const Point<dim> &x) {

@@ -414,8 +414,8 @@ namespace topofem
       {
         throw std::runtime_error(internal::failure_message(e, report.initial_residual, required));
       }
-    report.outer_iterations          = control.last_step();
-    report.final_residual            = control.last_value();
+    report.outer_iterations          = report.initial_residual > required ? control.last_step() : 0;
+    report.final_residual            = report.initial_residual > required ? control.last_value() : report.initial_residual;
     report.inner_velocity_iterations = preconditioner.velocity_iterations;
     report.inner_schur_iterations    = preconditioner.schur_iterations;
 

@@ -60,6 +60,14 @@ namespace topofem
     std::map<std::string, Location>       locations;
   };
 
+  // Prints every declared parameter (or those of the subsection `section`, e.g.
+  // "Mesh/Box") as a valid .prm with each entry's documentation and allowed
+  // values. Returns false if there is no such subsection.
+  bool
+  print_documented_parameters(const dealii::ParameterHandler &prm,
+                              std::ostream                   &out,
+                              const std::string              &section = "");
+
   // Joins subsection names and an entry name with '/'.
   std::string
   entry_path(const std::vector<std::string> &subsections, const std::string &name);

@@ -4,7 +4,10 @@
 // 1e-4 s |g|^2, so the descent is guaranteed; the step s grows by 1.5 after an
 // acceptance and halves on each rejection. With the sphere constraint the
 // gradient is projected on the tangent planes and iterates are retracted onto
-// the sphere (radial projection).
+// the sphere (radial projection). W is not differentiable where a bond has
+// length 0, so a tissue under tension needs T1 transitions while it relaxes:
+// with bond_cutoff > 0 the relaxer returns when a bond gets shorter, and the
+// caller exchanges it and continues.
 
 #include <topofem/vertex_model/work_function.h>
 
@@ -18,6 +21,7 @@ namespace topofem::vertex_model
     double       gradient_tolerance = 1e-8; // stop when max_m |g_m| is below
     double       initial_step       = 0.1;
     double       sphere_radius      = 0;    // > 0: junctions constrained to this sphere
+    double       bond_cutoff        = 0;    // > 0: stop as soon as a bond is shorter (for a T1)
   };
 
   struct RelaxationResult
@@ -25,6 +29,7 @@ namespace topofem::vertex_model
     unsigned int iterations     = 0;
     double       initial_energy = 0, energy = 0, gradient_norm = 0;
     bool         converged      = false;
+    bool         short_bond     = false; // stopped because a bond fell below bond_cutoff
   };
 
   // Relaxes x in place; `monitor(iteration, energy, gradient_norm)` is called

@@ -6,6 +6,7 @@
 #include <gmsh.h>
 
 #include <filesystem>
+#include <fstream>
 #include <unistd.h>
 
 namespace topofem
@@ -55,7 +56,10 @@ namespace topofem
       in.attach_triangulation(triangulation);
       try
         {
-          in.read_msh(msh);
+          // The stream reader maps unnamed physical tags to boundary ids (the
+          // gmsh-API reader of deal.II 9.4 drops them).
+          std::ifstream stream(msh);
+          in.read_msh(stream);
         }
       catch (const std::exception &e)
         {
@@ -86,6 +90,7 @@ namespace topofem
           gmsh::open(file);
           gmsh::model::mesh::generate(dim);
           gmsh::option::setNumber("Mesh.MshFileVersion", 4.1);
+          gmsh::option::setNumber("Mesh.Binary", 0);
           gmsh::write(msh);
         }
       catch (...)

@@ -25,7 +25,7 @@ namespace topofem
     create_coarse_mesh(Triangulation<dim> &triangulation) const override
     {
       Triangulation<2> l_shape;
-      GridGenerator::subdivided_hyper_L(l_shape, {2, 2}, Point<2>(-1, -1), Point<2>(1, 1), {1, -1});
+      GridGenerator::subdivided_hyper_L(l_shape, {2, 2}, Point<2>(-1, -1), Point<2>(1, 1), {-1, 1});
       if constexpr (dim == 2)
         triangulation.copy_triangulation(l_shape);
       else

@@ -1,0 +1,38 @@
+# Stokes / Taylor-Hood verification (verification.md §B). Rates are observed on
+# the two finest levels and must match the theory for Q2/Q1: ||u-u_h||_0 ~ h^3,
+# |u-u_h|_1 ~ h^2, ||p-p_h||_0 ~ h^2.
+set(S ${CMAKE_CURRENT_SOURCE_DIR})
+set(CHECK ${TOPOFEM_PYTHON} ${CMAKE_SOURCE_DIR}/tests/check_table.py convergence.csv)
+set(COMPARE ${TOPOFEM_PYTHON} ${CMAKE_SOURCE_DIR}/tests/compare_tables.py)
+
+foreach(case step56_2d step56_3d taylor_couette_gmsh)
+  topofem_add_scene_test(stokes_${case} ${S}/${case}.prm
+    CHECK sh -c "${CHECK} 'u L2 rate' --min 2.8 --rows 2 && ${CHECK} 'u H1 rate' --min 1.8 --rows 2 && ${CHECK} 'p L2 rate' --min 1.8 --rows 2")
+endforeach()
+
+# Straight-sided cells on the curved walls: the velocity L2 rate saturates at 2.
+topofem_add_scene_test(stokes_taylor_couette_q1_mapping ${S}/taylor_couette_q1_mapping.prm
+  CHECK ${CHECK} "u L2 rate" --min 1.8 --max 2.2 --rows 2)
+
+# Flows in the discrete space: exact to round-off on every level.
+foreach(case poiseuille poiseuille_traction couette_3d)
+  topofem_add_scene_test(stokes_${case} ${S}/${case}.prm
+    CHECK sh -c "${CHECK} 'u L2 error' --max 1e-10 && ${CHECK} 'u H1 error' --max 1e-9 && ${CHECK} 'p L2 error' --max 1e-9")
+endforeach()
+
+# Corner singularity: uniform refinement converges at the singular rate alpha = 0.54
+# in H1; adaptive refinement reaches the finest uniform error with >= 3x fewer DoFs.
+topofem_add_scene_test(stokes_l_shape_uniform ${S}/l_shape_uniform.prm
+  CHECK ${CHECK} "u H1 rate" --min 0.45 --max 0.65 --rows 2)
+topofem_add_scene_test(stokes_l_shape_adaptive ${S}/l_shape_adaptive.prm
+  CHECK ${COMPARE} dof-savings ${CMAKE_CURRENT_BINARY_DIR}/stokes_l_shape_uniform/convergence.csv
+        convergence.csv "u H1 error" --factor 3)
+set_tests_properties(stokes_l_shape_adaptive PROPERTIES DEPENDS stokes_l_shape_uniform)
+
+# One and two MPI processes give the same errors.
+topofem_add_scene_test(stokes_step56_2d_mpi2 ${S}/step56_2d.prm NPROC 2
+  CHECK ${COMPARE} same ${CMAKE_CURRENT_BINARY_DIR}/stokes_step56_2d/convergence.csv convergence.csv
+        "u L2 error" "u H1 error" "p L2 error" --rtol 1e-8)
+set_tests_properties(stokes_step56_2d_mpi2 PROPERTIES DEPENDS stokes_step56_2d PROCESSORS 2)
+
+topofem_add_unit_test(stokes_exact_solutions exact_solutions.cc LIBRARIES topofem_fem topofem_core)
