@@ -68,6 +68,12 @@ namespace topofem::vertex_model
         step *= 1.5;
         if (monitor)
           monitor(result.iterations, W, max_norm(g));
+        if (parameters.bond_cutoff > 0)
+          for (const auto &b : network.bonds)
+            if (norm(x[b.v1] - x[b.v0]) < parameters.bond_cutoff)
+              result.short_bond = true;
+        if (result.short_bond)
+          break;
       }
     result.energy        = W;
     result.gradient_norm = max_norm(g);

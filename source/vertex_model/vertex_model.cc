@@ -201,11 +201,12 @@ namespace topofem::vertex_model
   VertexModel::run_relaxation(RunContext &context)
   {
     const auto        wall_start = std::chrono::steady_clock::now();
-    const Network     net        = tissue.network();
+    Network           net        = tissue.network();
     std::vector<Vec3> x          = tissue.positions();
     Dynamics          dynamics(params.mechanics, params.active);
     dynamics.set_network(net);
     State s{x, initial_polarity(x)};
+    tissue.set_polarities(s.p);
     TimeSeriesIndex pvd(context.output_path("tissue.pvd"));
     unsigned int    frame = 0;
 
@@ -246,13 +247,43 @@ namespace topofem::vertex_model
     }
     write_frame(0);
     const unsigned int every = 100;
-    const RelaxationResult r =
-      relax(net, x, params.mechanics, params.relaxation, [&](unsigned int it, double W, double gmax) {
-        if (it % every == 0)
-          row(it, W, gmax);
-      });
+    RelaxationParameters rp = params.relaxation;
+    if (params.t1_enabled)
+      rp.bond_cutoff = params.t1.cutoff;
+    RelaxationResult r;
+    unsigned int     done = 0, t1_total = 0;
+    while (true)
+      {
+        rp.max_iterations = params.relaxation.max_iterations - done;
+        const RelaxationResult round =
+          relax(net, x, params.mechanics, rp, [&](unsigned int it, double W, double gmax) {
+            if ((done + it) % every == 0)
+              row(done + it, W, gmax);
+          });
+        if (done == 0)
+          r.initial_energy = round.initial_energy;
+        done += round.iterations;
+        r.iterations    = done;
+        r.energy        = round.energy;
+        r.gradient_norm = round.gradient_norm;
+        r.converged     = round.converged;
+        if (!round.short_bond || done >= params.relaxation.max_iterations)
+          break;
+        // Exchange the short bonds and go on with the new network.
+        tissue.set_positions(x);
+        const unsigned int n = perform_t1_transitions(
+          tissue, params.t1, params.active.sphere_constraint ? params.active.sphere_radius : 0.);
+        if (n == 0)
+          rp.bond_cutoff = 0; // the short bonds cannot be exchanged: relax without stopping
+        t1_total += n;
+        x   = tissue.positions();
+        net = tissue.network();
+        dynamics.set_network(net);
+        s.p = tissue.polarities();
+      }
     if (r.iterations % every != 0 || r.iterations == 0)
       row(r.iterations, r.energy, r.gradient_norm);
+    context.log() << "Vertex model: " << t1_total << " T1 transitions during the relaxation" << std::endl;
     write_frame(r.iterations);
     tissue.set_positions(x);
     context.log() << "Vertex model: relaxation " << (r.converged ? "converged" : "stopped") << " after "

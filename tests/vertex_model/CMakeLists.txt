@@ -27,3 +27,17 @@ topofem_add_unit_test(vertex_geometry_and_forces geometry_and_forces.cc LIBRARIE
 topofem_add_unit_test(vertex_rotation rotation.cc LIBRARIES ${VM_LIBS})
 topofem_add_unit_test(vertex_t1_transitions t1_transitions.cc LIBRARIES ${VM_LIBS})
 topofem_add_unit_test(vertex_readers readers.cc LIBRARIES ${VM_LIBS})
+
+set(CHECK ${TOPOFEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_statistics.py)
+# Single hexagon: area deviation decays at sqrt(3) K A0 / xi = 1.2 sqrt(3).
+vertex_scene_test(vertex_hexagon_relaxation ${CMAKE_SOURCE_DIR}/prm/hexagon_relaxation.prm
+  CHECK ${CHECK} decay-rate "rms area deviation" 2.0784610 0.005)
+topofem_add_unit_test(vertex_model_runs model_runs.cc LIBRARIES ${VM_LIBS})
+# The organoid scene (TopoSPAM's runcard): Omega_z follows the torque balance
+# (3/2)(Nc/Nv) F Phi/(xi R) within 4% (|c_a| < R by ~(l/2R)^2 ~ 2% and the
+# moment of inertia sum (R^2 I - X X^T) is (2/3) Nv R^2 I only on average), and
+# the torque identity holds to round-off at every step.
+vertex_scene_test(vertex_organoid_rotation ${CMAKE_SOURCE_DIR}/prm/organoid_rotation.prm
+  CHECK ${CHECK} rotation-rate 0.04 200 396 0.02 1 3.9894228)
+vertex_scene_test(vertex_organoid_torque ${CMAKE_SOURCE_DIR}/prm/organoid_rotation.prm
+  CHECK ${CHECK} max "max torque residual" 1e-12)
