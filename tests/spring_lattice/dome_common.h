@@ -1,5 +1,6 @@
 #pragma once
 // Shared by the TopoSPAM-dome tests: the reference data and the dome height.
+#include <topofem/spring_lattice/energy.h>
 #include <topofem/spring_lattice/lattice_source.h>
 
 #include <cmath>

@@ -2,6 +2,8 @@
 // Runs the spring-lattice model from scene text without the front end and
 // without output files, and gives the tests the relaxed lattice.
 #include <deal.II/base/parameter_handler.h>
+#include <deal.II/lac/full_matrix.h>
+#include <deal.II/lac/vector.h>
 
 #include <topofem/spring_lattice/curvature.h>
 #include <topofem/spring_lattice/model.h>
@@ -48,20 +50,21 @@ namespace lattice_test
   fit_sphere(const std::vector<Vec3> &p)
   {
     // Normal equations of [2x 2y 2z 1] [c; d] = |x|^2.
-    dealii::Tensor<2, 4> A;
-    dealii::Tensor<1, 4> b;
+    dealii::FullMatrix<double> A(4, 4);
+    dealii::Vector<double>     b(4), s(4);
     for (const Vec3 &q : p)
       {
         const double row[4] = {2 * q[0], 2 * q[1], 2 * q[2], 1.};
         for (unsigned int i = 0; i < 4; ++i)
           {
             for (unsigned int j = 0; j < 4; ++j)
-              A[i][j] += row[i] * row[j];
-            b[i] += row[i] * q.norm_square();
+              A(i, j) += row[i] * row[j];
+            b(i) += row[i] * q.norm_square();
           }
       }
-    const dealii::Tensor<1, 4> s = dealii::invert(A) * b;
-    const Vec3                 c{{s[0], s[1], s[2]}};
-    return {c, std::sqrt(s[3] + c.norm_square())};
+    A.gauss_jordan();
+    A.vmult(s, b);
+    const Vec3 c{{s(0), s(1), s(2)}};
+    return {c, std::sqrt(s(3) + c.norm_square())};
   }
 } // namespace lattice_test

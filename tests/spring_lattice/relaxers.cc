@@ -1,0 +1,71 @@
+// verification.md §D: gradient descent decreases the energy monotonically and
+// the relaxed shape does not depend on the step size nor on the relaxer
+// (gradient descent with two initial steps, FIRE, L-BFGS, overdamped dynamics).
+#include "dome_common.h"
+#include "model_driver.h"
+#include "test_tools.h"
+
+using namespace lattice_test;
+
+namespace
+{
+  Relaxed
+  dome(const std::string &relaxer_settings, const std::string &label)
+  {
+    return relax(R"(
+      subsection Lattice
+        set Shape = disk
+        set Spacing = 0.2
+        set Thickness = 0.1
+      end
+      subsection Spontaneous deformation
+        subsection Principal stretches
+          set lp = 1 + 0.5 * r^2
+        end
+      end
+      subsection Initial shape
+        set Normal displacement = 0.1 * (1 - r^2)
+      end
+      subsection Relaxer
+        set Force tolerance = 1e-8
+        set Maximum iterations = 300000
+)" + relaxer_settings + "\nend", label);
+  }
+} // namespace
+
+int
+main()
+{
+  const Relaxed reference = dome("set Method = lbfgs", "L-BFGS");
+  check("L-BFGS converged", reference.result.converged);
+  const std::vector<std::pair<std::string, std::string>> variants = {
+    {"gradient descent, initial step 0.01",
+     "set Method = gradient descent\nsubsection Gradient descent\nset Initial step = 0.01\nend"},
+    {"gradient descent, initial step 1",
+     "set Method = gradient descent\nsubsection Gradient descent\nset Initial step = 1\nend"},
+    {"FIRE", "set Method = fire"},
+    {"overdamped, dt = 0.05", "set Method = overdamped\nsubsection Overdamped\nset Time step = 0.05\nend"},
+  };
+  for (const auto &[label, settings] : variants)
+    {
+      const Relaxed r = dome(settings, label);
+      check(label + ": converged", r.result.converged);
+      check_below(label + ": max node distance to the L-BFGS shape",
+                  distance_after_alignment(r.x, reference.x), 1e-5);
+      if (label.rfind("gradient descent", 0) == 0)
+        {
+          bool monotone = true;
+          for (std::size_t k = 1; k < r.result.history.size(); ++k)
+            monotone = monotone && r.result.history[k].energy <= r.result.history[k - 1].energy;
+          check(label + ": energy decreases at every iteration (" +
+                  std::to_string(r.result.history.size() - 1) + " iterations)",
+                monotone);
+        }
+    }
+  // L-BFGS too only accepts steps that lower the energy.
+  bool monotone = true;
+  for (std::size_t k = 1; k < reference.result.history.size(); ++k)
+    monotone = monotone && reference.result.history[k].energy <= reference.result.history[k - 1].energy;
+  check("L-BFGS: energy decreases at every iteration", monotone);
+  return result();
+}
