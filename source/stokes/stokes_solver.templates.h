@@ -432,7 +432,9 @@ namespace topofem
     StokesSolveReport                  report;
     TrilinosWrappers::MPI::Vector      x(monolithic_rhs);
     SolverControl                      control(1, 0);
-    TrilinosWrappers::SolverDirect     direct(control);
+    // MUMPS factorises the indefinite saddle-point matrix robustly (KLU loses
+    // accuracy on it beyond some 10^4 unknowns).
+    TrilinosWrappers::SolverDirect     direct(control, TrilinosWrappers::SolverDirect::AdditionalData(false, "Amesos_Mumps"));
     direct.solve(monolithic_matrix, x, monolithic_rhs);
     for (const auto i : x.locally_owned_elements())
       owned_solution(i) = x(i);

@@ -36,3 +36,15 @@ topofem_add_scene_test(stokes_step56_2d_mpi2 ${S}/step56_2d.prm NPROC 2
 set_tests_properties(stokes_step56_2d_mpi2 PROPERTIES DEPENDS stokes_step56_2d PROCESSORS 2)
 
 topofem_add_unit_test(stokes_exact_solutions exact_solutions.cc LIBRARIES topofem_fem topofem_core)
+
+topofem_add_scene_test(stokes_periodic_free_slip ${S}/periodic_free_slip.prm
+  CHECK sh -c "${CHECK} 'u L2 error' --max 1e-10 && ${CHECK} 'u H1 error' --max 1e-9 && ${CHECK} 'p L2 error' --max 1e-9")
+topofem_add_scene_test(stokes_step56_2d_direct ${S}/step56_2d_direct.prm
+  CHECK ${COMPARE} same ${CMAKE_CURRENT_BINARY_DIR}/stokes_step56_2d/convergence.csv convergence.csv
+        "u L2 error" "u H1 error" "p L2 error" --rtol 1e-7)
+set_tests_properties(stokes_step56_2d_direct PROPERTIES DEPENDS stokes_step56_2d)
+
+# Rigid rotation of a disk: v = (-y, x) solves Stokes with p = const; the run
+# folder holds everything a user opens.
+topofem_add_scene_test(stokes_output_files ${S}/output_files.prm
+  CHECK sh -c "test -s original.prm && test -s parameters.prm && test -s parameters.json && test -s log.txt && grep -q '# 1: Cycle' statistics && grep -q 'solution/solution_00001.pvtu' solution.pvd && test -s solution/solution_00001.0.vtu && grep -q vorticity solution/solution_00001.0.vtu")
