@@ -154,17 +154,45 @@ namespace topofem::vertex_model
       }
   }
 
+  namespace
+  {
+    // Outward unit normal of every cell: the direction of its centre (on the
+    // sphere) or of its vector area; as Dynamics::cell_normal, but cheaper.
+    void
+    cell_normals(const Network &net, const std::vector<Vec3> &x, bool sphere, std::vector<Vec3> &normal)
+    {
+      normal.resize(net.n_cells);
+      for (unsigned int a = 0; a < net.n_cells; ++a)
+        {
+          const unsigned int begin = net.cell_start[a], end = net.cell_start[a + 1];
+          Vec3               c;
+          for (unsigned int k = begin; k < end; ++k)
+            c += x[net.corner_vertex[k]];
+          if (!sphere)
+            {
+              c *= 1.0 / (end - begin);
+              Vec3 va;
+              for (unsigned int k = begin; k < end; ++k)
+                va += cross(x[net.corner_vertex[k]] - c,
+                            x[net.corner_vertex[k + 1 == end ? begin : k + 1]] - c);
+              c = va;
+            }
+          normal[a] = normalized(c);
+        }
+    }
+  } // namespace
+
   void
   Dynamics::project(State &s) const
   {
     if (act.sphere_constraint)
       for (Vec3 &x : s.x)
         x = act.sphere_radius * normalized(x);
-    CellGeometry g;
-    compute_geometry(net, s.x, g);
+    thread_local std::vector<Vec3> normal;
+    cell_normals(net, s.x, act.sphere_constraint, normal);
     for (unsigned int a = 0; a < net.n_cells; ++a)
       {
-        const Vec3 n = cell_normal(g, a);
+        const Vec3 &n = normal[a];
         const Vec3 t = tangential(s.p[a], n);
         if (norm(t) > 1e-12)
           s.p[a] = normalized(t);
@@ -178,12 +206,12 @@ namespace topofem::vertex_model
       return;
     std::normal_distribution<double> normal(0.0, 1.0);
     const double                     amplitude = std::sqrt(2 * act.rotational_diffusion * dt);
-    CellGeometry                     g;
-    compute_geometry(net, s.x, g);
+    thread_local std::vector<Vec3>   normals;
+    cell_normals(net, s.x, act.sphere_constraint, normals);
     for (unsigned int a = 0; a < net.n_cells; ++a)
       {
         const double angle = amplitude * normal(rng);
-        const Vec3   n     = cell_normal(g, a);
+        const Vec3  &n     = normals[a];
         s.p[a]             = std::cos(angle) * s.p[a] + std::sin(angle) * cross(n, s.p[a]);
       }
   }

@@ -48,7 +48,66 @@ namespace topofem::vertex_model
       return false;
     }
 
-    // Tries the T1 on the edge of h; returns false if it is not allowed.
+    bool
+    touches(const Mesh &mesh, const Vertex v, const Face f)
+    {
+      for (const auto g : mesh.halfedges_around_target(mesh.halfedge(v)))
+        if (mesh.face(g) == f)
+          return true;
+      return false;
+    }
+
+    void
+    set_point(Mesh &mesh, const Vertex v, const Vec3 &x)
+    {
+      mesh.point(v) = Point(x.x, x.y, x.z);
+    }
+
+    // The topological part of a T1 on the edge of h (both ends three-fold):
+    // collapses it and splits the four-fold junction so that the new edge lies
+    // between the third cells ca (at the source) and cb (at the target).
+    // Returns a halfedge of the new edge.
+    Halfedge
+    exchange(Mesh &mesh, const Halfedge h, const Face ca, const Face cb)
+    {
+      const Vertex b = mesh.target(h);
+      CGAL::Euler::join_vertex(h, mesh);
+      Halfedge into_ca, into_cb;
+      bool     found_a = false, found_b = false;
+      for (const auto g : mesh.halfedges_around_target(mesh.halfedge(b)))
+        {
+          if (mesh.face(g) == ca)
+            into_ca = g, found_a = true;
+          if (mesh.face(g) == cb)
+            into_cb = g, found_b = true;
+        }
+      if (!found_a || !found_b)
+        throw std::logic_error("T1: the collapsed junction lost one of its cells");
+      return CGAL::Euler::split_vertex(into_ca, into_cb, mesh);
+    }
+
+    // True if every fan triangle of cell f turns counter-clockwise about `outward`
+    // (or, if outward is zero, about the cell's centre direction).
+    bool
+    is_upright(const Mesh &mesh, const Face f, const Vec3 &outward)
+    {
+      std::vector<Vec3> x;
+      Vec3              c;
+      for (const auto v : mesh.vertices_around_face(mesh.halfedge(f)))
+        {
+          x.push_back(to_vec3(mesh.point(v)));
+          c += x.back();
+        }
+      c *= 1.0 / x.size();
+      const Vec3 up = norm(outward) > 0 ? outward : c;
+      for (std::size_t i = 0; i < x.size(); ++i)
+        if (dot(cross(x[i] - c, x[(i + 1) % x.size()] - c), up) <= 0)
+          return false;
+      return true;
+    }
+
+    // Tries the T1 on the edge of h; returns false if it is not allowed or if
+    // it would fold one of the four cells involved (then the mesh is restored).
     bool
     try_t1(Mesh &mesh, const Halfedge h, const T1Parameters &parameters, const double radius)
     {
@@ -68,51 +127,45 @@ namespace topofem::vertex_model
         return false;
 
       const Vec3 xa = to_vec3(mesh.point(a)), xb = to_vec3(mesh.point(b));
-      const Vec3 mid = 0.5 * (xa + xb);
-      const Vec3 normal =
-        radius > 0 ? normalized(mid) : normalized(cross(xb - xa, face_centre(mesh, c1) - mid));
+      const Vec3 mid       = 0.5 * (xa + xb);
+      const Vec3 toward_c1 = face_centre(mesh, c1) - mid;
+      // Surface normal: radial on the sphere, else from the bond and c1's centre.
+      const Vec3 normal = radius > 0 ? normalized(mid) : normalized(cross(xb - xa, toward_c1));
       // Direction of the new bond: perpendicular to the old one in the tangent plane.
       const Vec3 d = normalized(cross(normal, xb - xa));
-      const Vec3 toward_c1 = face_centre(mesh, c1) - mid;
 
-      // Collapse a into b; then split b so that the new edge lies between ca and cb.
-      CGAL::Euler::join_vertex(h, mesh);
-      Halfedge into_ca, into_cb;
-      bool     found_a = false, found_b = false;
-      for (const auto g : mesh.halfedges_around_target(mesh.halfedge(b)))
-        {
-          if (mesh.face(g) == ca)
-            into_ca = g, found_a = true;
-          if (mesh.face(g) == cb)
-            into_cb = g, found_b = true;
-        }
-      if (!found_a || !found_b)
-        throw std::logic_error("T1: the collapsed junction lost one of its cells");
-      const Halfedge hnew = CGAL::Euler::split_vertex(into_ca, into_cb, mesh);
+      const Halfedge hnew  = exchange(mesh, h, ca, cb);
       const Vertex   v_old = mesh.target(hnew), v_new = mesh.source(hnew);
 
       // Each end of the new bond belongs to exactly one of c1, c2.
-      auto touches = [&](const Vertex v, const Face f) {
-        for (const auto g : mesh.halfedges_around_target(mesh.halfedge(v)))
-          if (mesh.face(g) == f)
-            return true;
-        return false;
-      };
-      const double s     = dot(d, toward_c1) >= 0 ? 1.0 : -1.0;
-      const Vec3   to_c1 = mid + (0.5 * parameters.opening * s) * d;
-      const Vec3   to_c2 = mid - (0.5 * parameters.opening * s) * d;
-      const bool   old_at_c1 = touches(v_old, c1);
-      if (old_at_c1 == touches(v_new, c1) || touches(v_old, c2) == old_at_c1)
+      const double s         = dot(d, toward_c1) >= 0 ? 1.0 : -1.0;
+      Vec3         to_c1     = mid + (0.5 * parameters.opening * s) * d;
+      Vec3         to_c2     = mid - (0.5 * parameters.opening * s) * d;
+      const bool   old_at_c1 = touches(mesh, v_old, c1);
+      if (old_at_c1 == touches(mesh, v_new, c1) || touches(mesh, v_old, c2) == old_at_c1)
         throw std::logic_error("T1: the new junctions do not separate the two cells");
-      Vec3 p_old = old_at_c1 ? to_c1 : to_c2, p_new = old_at_c1 ? to_c2 : to_c1;
       if (radius > 0)
         {
-          p_old = radius * normalized(p_old);
-          p_new = radius * normalized(p_new);
+          to_c1 = radius * normalized(to_c1);
+          to_c2 = radius * normalized(to_c2);
         }
-      mesh.point(v_old) = Point(p_old.x, p_old.y, p_old.z);
-      mesh.point(v_new) = Point(p_new.x, p_new.y, p_new.z);
-      return true;
+      set_point(mesh, v_old, old_at_c1 ? to_c1 : to_c2);
+      set_point(mesh, v_new, old_at_c1 ? to_c2 : to_c1);
+
+      const Vec3 up = radius > 0 ? Vec3{} : normal;
+      if (is_upright(mesh, c1, up) && is_upright(mesh, c2, up) && is_upright(mesh, ca, up) &&
+          is_upright(mesh, cb, up))
+        return true;
+
+      // Undo: exchange the new bond back (its own third cells are c1 and c2)
+      // and restore the positions.
+      const Halfedge g     = mesh.face(hnew) == ca ? hnew : mesh.opposite(hnew);
+      const Face     end_s = mesh.face(mesh.opposite(mesh.prev(g)));
+      const Face     end_t = mesh.face(mesh.opposite(mesh.next(g)));
+      const Halfedge back  = exchange(mesh, g, end_s, end_t);
+      for (const Vertex v : {mesh.source(back), mesh.target(back)})
+        set_point(mesh, v, touches(mesh, v, ca) ? xa : xb);
+      return false;
     }
   } // namespace
 
@@ -140,14 +193,15 @@ namespace topofem::vertex_model
         if (l >= parameters.cutoff)
           continue;
         if (try_t1(mesh, h, parameters, sphere_radius))
-          {
-            ++done;
-            const std::string problem = tissue.check_invariants();
-            if (!problem.empty())
-              throw std::logic_error("invariant violated after a T1 transition: " + problem);
-          }
+          ++done;
       }
     tissue.collect_garbage();
+    if (done > 0)
+      {
+        const std::string problem = tissue.check_invariants();
+        if (!problem.empty())
+          throw std::logic_error("invariant violated after T1 transitions: " + problem);
+      }
     return done;
   }
 } // namespace topofem::vertex_model

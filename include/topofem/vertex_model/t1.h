@@ -7,8 +7,12 @@
 // and c_b. The new bond is centred on the old one, perpendicular to it in the
 // tangent plane, of the opening length. A bond is skipped if a cell would fall
 // below 3 sides, if it touches the border or a junction that is not three-fold,
-// or if c_a and c_b are already neighbours. After each transition the
-// invariants (Tissue::check_invariants) are checked; a violation throws.
+// or if c_a and c_b are already neighbours. A transition that would fold one
+// of the four cells (a fan triangle turning clockwise) is undone. Each
+// transition keeps V - E + F and three-fold junctions by construction; after
+// the transitions of a call the invariants (Tissue::check_invariants: V - E + F
+// = 2, >= 3 sides, no inverted cell) are checked over the whole tissue, and a
+// violation throws.
 
 #include <topofem/vertex_model/tissue.h>
 

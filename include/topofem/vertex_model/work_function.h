@@ -38,7 +38,7 @@ namespace topofem::vertex_model
     std::vector<double> area, perimeter;
     std::vector<Vec3>   centre;      // mean of the cell's junctions
     std::vector<Vec3>   vector_area; // sum of the fan triangles' vector areas
-    double              volume = 0;  // enclosed volume (closed tissues)
+    double              volume = 0;  // enclosed volume (compute_geometry; work_function only with a lumen term)
   };
 
   // Fills `geometry` for the positions x.
