@@ -184,6 +184,22 @@ namespace topofem::spring_lattice
     prm.leave_subsection();
 
     prm.leave_subsection();
+
+    // Build the lattice now: a pattern with non-positive stretches somewhere
+    // on it is an input error, to be reported before anything is written.
+    try
+      {
+        lattice = build_lattice();
+      }
+    catch (const InputError &)
+      {
+        throw;
+      }
+    catch (const std::exception &e)
+      {
+        throw InputError(root + "Lattice/Shape", std::string("cannot build the lattice: ") + e.what());
+      }
+    deformation = apply_spontaneous_deformation(lattice);
   }
 
   Lattice

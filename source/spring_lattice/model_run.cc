@@ -117,8 +117,6 @@ fig.tight_layout(); fig.savefig("convergence.png", dpi=100)
   SpringLatticeModel::run(RunContext &context)
   {
     std::ostream &log = context.log();
-    Lattice       lattice = build_lattice();
-    const auto    deformation = apply_spontaneous_deformation(lattice);
     log << "Spring lattice: " << lattice.n_surface << " nodes per layer, " << lattice.n_layers
         << " layer(s), " << lattice.springs.size() << " springs, " << lattice.triangles.size()
         << " triangles per layer\n  relaxer '" << relaxer_name << "'" << std::endl;

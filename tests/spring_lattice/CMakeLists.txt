@@ -42,3 +42,4 @@ lattice_scene_test(lattice_scene_sphere_cap_swelling sphere_cap_swelling.prm CHE
 foreach(scene econe_saddle hyperbolic_swelling corrugated leg_disc_evagination wing_disc_pattern)
   lattice_scene_test(lattice_scene_${scene} ${scene}.prm CHECK ${check} converged LABELS benchmark)
 endforeach()
+topofem_add_unit_test(lattice_inputs inputs.cc LIBRARIES ${libs})

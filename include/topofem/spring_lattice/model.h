@@ -87,5 +87,8 @@ namespace topofem::spring_lattice
     double                              relaxation_time = 0., stage_time_step = 0., end_time = 0.;
     unsigned int                        frame_interval   = 0;
     bool                                convergence_plot = true;
+    // Built and checked by parse_parameters (bad stretches are input errors).
+    Lattice     lattice;
+    Deformation deformation;
   };
 } // namespace topofem::spring_lattice
