@@ -1,5 +1,7 @@
 // Benchmark (label "benchmark"): wall time per explicit step of the vertex
-// model versus the number of cells, on generated spherical Voronoi tissues with
+// model versus the number of cells, on generated spherical Voronoi tissues
+// (Fibonacci points: random points give tiny bonds that collapse within one
+// explicit step of 0.2) with
 // the organoid parameters (K = A0 = 1, Lambda = 0.2, F = 0.02, gamma_p = 0.005,
 // Dr = 0.001, T1 on, dt = 0.2), no output. Prints a table for doc/vertex_model.md.
 
@@ -63,8 +65,8 @@ main(int argc, char **argv)
   for (const unsigned int n : {200u, 1000u, 3000u, 10000u})
     {
       const std::string gen = " subsection Initial tissue\n  set Source = generated\n  set Number of cells = " +
-                              std::to_string(n) + "\n end\n";
-      rows.emplace_back("generated, Nc = " + std::to_string(n), seconds_per_step(gen, n <= 1000 ? 10000 : 1000));
+                              std::to_string(n) + "\n  set Point distribution = Fibonacci\n end\n";
+      rows.emplace_back("Fibonacci Voronoi, Nc = " + std::to_string(n), seconds_per_step(gen, n <= 1000 ? 10000 : 1000));
     }
   std::cout << "\n| tissue | wall us per step | CPU us per step | CPU ns per step and cell |\n|---|---|---|---|\n";
   for (const auto &[name, s] : rows)

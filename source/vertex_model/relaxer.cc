@@ -82,3 +82,47 @@ namespace topofem::vertex_model
     return result;
   }
 } // namespace topofem::vertex_model
+
+namespace topofem::vertex_model
+{
+  RelaxationResult
+  relax_tissue(Tissue                                                 &tissue,
+               const MechanicalParameters                             &mechanics,
+               const RelaxationParameters                             &parameters,
+               const T1Parameters                                     *t1,
+               const std::function<void(unsigned int, double, double)> &monitor)
+  {
+    RelaxationParameters rp = parameters;
+    rp.bond_cutoff          = t1 ? t1->cutoff : 0.;
+    RelaxationResult  total;
+    unsigned int      done = 0;
+    std::vector<Vec3> x    = tissue.positions();
+    Network           net  = tissue.network();
+    while (true)
+      {
+        rp.max_iterations = parameters.max_iterations - done;
+        const RelaxationResult round =
+          relax(net, x, mechanics, rp, [&](unsigned int it, double W, double gmax) {
+            if (monitor)
+              monitor(done + it, W, gmax);
+          });
+        if (done == 0)
+          total.initial_energy = round.initial_energy;
+        done += round.iterations;
+        total.iterations    = done;
+        total.energy        = round.energy;
+        total.gradient_norm = round.gradient_norm;
+        total.converged     = round.converged;
+        tissue.set_positions(x);
+        if (!round.short_bond || done >= parameters.max_iterations)
+          break;
+        const unsigned int n = perform_t1_transitions(tissue, *t1, parameters.sphere_radius);
+        if (n == 0)
+          rp.bond_cutoff = 0; // the short bonds cannot be exchanged: relax without stopping
+        total.t1_transitions += n;
+        x   = tissue.positions();
+        net = tissue.network();
+      }
+    return total;
+  }
+} // namespace topofem::vertex_model

@@ -174,6 +174,13 @@ namespace topofem::vertex_model
   {
     Mesh        &mesh = tissue.mesh;
     unsigned int done = 0;
+    {
+      const std::string before = tissue.check_invariants();
+      if (!before.empty())
+        throw std::runtime_error("the tissue is invalid before the T1 transitions (" + before +
+                                 "): a bond collapsed within one time step; reduce the time step "
+                                 "or use the adaptive integrator");
+    }
     // Collect candidates first (edges change during the edits), shortest first.
     std::vector<std::pair<double, Mesh::Edge_index>> candidates;
     for (const auto e : mesh.edges())

@@ -52,6 +52,14 @@ namespace topofem::vertex_model
   void
   VertexModel::run_dynamics(RunContext &context)
   {
+    if (params.initial_relaxation)
+      {
+        const RelaxationResult r = relax_tissue(tissue, params.mechanics, params.relaxation,
+                                                params.t1_enabled ? &params.t1 : nullptr);
+        context.log() << "Vertex model: initial passive relaxation, " << r.iterations << " iterations, "
+                      << r.t1_transitions << " T1 transitions, W " << r.initial_energy << " -> " << r.energy
+                      << ", max |grad W| = " << r.gradient_norm << std::endl;
+      }
     const auto wall_start = std::chrono::steady_clock::now();
     Dynamics   dynamics(params.mechanics, params.active);
     dynamics.set_network(tissue.network());
@@ -246,41 +254,18 @@ namespace topofem::vertex_model
       row(0, W, gmax);
     }
     write_frame(0);
-    const unsigned int every = 100;
-    RelaxationParameters rp = params.relaxation;
-    if (params.t1_enabled)
-      rp.bond_cutoff = params.t1.cutoff;
-    RelaxationResult r;
-    unsigned int     done = 0, t1_total = 0;
-    while (true)
-      {
-        rp.max_iterations = params.relaxation.max_iterations - done;
-        const RelaxationResult round =
-          relax(net, x, params.mechanics, rp, [&](unsigned int it, double W, double gmax) {
-            if ((done + it) % every == 0)
-              row(done + it, W, gmax);
-          });
-        if (done == 0)
-          r.initial_energy = round.initial_energy;
-        done += round.iterations;
-        r.iterations    = done;
-        r.energy        = round.energy;
-        r.gradient_norm = round.gradient_norm;
-        r.converged     = round.converged;
-        if (!round.short_bond || done >= params.relaxation.max_iterations)
-          break;
-        // Exchange the short bonds and go on with the new network.
-        tissue.set_positions(x);
-        const unsigned int n = perform_t1_transitions(
-          tissue, params.t1, params.active.sphere_constraint ? params.active.sphere_radius : 0.);
-        if (n == 0)
-          rp.bond_cutoff = 0; // the short bonds cannot be exchanged: relax without stopping
-        t1_total += n;
-        x   = tissue.positions();
-        net = tissue.network();
-        dynamics.set_network(net);
-        s.p = tissue.polarities();
-      }
+    const unsigned int     every = 100;
+    const RelaxationResult r     = relax_tissue(tissue, params.mechanics, params.relaxation,
+                                            params.t1_enabled ? &params.t1 : nullptr,
+                                            [&](unsigned int it, double W, double gmax) {
+                                              if (it % every == 0)
+                                                row(it, W, gmax);
+                                            });
+    const unsigned int     t1_total = r.t1_transitions;
+    x                               = tissue.positions();
+    net                             = tissue.network();
+    dynamics.set_network(net);
+    s.p = tissue.polarities();
     if (r.iterations % every != 0 || r.iterations == 0)
       row(r.iterations, r.energy, r.gradient_norm);
     context.log() << "Vertex model: " << t1_total << " T1 transitions during the relaxation" << std::endl;

@@ -70,6 +70,10 @@ namespace topofem::vertex_model
                       "200 steps of Coulomb repulsion.");
     prm.declare_entry("Seed", "1", Integer(0), "For 'generated': seed of the random points.");
     prm.declare_entry("Polygon sides", "6", Integer(3), "For 'regular polygon': number of sides.");
+    prm.declare_entry("Relax before the run", "false", Bool(),
+                      "Relax the passive tissue (gradient descent on W with T1 transitions, the "
+                      "'Relaxation' settings) before the dynamics start; TopoSPAM's organoid frames "
+                      "start from such a relaxed tissue.");
     prm.declare_entry("Area ratio", "1", Double(0),
                       "For 'regular polygon': the initial area in units of the preferred area A0 "
                       "(must be > 0).");
@@ -273,6 +277,7 @@ namespace topofem::vertex_model
     // The initial tissue.
     prm.enter_subsection("Initial tissue");
     const std::string source = prm.get("Source");
+    p.initial_relaxation     = prm.get_bool("Relax before the run");
     const std::string where  = section + "/Initial tissue/";
     try
       {

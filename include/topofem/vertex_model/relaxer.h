@@ -9,6 +9,7 @@
 // with bond_cutoff > 0 the relaxer returns when a bond gets shorter, and the
 // caller exchanges it and continues.
 
+#include <topofem/vertex_model/t1.h>
 #include <topofem/vertex_model/work_function.h>
 
 #include <functional>
@@ -30,6 +31,7 @@ namespace topofem::vertex_model
     double       initial_energy = 0, energy = 0, gradient_norm = 0;
     bool         converged      = false;
     bool         short_bond     = false; // stopped because a bond fell below bond_cutoff
+    unsigned int t1_transitions = 0;     // relax_tissue only
   };
 
   // Relaxes x in place; `monitor(iteration, energy, gradient_norm)` is called
@@ -40,4 +42,14 @@ namespace topofem::vertex_model
         const MechanicalParameters                             &mechanics,
         const RelaxationParameters                             &parameters,
         const std::function<void(unsigned int, double, double)> &monitor = {});
+
+  // Relaxes a whole tissue (its mesh positions), with T1 transitions on bonds
+  // shorter than t1->cutoff if t1 is given: rounds of relax() separated by
+  // perform_t1_transitions(). parameters.max_iterations bounds the total.
+  RelaxationResult
+  relax_tissue(Tissue                                                 &tissue,
+               const MechanicalParameters                             &mechanics,
+               const RelaxationParameters                             &parameters,
+               const T1Parameters                                     *t1,
+               const std::function<void(unsigned int, double, double)> &monitor = {});
 } // namespace topofem::vertex_model

@@ -62,6 +62,7 @@ namespace topofem::vertex_model
       IntegratorKind       integrator     = IntegratorKind::explicit_euler;
       double               time_step = 0.2, end_time = 1, tolerance = 1e-6, dt_min = 1e-8, dt_max = 1;
       RelaxationParameters relaxation;
+      bool                 initial_relaxation = false; // relax passively before the dynamics
       double               frame_interval = 1;
       bool                 write_frames   = true;
     };
