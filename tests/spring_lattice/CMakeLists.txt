@@ -43,3 +43,8 @@ foreach(scene econe_saddle hyperbolic_swelling corrugated leg_disc_evagination w
   lattice_scene_test(lattice_scene_${scene} ${scene}.prm CHECK ${check} converged LABELS benchmark)
 endforeach()
 topofem_add_unit_test(lattice_inputs inputs.cc LIBRARIES ${libs})
+
+# Performance (benchmarks/spring_lattice): ~2 minutes, not part of CI.
+topofem_add_unit_test(lattice_benchmark ${CMAKE_SOURCE_DIR}/benchmarks/spring_lattice/lattice_benchmark.cc
+                      LIBRARIES ${libs} LABELS benchmark)
+target_include_directories(test_lattice_benchmark PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

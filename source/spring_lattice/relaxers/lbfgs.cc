@@ -4,7 +4,6 @@
 #include <topofem/spring_lattice/relaxer.h>
 
 #include <cmath>
-#include <deque>
 
 namespace topofem::spring_lattice
 {
@@ -60,34 +59,44 @@ namespace topofem::spring_lattice
         unsigned int evals = 1;
         if (monitor.record(0, e, g, 0., evals, x))
           return result;
-        std::deque<std::vector<double>> S, Y;
-        std::deque<double>              rho;
-        std::vector<double>             alpha_k(memory);
+        // Ring buffer of the last `memory` pairs; slot (first + m) % memory is
+        // the m-th oldest. Buffers are reused, so no allocation per iteration.
+        std::vector<std::vector<double>> S(memory), Y(memory);
+        std::vector<double>              rho(memory), alpha_k(memory);
+        unsigned int                     first = 0, count = 0;
+        const auto slot = [&](unsigned int m) { return (first + m) % memory; };
         for (unsigned int k = 1;; ++k)
           {
             // Two-loop recursion: d = -H g.
             d = g;
-            for (int m = int(S.size()) - 1; m >= 0; --m)
+            for (int m = int(count) - 1; m >= 0; --m)
               {
-                alpha_k[m] = rho[m] * dot(S[m], d);
+                const unsigned int q = slot(m);
+                alpha_k[q]           = rho[q] * dot(S[q], d);
+                const double a       = alpha_k[q];
+                const double *y      = Y[q].data();
                 for (std::size_t i = 0; i < n; ++i)
-                  d[i] -= alpha_k[m] * Y[m][i];
+                  d[i] -= a * y[i];
               }
-            const double gamma = S.empty() ? 1. : dot(S.back(), Y.back()) / dot(Y.back(), Y.back());
+            const unsigned int newest = count > 0 ? slot(count - 1) : 0;
+            const double gamma = count == 0 ? 1. : dot(S[newest], Y[newest]) / dot(Y[newest], Y[newest]);
             for (double &v : d)
               v *= gamma;
-            for (std::size_t m = 0; m < S.size(); ++m)
+            for (unsigned int m = 0; m < count; ++m)
               {
-                const double beta = rho[m] * dot(Y[m], d);
+                const unsigned int q    = slot(m);
+                const double       beta = rho[q] * dot(Y[q], d);
+                const double       c    = alpha_k[q] - beta;
+                const double      *sq   = S[q].data();
                 for (std::size_t i = 0; i < n; ++i)
-                  d[i] += (alpha_k[m] - beta) * S[m][i];
+                  d[i] += c * sq[i];
               }
             for (double &v : d)
               v = -v;
             double slope = dot(g, d);
             if (!(slope < 0.))
               {
-                S.clear(), Y.clear(), rho.clear();
+                count = 0;
                 d = g;
                 for (double &v : d)
                   v = -v;
@@ -120,18 +129,30 @@ namespace topofem::spring_lattice
                 return result;
               }
             f.remove_rigid_motion(trial, g_trial);
-            std::vector<double> s(n), y(n);
+            // The new pair goes into the oldest slot when the buffer is full.
+            const unsigned int q = count < memory ? slot(count) : first;
+            S[q].resize(n), Y[q].resize(n);
+            double sy = 0., yy = 0., ss = 0.;
             for (std::size_t i = 0; i < n; ++i)
-              s[i] = trial[i] - x[i], y[i] = g_trial[i] - g[i];
-            const double sy = dot(s, y);
-            const double step = std::sqrt(dot(s, s));
-            if (sy > 1e-16 * dot(y, y))
               {
-                if (S.size() == memory)
-                  S.pop_front(), Y.pop_front(), rho.pop_front();
-                S.push_back(std::move(s));
-                Y.push_back(std::move(y));
-                rho.push_back(1. / sy);
+                const double si = trial[i] - x[i], yi = g_trial[i] - g[i];
+                S[q][i] = si, Y[q][i] = yi;
+                sy += si * yi, yy += yi * yi, ss += si * si;
+              }
+            const double step = std::sqrt(ss);
+            if (sy > 1e-16 * yy)
+              {
+                rho[q] = 1. / sy;
+                if (count < memory)
+                  ++count;
+                else
+                  first = (first + 1) % memory;
+              }
+            else if (count == memory)
+              {
+                // The oldest pair was overwritten by a rejected one: drop it.
+                first = (first + 1) % memory;
+                --count;
               }
             x.swap(trial);
             g.swap(g_trial);
