@@ -40,6 +40,25 @@ namespace topofem
 
   template <int dim>
   void
+  set_curved_manifold_ids(Triangulation<dim> &triangulation, const types::manifold_id interior,
+                          const std::map<types::boundary_id, types::manifold_id> &curved)
+  {
+    triangulation.set_all_manifold_ids(interior);
+    for (const auto &cell : triangulation.active_cell_iterators())
+      for (const auto &face : cell->face_iterators())
+        if (face->at_boundary() && !curved.count(face->boundary_id()))
+          face->set_all_manifold_ids(numbers::flat_manifold_id);
+    for (const auto &[boundary, manifold] : curved)
+      triangulation.set_all_manifold_ids_on_boundary(boundary, manifold);
+  }
+
+  template void set_curved_manifold_ids<2>(Triangulation<2> &, types::manifold_id,
+                                           const std::map<types::boundary_id, types::manifold_id> &);
+  template void set_curved_manifold_ids<3>(Triangulation<3> &, types::manifold_id,
+                                           const std::map<types::boundary_id, types::manifold_id> &);
+
+  template <int dim>
+  void
   Mesh<dim>::declare_parameters(ParameterHandler &prm)
   {
     prm.enter_subsection("Mesh");
@@ -141,11 +160,13 @@ namespace topofem
   {
     if (curved.empty())
       return;
-    triangulation.set_all_manifold_ids(interior_manifold);
+    std::map<types::boundary_id, types::manifold_id> ids;
+    for (const CurvedBoundary &c : curved)
+      ids[c.boundary_id] = 100 + c.boundary_id;
+    set_curved_manifold_ids(triangulation, interior_manifold, ids);
     for (const CurvedBoundary &c : curved)
       {
         const types::manifold_id id = 100 + c.boundary_id;
-        triangulation.set_all_manifold_ids_on_boundary(c.boundary_id, id);
         if (c.kind == "sphere")
           {
             Point<dim> center;
@@ -166,9 +187,16 @@ namespace topofem
               triangulation.set_manifold(id, CylindricalManifold<dim>(axis, point));
           }
       }
-    TransfiniteInterpolationManifold<dim> interior;
-    interior.initialize(triangulation);
-    triangulation.set_manifold(interior_manifold, interior);
+    // In 2D the interior follows the curved boundary by transfinite
+    // interpolation (better cells under refinement). In 3D deal.II 9.4's
+    // transfinite manifold misplaces new points on extruded gmsh meshes, so the
+    // interior stays flat there and the mapping alone follows the boundary.
+    if (dim == 2)
+      {
+        TransfiniteInterpolationManifold<dim> interior;
+        interior.initialize(triangulation);
+        triangulation.set_manifold(interior_manifold, interior);
+      }
   }
 
   template <int dim>

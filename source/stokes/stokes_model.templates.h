@@ -1,6 +1,7 @@
 #pragma once
 #include <deal.II/base/quadrature_lib.h>
 #include <deal.II/base/timer.h>
+#include <deal.II/base/utilities.h>
 #include <deal.II/distributed/grid_refinement.h>
 #include <deal.II/distributed/solution_transfer.h>
 #include <deal.II/fe/mapping_q.h>
@@ -443,6 +444,10 @@ namespace topofem
         stats.add("Assembly time", assembly_time);
         stats.add("Solve time", solve_time);
         stats.add("Wall time", wall.wall_time());
+        Utilities::System::MemoryStats memory;
+        Utilities::System::get_memory_stats(memory);
+        stats.add("Peak memory per process (MB)",
+                  Utilities::MPI::max(double(memory.VmHWM) / 1024., context.communicator()));
         stats.end_row();
         previous_dofs = dofs;
         output(solver, cycle, context);

@@ -7,6 +7,8 @@
 
 #include <topofem/core/registry.h>
 
+#include <map>
+
 namespace topofem
 {
   template <int dim>
@@ -34,6 +36,16 @@ namespace topofem
 
   template <int dim>
   using MeshSourceRegistry = Registry<MeshSource<dim>>;
+
+  // Sets manifold ids for a curved domain: `interior` on all cells, the curved
+  // boundaries' ids on their faces and edges, and flat on every other boundary
+  // face (a transfinite interior manifold must not own boundary faces).
+  // The caller attaches the manifold objects.
+  template <int dim>
+  void
+  set_curved_manifold_ids(dealii::Triangulation<dim>                                      &triangulation,
+                          dealii::types::manifold_id                                       interior,
+                          const std::map<dealii::types::boundary_id, dealii::types::manifold_id> &curved);
 } // namespace topofem
 
 // Registers a mesh source class template for dim = 2 and 3.

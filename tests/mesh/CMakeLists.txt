@@ -1,0 +1,1 @@
+topofem_add_unit_test(mesh_curved_geometry curved_geometry.cc LIBRARIES topofem_fem topofem_core)
