@@ -10,6 +10,7 @@
 #include <deal.II/numerics/vector_tools.h>
 
 #include <topofem/core/input_error.h>
+#include <topofem/core/progress.h>
 #include <topofem/core/run_context.h>
 #include <topofem/fem/expression.h>
 #include <topofem/fem/field_output.h>
@@ -416,7 +417,7 @@ namespace topofem
         stats.add("Cycle", cycle);
         stats.add("Cells", double(triangulation.n_global_active_cells()));
         stats.add("DoFs", dofs);
-        log << "cycle " << cycle << ": " << triangulation.n_global_active_cells() << " cells, "
+        log << "cycle " << cycle << "/" << cycles - 1 << ": " << triangulation.n_global_active_cells() << " cells, "
             << solver.n_dofs() << " DoFs; " << report.outer_iterations << " outer iterations ("
             << report.inner_velocity_iterations << " velocity, " << report.inner_schur_iterations
             << " Schur inner)";
@@ -436,6 +437,16 @@ namespace topofem
             log << std::scientific << std::setprecision(3) << "; errors u L2 " << e.velocity_l2 << ", u H1 "
                 << e.velocity_h1 << ", p L2 " << e.pressure_l2 << std::defaultfloat;
             previous = e;
+          }
+        // ETA: the cost of a cycle grows with its DoFs by the last observed factor.
+        const double cycle_time = setup_time + assembly_time + solve_time;
+        if (cycle + 1 < cycles)
+          {
+            const double growth = cycle > 0 ? dofs / previous_dofs : std::pow(2.0, dim);
+            double       eta = 0, factor = 1;
+            for (unsigned int k = cycle + 1; k < cycles; ++k)
+              eta += cycle_time * (factor *= growth);
+            log << "; " << format_duration(cycle_time) << ", ETA " << format_duration(eta);
           }
         log << std::endl;
         stats.add("Outer iterations", report.outer_iterations);

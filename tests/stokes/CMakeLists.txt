@@ -48,3 +48,6 @@ set_tests_properties(stokes_step56_2d_direct PROPERTIES DEPENDS stokes_step56_2d
 # folder holds everything a user opens.
 topofem_add_scene_test(stokes_output_files ${S}/output_files.prm
   CHECK sh -c "test -s original.prm && test -s parameters.prm && test -s parameters.json && test -s log.txt && grep -q '# 1: Cycle' statistics && grep -q 'solution/solution_00001.pvtu' solution.pvd && test -s solution/solution_00001.0.vtu && grep -q vorticity solution/solution_00001.0.vtu")
+topofem_add_scene_test(stokes_output_hdf5 ${S}/output_hdf5.prm NPROC 2
+  CHECK sh -c "grep -q 'solution/solution-00001.h5' solution.xdmf && test -s solution/solution-00001.h5")
+set_tests_properties(stokes_output_hdf5 PROPERTIES PROCESSORS 2)
