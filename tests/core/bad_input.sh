@@ -63,5 +63,14 @@ else
   echo "FAIL print-parameters"; failures=$((failures + 1))
 fi
 
-echo "$((14 - failures)) passed, $failures failed"
+# Under MPI the error is printed once, by rank 0, and the run still fails.
+if mpirun --allow-run-as-root --oversubscribe -np 2 "$topofem" unknown_entry.prm > mpi.out 2>&1; then
+  echo "FAIL mpi: exit code 0"; failures=$((failures + 1))
+elif [ "$(grep -c 'topofem: error' mpi.out)" -ne 1 ]; then
+  echo "FAIL mpi: the error was printed $(grep -c 'topofem: error' mpi.out) times"; failures=$((failures + 1))
+else
+  echo "ok   mpi: error printed once"
+fi
+
+echo "$((15 - failures)) passed, $failures failed"
 [ $failures -eq 0 ]
