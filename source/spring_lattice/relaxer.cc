@@ -21,6 +21,7 @@ namespace topofem::spring_lattice
     , result(result)
     , start(now())
     , previous_energy(std::numeric_limits<double>::quiet_NaN())
+    , best_energy(std::numeric_limits<double>::infinity())
   {
     result = RelaxationResult();
   }
@@ -53,10 +54,27 @@ namespace topofem::spring_lattice
       result.converged = true, result.reason = "relative energy change below tolerance", done = true;
     else if (k >= rules.max_iterations)
       result.reason = "iteration cap reached", done = true;
+    else if (stagnated(energy))
+      result.reason = "no energy decrease in " + std::to_string(stagnation_window) +
+                      " iterations: at round-off level, the force tolerance is too small",
+      done = true;
     previous_energy = energy;
     if (done && rules.on_frame && rules.frame_interval > 0 && k % rules.frame_interval != 0)
       rules.on_frame(k, x);
     return done;
+  }
+
+  bool
+  RelaxationMonitor::stagnated(const double energy)
+  {
+    // Progress is a decrease of the best energy by more than round-off.
+    if (std::isinf(best_energy) || energy < best_energy - 1e-14 * std::abs(best_energy))
+      {
+        best_energy             = std::min(best_energy, energy);
+        iterations_without_gain = 0;
+        return false;
+      }
+    return ++iterations_without_gain >= stagnation_window;
   }
 
   void

@@ -67,5 +67,14 @@ main()
   for (std::size_t k = 1; k < reference.result.history.size(); ++k)
     monotone = monotone && reference.result.history[k].energy <= reference.result.history[k - 1].energy;
   check("L-BFGS: energy decreases at every iteration", monotone);
+
+  // verification.md §E: an unreachable force tolerance ends in a clear stop
+  // (round-off stagnation), well before the iteration cap, at the minimum.
+  const Relaxed r = dome("set Method = lbfgs\nset Force tolerance = 1e-14", "L-BFGS, tolerance 1e-14");
+  check("unreachable tolerance: stopped by stagnation (" + r.result.reason + ")",
+        !r.result.converged && r.result.iterations < 300000 &&
+          r.result.reason.find("round-off") != std::string::npos);
+  check_below("unreachable tolerance: distance to the converged shape",
+              distance_after_alignment(r.x, reference.x), 1e-5);
   return result();
 }

@@ -77,11 +77,21 @@ namespace topofem::spring_lattice
     void
     stop(const std::string &reason);
 
+    // Stops (without convergence) after this many iterations in which the
+    // lowest energy so far did not drop by more than 1e-14 of itself: the
+    // force tolerance is then below what double precision resolves.
+    static constexpr unsigned int stagnation_window = 500;
+
   private:
+    bool
+    stagnated(double energy);
+
     const StoppingRules &rules;
     RelaxationResult    &result;
     double               start;
     double               previous_energy;
+    double               best_energy;
+    unsigned int         iterations_without_gain = 0;
   };
 } // namespace topofem::spring_lattice
 
