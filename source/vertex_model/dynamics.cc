@@ -199,6 +199,27 @@ namespace topofem::vertex_model
       }
   }
 
+  bool
+  Dynamics::cells_upright(const std::vector<Vec3> &x) const
+  {
+    for (unsigned int a = 0; a < net.n_cells; ++a)
+      {
+        const unsigned int begin = net.cell_start[a], end = net.cell_start[a + 1];
+        Vec3               c, va;
+        for (unsigned int k = begin; k < end; ++k)
+          c += x[net.corner_vertex[k]];
+        c *= 1.0 / (end - begin);
+        if (!act.sphere_constraint)
+          for (unsigned int k = begin; k < end; ++k)
+            va += cross(x[net.corner_vertex[k]] - c, x[net.corner_vertex[k + 1 == end ? begin : k + 1]] - c);
+        const Vec3 up = act.sphere_constraint ? c : va;
+        for (unsigned int k = begin; k < end; ++k)
+          if (dot(cross(x[net.corner_vertex[k]] - c, x[net.corner_vertex[k + 1 == end ? begin : k + 1]] - c), up) <= 0)
+            return false;
+      }
+    return true;
+  }
+
   void
   Dynamics::apply_noise(State &s, const double dt, std::mt19937_64 &rng) const
   {

@@ -92,7 +92,9 @@ namespace topofem::vertex_model
           }
         const double err    = std::sqrt(sum / std::max<std::size_t>(1, state.x.size() + state.p.size()));
         const double factor = err > 0 ? std::clamp(0.9 * std::pow(err, -0.2), 0.2, 5.0) : 5.0;
-        if (err <= 1.0 || dt <= dt_min)
+        // A step that folds a cell is rejected whatever its error estimate.
+        const bool upright = dynamics.cells_upright(stage.x);
+        if ((err <= 1.0 && upright) || dt <= dt_min)
           {
             (void)b5;
             state.x.swap(stage.x);
@@ -103,7 +105,7 @@ namespace topofem::vertex_model
             return result;
           }
         ++result.rejected;
-        dt = std::max(dt * factor, dt_min);
+        dt = std::max(upright ? dt * factor : 0.25 * dt, dt_min);
         if (!std::isfinite(err))
           dt = std::max(0.2 * dt, dt_min);
       }

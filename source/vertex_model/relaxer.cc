@@ -27,8 +27,30 @@ namespace topofem::vertex_model
       return n;
     };
 
+    // A trial iterate must not fold a cell: every fan triangle keeps turning
+    // counter-clockwise about the cell's outward direction (its centre on the
+    // sphere, its current vector area otherwise). W uses unsigned triangle
+    // areas, so without this guard a descent step could fold a small cell.
+    CellGeometry current, next;
+    auto         keeps_orientation = [&](const std::vector<Vec3> &y) {
+      compute_geometry(network, y, next);
+      for (unsigned int a = 0; a < network.n_cells; ++a)
+        {
+          const Vec3 &c  = next.centre[a];
+          const Vec3  up = R > 0 ? c : current.vector_area[a];
+          for (unsigned int k = network.cell_start[a]; k < network.cell_start[a + 1]; ++k)
+            {
+              const unsigned int l = k + 1 == network.cell_start[a + 1] ? network.cell_start[a] : k + 1;
+              if (dot(cross(y[network.corner_vertex[k]] - c, y[network.corner_vertex[l]] - c), up) <= 0)
+                return false;
+            }
+        }
+      return true;
+    };
+
     RelaxationResult  result;
     std::vector<Vec3> g, trial(x.size()), g_trial;
+    compute_geometry(network, x, current);
     double            W    = projected_gradient(x, g);
     double            step = parameters.initial_step;
     result.initial_energy  = W;
@@ -53,7 +75,7 @@ namespace topofem::vertex_model
                   trial[m] = R * normalized(trial[m]);
               }
             const double W_trial = work_function(network, trial, mechanics);
-            if (W_trial <= W - 1e-4 * step * g2)
+            if (W_trial <= W - 1e-4 * step * g2 && keeps_orientation(trial))
               {
                 accepted = true;
                 break;
@@ -63,6 +85,7 @@ namespace topofem::vertex_model
         if (!accepted)
           break; // no descent possible at round-off level: a minimum to machine precision
         x.swap(trial);
+        std::swap(current, next);
         W = projected_gradient(x, g);
         ++result.iterations;
         step *= 1.5;

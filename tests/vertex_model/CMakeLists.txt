@@ -45,3 +45,7 @@ vertex_scene_test(vertex_organoid_torque ${CMAKE_SOURCE_DIR}/prm/organoid_rotati
 # Benchmarks (not in CI): sources in benchmarks/vertex_model/.
 topofem_add_unit_test(vertex_bench_step_cost ${CMAKE_SOURCE_DIR}/benchmarks/vertex_model/step_cost.cc
   LIBRARIES ${VM_LIBS} LABELS benchmark)
+topofem_add_unit_test(vertex_bench_integrators ${CMAKE_SOURCE_DIR}/benchmarks/vertex_model/integrator_accuracy.cc
+  LIBRARIES ${VM_LIBS} LABELS benchmark)
+topofem_add_unit_test(vertex_bench_rigidity ${CMAKE_SOURCE_DIR}/benchmarks/vertex_model/rigidity.cc
+  LIBRARIES ${VM_LIBS} LABELS benchmark)

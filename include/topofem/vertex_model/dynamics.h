@@ -92,6 +92,12 @@ namespace topofem::vertex_model
     void
     project(State &state) const;
 
+    // True if no cell is folded at positions x: every fan triangle (centre,
+    // X_i, X_i+1) turns counter-clockwise about the cell's outward direction
+    // (its centre on the sphere, its vector area otherwise).
+    bool
+    cells_upright(const std::vector<Vec3> &x) const;
+
     // Rotates each p_a about its cell normal by sqrt(2 Dr dt) N(0,1), cells in
     // order, drawing from `rng`.
     void

@@ -43,6 +43,7 @@ namespace topofem::vertex_model
   // the error of a step is the RMS over junctions of |e_x| / (tol l0) and over
   // cells of |e_p| / tol (l0 = sqrt(A0)); a step with error > 1 is rejected,
   // dt <- dt min(5, max(0.2, 0.9 err^(-1/5))), bounded by [dt_min, dt_max].
+  // A step that would fold a cell (Dynamics::cells_upright) is rejected too.
   class DormandPrince : public Integrator
   {
   public:
