@@ -117,19 +117,22 @@ namespace topofem::vertex_model
 
         // Least-squares rigid rotation of the cell about its centre:
         // sum_i (|r_i|^2 I - r_i r_i^T) omega = sum_i r_i x u_i.
-        double M[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
+        double sxx = 0, sxy = 0, sxz = 0, syy = 0, syz = 0, szz = 0;
         Vec3   b;
         for (unsigned int k = begin; k < end; ++k)
           {
             const unsigned int j = net.corner_vertex[k];
             const Vec3         r = s.x[j] - c, u = velocity[j] - vc;
-            const double       r2 = dot(r, r);
-            const double       rv[3] = {r.x, r.y, r.z};
-            for (int i = 0; i < 3; ++i)
-              for (int l = 0; l < 3; ++l)
-                M[i][l] += (i == l ? r2 : 0.) - rv[i] * rv[l];
+            sxx += r.x * r.x;
+            sxy += r.x * r.y;
+            sxz += r.x * r.z;
+            syy += r.y * r.y;
+            syz += r.y * r.z;
+            szz += r.z * r.z;
             b += cross(r, u);
           }
+        const double r2      = sxx + syy + szz;
+        const double M[3][3] = {{r2 - sxx, -sxy, -sxz}, {-sxy, r2 - syy, -syz}, {-sxz, -syz, r2 - szz}};
         const Vec3 omega = solve_3x3(M, b);
         const Vec3 n     = cell_normal(g, a);
         const Vec3 &p    = s.p[a];
