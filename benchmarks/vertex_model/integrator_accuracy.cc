@@ -43,7 +43,7 @@ namespace
       " subsection Activity\n  set Traction = 0.02\n end\n"
       " subsection Polarity\n  set Initial polarity = axisymmetric\n  set Alignment rate = 0.005\n end\n"
       " subsection Time stepping\n  set End time = 200\n" + stepping + " end\n"
-      " subsection Output\n  set Write frames = false\n  set Frame interval = 2\n end\nend\n");
+      " subsection Output\n  set Write frames = false\n  set Frame interval = 2\n  set Plots = false\n end\nend\n");
     vertex_model::VertexModel model;
     model.parse_parameters(prm);
     const fs::path dir = fs::temp_directory_path() / "topofem_vm_integrators";

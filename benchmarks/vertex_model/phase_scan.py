@@ -2,8 +2,9 @@
 """Phase scan of the organoid (prm/organoid_phase_scan.prm) over the traction F
 and the alignment rate gamma_p: each point is the base scene included with two
 overrides, run by `topofem`; the second half of each run is classified as
-rotating (rotational order Phi > 0.3), fluid (T1 rate per cell > 1e-3) or
-arrested. Writes phase_scan.csv and phase_scan.png into the output directory.
+rotating (F > 0 and rotational order Phi > 0.3: the traction torque is coherent),
+fluid (T1 rate per cell > 1e-3 per unit time) or arrested. Omega/Omega_1 compares
+the rotation with the rigid rotation at full order, Omega_1 = (3/2)(Nc/Nv) F/(xi R). Writes phase_scan.csv and phase_scan.png into the output directory.
 
 usage: phase_scan.py TOPOFEM_EXECUTABLE OUTPUT_DIRECTORY
 """
@@ -41,8 +42,12 @@ def main(exe, out):
                 f.write(f"include {base}\nset Output directory = {d}\n"
                         f"subsection Vertex model\n subsection Activity\n  set Traction = {F}\n end\n"
                         f" subsection Polarity\n  set Alignment rate = {g}\n end\nend\n")
-            subprocess.run([exe, scene], check=True, stdout=subprocess.DEVNULL,
-                           cwd=os.path.normpath(os.path.join(here, "../..")))
+            rc = subprocess.run([exe, scene], stdout=subprocess.DEVNULL,
+                                cwd=os.path.normpath(os.path.join(here, "../.."))).returncode
+            if rc != 0:
+                results.append((F, g, float("nan"), float("nan"), float("nan"), float("nan"), "failed"))
+                print(f"F = {F:5.3f}  gamma_p = {g:5.3f}:  run failed (exit code {rc})", flush=True)
+                continue
             s = read(os.path.join(d, "statistics"))
             half = s["time"] >= 0.5 * s["time"].max()
             phi = float(np.mean(s["rotational order"][half]))
@@ -50,10 +55,12 @@ def main(exe, out):
             t = s["time"][half]
             t1_rate = float((s["T1 total"][half][-1] - s["T1 total"][half][0]) / max(t[-1] - t[0], 1e-12) / 200)
             shape = float(np.mean(s["mean shape index"][half]))
-            phase = "rotating" if phi > 0.3 else ("fluid" if t1_rate > 1e-3 else "arrested")
+            omega1 = 1.5 * 200 / 396 * F / (1.0 * 3.9894228) if F > 0 else float("nan")
+            phase = "rotating" if (F > 0 and phi > 0.3) else ("fluid" if t1_rate > 1e-3 else "arrested")
             results.append((F, g, phi, omega, t1_rate, shape, phase))
             print(f"F = {F:5.3f}  gamma_p = {g:5.3f}:  Phi = {phi:.3f}  |Omega| = {omega:.2e}  "
-                  f"T1/cell/time = {t1_rate:.2e}  q = {shape:.3f}  -> {phase}", flush=True)
+                  f"Omega/Omega_1 = {omega / omega1:.3f}  T1/cell/time = {t1_rate:.2e}  q = {shape:.3f}  -> {phase}",
+                  flush=True)
     with open(os.path.join(out, "phase_scan.csv"), "w") as f:
         f.write("F,gamma_p,rotational_order,Omega,T1_rate_per_cell,mean_shape_index,phase\n")
         for r in results:
@@ -61,10 +68,10 @@ def main(exe, out):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    colours = {"rotating": "tab:red", "fluid": "tab:blue", "arrested": "tab:grey"}
+    colours = {"rotating": "tab:red", "fluid": "tab:blue", "arrested": "tab:grey", "failed": "black"}
     fig, ax = plt.subplots(figsize=(5, 4))
     for F, g, phi, omega, t1, q, phase in results:
-        ax.scatter(tractions.index(F), alignments.index(g), s=80 + 400 * phi, c=colours[phase])
+        ax.scatter(tractions.index(F), alignments.index(g), s=80 + 400 * np.nan_to_num(phi), c=colours[phase])
     ax.set_xticks(range(len(tractions)), [str(F) for F in tractions])
     ax.set_yticks(range(len(alignments)), [str(g) for g in alignments])
     ax.set_xlabel("traction F")

@@ -38,7 +38,7 @@ namespace
                                 "  set Alignment rate = 0.005\n  set Rotational diffusion = 0.001\n end\n"
                                 " subsection Time stepping\n  set Time step = 0.2\n  set End time = " +
                                 std::to_string(0.2 * steps) + "\n end\n" + extra +
-                                " subsection Output\n  set Write frames = false\n  set Frame interval = 1e9\n end\n"
+                                " subsection Output\n  set Write frames = false\n  set Frame interval = 1e9\n  set Plots = false\n end\n"
                                 "end\n");
     vertex_model::VertexModel model;
     model.parse_parameters(prm);

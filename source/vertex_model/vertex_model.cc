@@ -6,6 +6,7 @@
 #include <topofem/core/time_series.h>
 #include <topofem/vertex_model/analysis.h>
 #include <topofem/vertex_model/integrators.h>
+#include <topofem/vertex_model/plots.h>
 #include <topofem/vertex_model/vertex_model.h>
 #include <topofem/vertex_model/vtp_output.h>
 
@@ -47,6 +48,8 @@ namespace topofem::vertex_model
       run_relaxation(context);
     else
       run_dynamics(context);
+    if (params.plots)
+      write_plots(context);
   }
 
   void

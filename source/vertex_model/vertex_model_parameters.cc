@@ -163,6 +163,10 @@ namespace topofem::vertex_model
                       "relaxation mode, a row every 100 iterations).");
     prm.declare_entry("Write frames", "true", Bool(),
                       "Write a .vtp file per frame (frames/) and the index tissue.pvd.");
+    prm.declare_entry("Plots", "true", Bool(),
+                      "At the end, plot Omega(t), rotational order, T1 rate, energy and mean shape "
+                      "index into statistics.png (needs /usr/bin/python3 with matplotlib; the "
+                      "script is left as plot_statistics.py).");
     prm.leave_subsection();
     prm.leave_subsection();
   }
@@ -272,6 +276,7 @@ namespace topofem::vertex_model
     prm.enter_subsection("Output");
     p.frame_interval = prm.get_double("Frame interval");
     p.write_frames   = prm.get_bool("Write frames");
+    p.plots          = prm.get_bool("Plots");
     prm.leave_subsection();
 
     // The initial tissue.

@@ -62,7 +62,7 @@ namespace
            "  set Seed = " + std::to_string(seed) + "\n end\n"
            " subsection T1 transitions\n  set Cutoff length = 0.1\n  set Opening length = 0.12\n end\n"
            " subsection Time stepping\n  set End time = 20\n end\n"
-           " subsection Output\n  set Frame interval = 20\n end\n"
+           " subsection Output\n  set Frame interval = 20\n  set Plots = false\n end\n"
            "end\n";
   }
 
@@ -132,7 +132,7 @@ main(int argc, char **argv)
     run("subsection Vertex model\n set Run mode = relaxation\n"
         " subsection Initial tissue\n  set Source = TopoSPAM file\n  set File name = " + organoid_file + "\n end\n"
         " subsection Mechanics\n  set Bond tension = 0.3\n  set Perimeter stiffness = 0.02\n end\n"
-        " subsection Relaxation\n  set Maximum iterations = 3000\n end\nend\n", dir);
+        " subsection Relaxation\n  set Maximum iterations = 3000\n end\n subsection Output\n  set Plots = false\n end\nend\n", dir);
     std::ifstream in(dir / "statistics");
     std::vector<double> energy;
     for (std::string line; std::getline(in, line);)

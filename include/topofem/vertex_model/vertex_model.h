@@ -65,6 +65,7 @@ namespace topofem::vertex_model
       bool                 initial_relaxation = false; // relax passively before the dynamics
       double               frame_interval = 1;
       bool                 write_frames   = true;
+      bool                 plots          = true;
     };
 
     const Parameters &
