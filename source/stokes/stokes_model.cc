@@ -22,6 +22,13 @@ namespace topofem
                       "Viscosity eta: an expression in x, y, (z,) t.");
     prm.declare_entry("Body force", "0; 0; 0", Patterns::Anything(),
                       "Body force f: 'Dimension' expressions in x, y, (z,) t separated by ';'.");
+    prm.declare_entry("Anisotropic viscosity", "0", Patterns::Anything(),
+                      "Coefficient c of the anisotropic viscous stress c (q : eps(u)) q, with "
+                      "q = d d - |d|^2 I/dim the order tensor of the 'Director' d (the active "
+                      "fluid's gamma nu^2 term at a frozen polarity): an expression in x, y, (z,) t. "
+                      "0 leaves the term out.");
+    prm.declare_entry("Director", "1; 0; 0", Patterns::Anything(),
+                      "Director field d for the anisotropic viscosity: 'Dimension' expressions.");
     StokesSolverParameters::declare_parameters(prm);
 
     prm.enter_subsection("Mesh refinement");

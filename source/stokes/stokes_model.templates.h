@@ -86,6 +86,27 @@ namespace topofem
 
     Errors
     compute_errors(const StokesSolver<dim> &solver) const;
+
+    // q = d d - |d|^2 I / dim of the director expression at x.
+    SymmetricTensor<2, dim>
+    order_tensor(const Point<dim> &x) const
+    {
+      Tensor<1, dim> d;
+      for (unsigned int c = 0; c < dim; ++c)
+        d[c] = director_expression->value(x, c);
+      return symmetrize(outer_product(d, d)) - (d * d / dim) * unit_symmetric_tensor<dim>();
+    }
+
+    // c (q : eps(u)) q of the exact solution at x.
+    SymmetricTensor<2, dim>
+    anisotropic_stress(const Point<dim> &x) const
+    {
+      Tensor<2, dim> grad;
+      for (unsigned int c = 0; c < dim; ++c)
+        grad[c] = exact->gradient(x, c);
+      const SymmetricTensor<2, dim> q = order_tensor(x);
+      return anisotropic_expression->value(x) * (q * symmetrize(grad)) * q;
+    }
     void
     check_boundary_ids(const Triangulation<dim> &triangulation) const;
     void
@@ -99,6 +120,7 @@ namespace topofem
     FieldOutput<dim>                field_output;
     unsigned int                    velocity_degree = 2;
     std::shared_ptr<FunctionParser<dim>> viscosity_expression, body_force_expression;
+    std::shared_ptr<FunctionParser<dim>> anisotropic_expression, director_expression; // null: no term
     double                          constant_viscosity = 1; // for exact solutions
     std::unique_ptr<ExactStokesSolution<dim>> exact;
     std::shared_ptr<FunctionParser<dim>>      exact_expression; // "expressions"
@@ -159,6 +181,17 @@ namespace topofem
       body_force_expression = parse_expression<dim>("Stokes/Body force", text, dim);
     }
     solver_parameters.parse_parameters(prm);
+    if (prm.get("Anisotropic viscosity") != "0")
+      {
+        anisotropic_expression = parse_expression<dim>("Stokes/Anisotropic viscosity",
+                                                       prm.get("Anisotropic viscosity"), 1);
+        auto parts = split_list(prm.get("Director"), ';');
+        parts.resize(std::min<std::size_t>(parts.size(), dim));
+        std::string text;
+        for (std::size_t i = 0; i < parts.size(); ++i)
+          text += (i ? "; " : "") + parts[i];
+        director_expression = parse_expression<dim>("Stokes/Director", text, dim);
+      }
 
     prm.enter_subsection("Mesh refinement");
     cycles           = prm.get_integer("Cycles");
@@ -387,6 +420,29 @@ namespace topofem
           f[d] = body_force_expression->value(x, d);
         return f;
       };
+
+    if (anisotropic_expression)
+      {
+        data.anisotropic_viscosity = [this](const Point<dim> &x) { return anisotropic_expression->value(x); };
+        data.order_tensor          = [this](const Point<dim> &x) { return order_tensor(x); };
+        // The exact solution also balances the anisotropic stress: add
+        // -div(c (q : eps(u)) q), by central differences of the exact gradient.
+        if (exact && !exact_expression && exact_boundary_data)
+          data.body_force = [this](const Point<dim> &x) {
+            Tensor<1, dim> f = exact->body_force(x, constant_viscosity);
+            const double   h = 1e-5;
+            for (unsigned int j = 0; j < dim; ++j)
+              {
+                Point<dim> xp = x, xm = x;
+                xp[j] += h;
+                xm[j] -= h;
+                const SymmetricTensor<2, dim> sp = anisotropic_stress(xp), sm = anisotropic_stress(xm);
+                for (unsigned int i = 0; i < dim; ++i)
+                  f[i] -= (sp[i][j] - sm[i][j]) / (2 * h);
+              }
+            return f;
+          };
+      }
 
     log << "  mesh: " << mesh.description() << ", " << triangulation.n_global_active_cells()
         << " cells, mapping degree " << mesh.mapping_degree(velocity_degree) << "; Q"

@@ -253,6 +253,9 @@ namespace topofem
     std::vector<SymmetricTensor<2, dim>> eps_phi(dofs_per_cell);
     std::vector<double>                  div_phi(dofs_per_cell), phi_p(dofs_per_cell);
     std::vector<Tensor<1, dim>>          phi_u(dofs_per_cell);
+    std::vector<double>                  q_eps(dofs_per_cell);
+    std::vector<Tensor<2, dim>>          grad_phi(dofs_per_cell);
+    const bool anisotropic = bool(data.anisotropic_viscosity) && bool(data.order_tensor);
     const FEValuesExtractors::Vector     velocities(0);
     const FEValuesExtractors::Scalar     pressure(dim);
 
@@ -269,12 +272,19 @@ namespace topofem
               const double         eta = data.viscosity(x);
               const Tensor<1, dim> f   = data.body_force(x);
               const double         JxW = fe_values.JxW(q);
+              const double c = anisotropic ? data.anisotropic_viscosity(x) : 0.0;
+              const SymmetricTensor<2, dim> order = anisotropic ? data.order_tensor(x) : SymmetricTensor<2, dim>();
+              const Tensor<2, dim> stress = data.extra_stress ? data.extra_stress(x) : Tensor<2, dim>();
               for (unsigned int k = 0; k < dofs_per_cell; ++k)
                 {
                   eps_phi[k] = fe_values[velocities].symmetric_gradient(k, q);
                   div_phi[k] = fe_values[velocities].divergence(k, q);
                   phi_u[k]   = fe_values[velocities].value(k, q);
                   phi_p[k]   = fe_values[pressure].value(k, q);
+                  if (anisotropic)
+                    q_eps[k] = order * eps_phi[k];
+                  if (data.extra_stress)
+                    grad_phi[k] = fe_values[velocities].gradient(k, q);
                 }
               for (unsigned int i = 0; i < dofs_per_cell; ++i)
                 {
@@ -282,10 +292,14 @@ namespace topofem
                     {
                       cell_matrix(i, j) += (2 * eta * (eps_phi[i] * eps_phi[j]) -
                                             div_phi[i] * phi_p[j] - phi_p[i] * div_phi[j]) * JxW;
+                      if (anisotropic)
+                        cell_matrix(i, j) += c * q_eps[i] * q_eps[j] * JxW;
                       if (with_mass_matrix)
                         cell_mass(i, j) += phi_p[i] * phi_p[j] / eta * JxW;
                     }
                   cell_rhs(i) += phi_u[i] * f * JxW;
+                  if (data.extra_stress)
+                    cell_rhs(i) -= scalar_product(stress, grad_phi[i]) * JxW;
                 }
             }
           for (unsigned int i = 0; i < dofs_per_cell; ++i)

@@ -51,3 +51,5 @@ topofem_add_scene_test(stokes_output_files ${S}/output_files.prm
 topofem_add_scene_test(stokes_output_hdf5 ${S}/output_hdf5.prm NPROC 2
   CHECK sh -c "grep -q 'solution/solution-00001.h5' solution.xdmf && test -s solution/solution-00001.h5")
 set_tests_properties(stokes_output_hdf5 PROPERTIES PROCESSORS 2)
+topofem_add_scene_test(stokes_anisotropic_viscosity ${S}/anisotropic_viscosity.prm
+  CHECK sh -c "${CHECK} 'u L2 rate' --min 2.8 --rows 2 && ${CHECK} 'u H1 rate' --min 1.8 --rows 2 && ${CHECK} 'p L2 rate' --min 1.8 --rows 2")

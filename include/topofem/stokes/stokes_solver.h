@@ -11,6 +11,7 @@
 // or a sparse direct solver for small problems.
 #include <deal.II/base/function.h>
 #include <deal.II/base/parameter_handler.h>
+#include <deal.II/base/symmetric_tensor.h>
 #include <deal.II/distributed/tria.h>
 #include <deal.II/dofs/dof_handler.h>
 #include <deal.II/fe/fe_system.h>
@@ -76,10 +77,19 @@ namespace topofem
     using BlockVector = dealii::TrilinosWrappers::MPI::BlockVector;
 
     // Coefficients and data of one solve.
+    // Coefficients and data of one solve. The optional anisotropic viscosity
+    // adds the stress c (q : eps(u)) q to the operator, with c = gamma nu^2 and
+    // q the polar order tensor of the active fluid (for div u = 0, q : eps(u) =
+    // p.eps(u).p, and this form keeps the operator symmetric positive). The
+    // optional extra stress sigma enters as div(sigma) on the right-hand side,
+    // integrated by parts, so traction boundaries see the total stress.
     struct Data
     {
       std::function<double(const dealii::Point<dim> &)>                 viscosity;
       std::function<dealii::Tensor<1, dim>(const dealii::Point<dim> &)> body_force;
+      std::function<double(const dealii::Point<dim> &)>                 anisotropic_viscosity;
+      std::function<dealii::SymmetricTensor<2, dim>(const dealii::Point<dim> &)> order_tensor;
+      std::function<dealii::Tensor<2, dim>(const dealii::Point<dim> &)> extra_stress;
     };
 
     StokesSolver(const dealii::parallel::distributed::Triangulation<dim> &triangulation,
