@@ -100,7 +100,9 @@ namespace topofem::spring_lattice
       prm.enter_subsection("Output");
       prm.declare_entry("Frame interval", "0", Integer(0),
                         "Write the lattice every this many relaxer iterations into relaxation.pvd "
-                        "(0: the initial and final states only).");
+                        "(0: the initial and final states only). Frame times are physical times "
+                        "for the overdamped relaxer (k dt), iteration numbers for the minimisers "
+                        "and stage times with intrinsic viscosity.");
       prm.declare_entry("Convergence plot", "true", Bool(),
                         "Draw convergence.png from convergence.csv (needs /usr/bin/python3 with matplotlib).");
       prm.leave_subsection();

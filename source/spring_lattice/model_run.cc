@@ -160,9 +160,16 @@ fig.tight_layout(); fig.savefig("convergence.png", dpi=100)
         SpringEnergy  energy(lattice, pin_rigid_modes);
         StoppingRules stage_rules = rules;
         stage_rules.frame_interval = frame_interval;
+        // Frame times: the physical time of dynamics (overdamped: k dt),
+        // otherwise the iteration number; with remodelling stages the stage time.
+        const double dt_iteration = relaxer_->time_per_iteration();
+        const auto   frame_time   = [&](unsigned int k) {
+          return n_stages > 1 ? time : dt_iteration > 0. ? dt_iteration * (total_iterations + k) :
+                                                             double(total_iterations + k);
+        };
         stage_rules.on_frame = [&](unsigned int k, const std::vector<double> &y) {
           if (k > 0)
-            write_frame(n_stages > 1 ? time : total_iterations + k, y);
+            write_frame(frame_time(k), y);
         };
         result = relaxer_->minimize(energy, x, stage_rules);
         for (auto r : result.history)
@@ -202,7 +209,10 @@ fig.tight_layout(); fig.savefig("convergence.png", dpi=100)
 
         if (stage + 1 == n_stages && root)
           {
-            write_frame(n_stages > 1 ? time : total_iterations, x);
+            write_frame(n_stages > 1 ? time :
+                        relaxer_->time_per_iteration() > 0. ? relaxer_->time_per_iteration() * total_iterations :
+                                                              double(total_iterations),
+                        x);
             write_vtp(context.output_path("lattice_relaxed.vtp"),
                       lattice_polydata(lattice, positions, deformation, &curv));
             write_vtp(context.output_path("mid_surface.vtp"),
@@ -224,9 +234,9 @@ fig.tight_layout(); fig.savefig("convergence.png", dpi=100)
     if (root)
       {
         write_file_atomically(context.output_path("convergence.csv"), [&](std::ostream &out) {
-          out << "iteration,energy,max force,step,evaluations,seconds\n" << std::setprecision(12);
+          out << "iteration,time,energy,max force,step,evaluations,seconds\n" << std::setprecision(12);
           for (const auto &r : history)
-            out << r.iteration << ',' << r.energy << ',' << r.max_force << ',' << r.step << ','
+            out << r.iteration << ',' << relaxer_->time_per_iteration() * r.iteration << ',' << r.energy << ',' << r.max_force << ',' << r.step << ','
                 << r.evaluations << ',' << r.seconds << '\n';
         });
         if (convergence_plot)

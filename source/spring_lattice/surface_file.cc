@@ -15,6 +15,8 @@ namespace topofem::spring_lattice
   {
     using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
     using Mesh   = CGAL::Surface_mesh<Kernel::Point_3>;
+    if (file.extension() == ".msh")
+      return read_gmsh_surface(file, scale);
     Mesh mesh;
     if (!CGAL::Polygon_mesh_processing::IO::read_polygon_mesh(file.string(), mesh) || mesh.is_empty())
       throw std::runtime_error("cannot read a polygon surface from '" + file.string() + "'");

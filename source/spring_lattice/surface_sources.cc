@@ -323,7 +323,7 @@ namespace topofem::spring_lattice
       {
         prm.enter_subsection("File");
         prm.declare_entry("File name", "", dealii::Patterns::Anything(),
-                          "Triangulated surface (.off, .stl, .obj, .ply), read by CGAL. Its "
+                          "Triangulated surface (.off, .stl, .obj, .ply read by CGAL; gmsh ASCII .msh, formats 2.2 and 4.1). Its "
                           "vertices are the nodes and its edges the in-plane springs; the node "
                           "spacing is ignored. $TOPOFEM_SOURCE_DIR is replaced by TopoFEM's source "
                           "folder. The arc length s is the distance from the origin.");
@@ -378,5 +378,5 @@ TOPOFEM_REGISTER_LATTICE_SOURCE("spherical cap", "A cap of a sphere, pole at the
                                 [] { return std::make_unique<sl::SphericalCap>(); }, &sl::SphericalCap::declare_parameters)
 TOPOFEM_REGISTER_LATTICE_SOURCE("sphere", "A closed sphere (connectivity: its convex hull).",
                                 [] { return std::make_unique<sl::Sphere>(); }, &sl::Sphere::declare_parameters)
-TOPOFEM_REGISTER_LATTICE_SOURCE("file", "A triangulated surface read from a file (OFF/STL/OBJ/PLY).",
+TOPOFEM_REGISTER_LATTICE_SOURCE("file", "A triangulated surface read from a file (OFF/STL/OBJ/PLY/MSH).",
                                 [] { return std::make_unique<sl::SurfaceFile>(); }, &sl::SurfaceFile::declare_parameters)

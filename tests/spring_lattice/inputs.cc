@@ -112,5 +112,24 @@ main()
     check("OFF surface: 4 nodes per layer, 5 + 5 + 4 + 10 springs",
           l.n_surface == 4 && l.triangles.size() == 2 && l.springs.size() == 24);
   }
+  {
+    // The same square as gmsh ASCII meshes, formats 2.2 and 4.1 (with a
+    // point element and an unused node, which are skipped).
+    std::ofstream("lattice_inputs_square2.msh")
+      << "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Nodes\n5\n1 0 0 0\n2 1 0 0\n3 1 1 0\n4 0 1 0\n5 9 9 9\n"
+         "$EndNodes\n$Elements\n3\n1 15 2 0 1 1\n2 2 2 0 1 1 2 3\n3 2 2 0 1 1 3 4\n$EndElements\n";
+    std::ofstream("lattice_inputs_square4.msh")
+      << "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n$Nodes\n1 4 1 4\n2 1 0 4\n1\n2\n3\n4\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n"
+         "$EndNodes\n$Elements\n1 2 1 2\n2 1 2 2\n1 1 2 3\n2 1 3 4\n$EndElements\n";
+    for (const char *f : {"lattice_inputs_square2.msh", "lattice_inputs_square4.msh"})
+      {
+        const Lattice l = parse(std::string("subsection Lattice\nset Shape = file\nsubsection File\nset File name = ") +
+                                f + "\nend\nend")
+                            ->build_lattice();
+        check(std::string(f) + ": 4 nodes per layer, 2 triangles, 24 springs, normal +z",
+              l.n_surface == 4 && l.triangles.size() == 2 && l.springs.size() == 24 &&
+                std::abs(l.normal[0][2] - 1.) < 1e-14);
+      }
+  }
   return result();
 }

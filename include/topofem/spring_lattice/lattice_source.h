@@ -71,10 +71,15 @@ namespace topofem::spring_lattice
   std::vector<std::array<unsigned int, 3>>
   convex_hull_triangles(const std::vector<Vec3> &points);
 
-  // Reads a triangulated surface (OFF, STL, OBJ, PLY; via CGAL) into a sampled
-  // surface with area-weighted vertex normals. Throws std::runtime_error.
+  // Reads a triangulated surface (OFF, STL, OBJ, PLY via CGAL; gmsh .msh via
+  // read_gmsh_surface) into a sampled surface with area-weighted vertex
+  // normals. Throws std::runtime_error.
   SampledSurface
   read_surface_file(const std::filesystem::path &file, double scale);
+
+  // The 3-node triangles of a gmsh ASCII mesh (format 2.2 or 4.1).
+  SampledSurface
+  read_gmsh_surface(const std::filesystem::path &file, double scale);
 
   // TopoSPAM's lattice (`nodes_initial.csv`, `springs.csv` in `directory`):
   // the springs keep TopoSPAM's rest lengths (column l0) and stiffnesses.

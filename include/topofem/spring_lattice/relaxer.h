@@ -55,6 +55,14 @@ namespace topofem::spring_lattice
     virtual void
     parse_parameters(dealii::ParameterHandler &prm) = 0;
 
+    // Physical time per iteration for relaxers that follow a dynamics
+    // (overdamped: dt); 0 for minimisers, whose iterations have no time.
+    virtual double
+    time_per_iteration() const
+    {
+      return 0.;
+    }
+
     // Minimises the objective starting from x (overwritten by the result).
     virtual RelaxationResult
     minimize(const Objective &objective, std::vector<double> &x, const StoppingRules &rules) const = 0;

@@ -44,6 +44,12 @@ namespace topofem::spring_lattice
                            "must be positive");
       }
 
+      double
+      time_per_iteration() const override
+      {
+        return dt;
+      }
+
       RelaxationResult
       minimize(const Objective &f, std::vector<double> &x, const StoppingRules &rules) const override
       {
