@@ -55,7 +55,7 @@ namespace topofem::vertex_model
   void
   VertexModel::run_dynamics(RunContext &context)
   {
-    if (params.initial_relaxation)
+    if (params.initial_relaxation && !restart)
       {
         const RelaxationResult r = relax_tissue(tissue, params.mechanics, params.relaxation,
                                                 params.t1_enabled ? &params.t1 : nullptr);
@@ -68,8 +68,9 @@ namespace topofem::vertex_model
     dynamics.set_network(tissue.network());
     State s;
     s.x = tissue.positions();
-    s.p = initial_polarity(s.x);
-    dynamics.project(s);
+    s.p = restart ? tissue.polarities() : initial_polarity(s.x);
+    if (!restart)
+      dynamics.project(s);
 
     std::unique_ptr<Integrator> integrator;
     if (params.integrator == IntegratorKind::dormand_prince)
@@ -88,6 +89,18 @@ namespace topofem::vertex_model
     double        t = 0, dt = params.time_step, last_dt = 0;
     unsigned long step = 0;
     unsigned int  t1_total = 0, t1_since = 0, frame = 0, rejected = 0;
+    if (restart)
+      {
+        t        = restart->time;
+        step     = restart->step;
+        t1_total = restart->t1_total;
+        if (params.integrator == IntegratorKind::dormand_prince && restart->dt > 0)
+          dt = restart->dt;
+        std::istringstream state(restart->rng_state);
+        state >> rng;
+        context.log() << "Vertex model: restart from the checkpoint at t = " << t << ", step " << step
+                      << std::endl;
+      }
     double        max_torque_residual = 0, last_frame_time = 0;
     State         rate;
     const double  eps = 1e-9 * std::max(1.0, params.end_time);
@@ -96,8 +109,11 @@ namespace topofem::vertex_model
       dynamics.evaluate(s, rate);
       max_torque_residual = std::max(max_torque_residual, dynamics.torque_residual());
       const CellGeometry &g = dynamics.geometry();
-      if (params.write_frames || true)
-        tissue.set_positions(s.x); // the analysis walks the mesh
+      if (!dynamics.cells_upright(s.x))
+        throw std::runtime_error("a cell is folded at t = " + std::to_string(t) +
+                                 ": the time step is too large for explicit Euler; reduce it or use "
+                                 "the adaptive integrator (Dormand-Prince rejects such steps)");
+      tissue.set_positions(s.x); // the analysis walks the mesh
       const FrameAnalysis a = analyse_frame(tissue, dynamics, s, rate.x, g);
       double mean_area = 0, area_dev = 0;
       for (const double A : g.area)
@@ -136,8 +152,7 @@ namespace topofem::vertex_model
       last_frame_time     = t;
       if (params.write_frames)
         {
-          update_properties(tissue, s, g, rate.x, rate.x);
-          // force = f - dW/dX, velocity = rate.x
+          // Point data: force f - dW/dX (before the constraint) and velocity.
           std::vector<Vec3> f(s.x.size());
           for (std::size_t m = 0; m < f.size(); ++m)
             f[m] = dynamics.traction()[m] + dynamics.passive_force()[m];
@@ -149,7 +164,7 @@ namespace topofem::vertex_model
       ++frame;
     };
 
-    double next_frame = 0;
+    double next_frame = t;
     while (true)
       {
         if (t >= next_frame - eps)
@@ -201,6 +216,8 @@ namespace topofem::vertex_model
       }
     tissue.set_positions(s.x);
     tissue.set_polarities(s.p);
+    if (params.write_checkpoint && context.is_root())
+      write_checkpoint(context.output_path("checkpoint.txt"), tissue, t, dt, step, t1_total, rng);
     const double wall = wall_seconds(wall_start);
     context.log() << "Vertex model: " << step << " steps (" << rejected << " rejected), "
                   << dynamics.n_evaluations() << " force evaluations, " << t1_total

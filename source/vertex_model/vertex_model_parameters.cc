@@ -45,17 +45,19 @@ namespace topofem::vertex_model
                       "gradient descent with a backtracking line search (no activity, no T1).");
 
     prm.enter_subsection("Initial tissue");
-    prm.declare_entry("Source", "generated", Selection("TopoSPAM file|mesh file|generated|regular polygon"),
+    prm.declare_entry("Source", "generated", Selection("TopoSPAM file|mesh file|generated|regular polygon|checkpoint"),
                       "Where the initial cell network comes from. 'TopoSPAM file': TopoSPAM's "
                       "text format (number of cells; per cell its vertex count and one 'x y z' "
                       "line per vertex). 'mesh file': a polygon surface mesh read by CGAL (OFF, "
                       "OBJ, PLY, STL, VTP); its faces are the cells, or with 'Dual of mesh' its "
                       "dual. 'generated': the spherical Voronoi tissue of 'Number of cells' "
                       "points. 'regular polygon': a single flat regular cell (open tissue; use "
-                      "with 'Sphere constraint = false'). Closed tissues are centred and put on "
-                      "the sphere of radius R = sqrt(Nc A0 / (4 pi)).");
+                      "with 'Sphere constraint = false'). 'checkpoint': continue a run from the "
+                      "checkpoint.txt it wrote (tissue, polarity, time, noise state; 'End time' is "
+                      "absolute). Closed tissues other than checkpoints are centred and put on the "
+                      "sphere of radius R = sqrt(Nc A0 / (4 pi)).");
     prm.declare_entry("File name", "", dealii::Patterns::Anything(),
-                      "The input file for 'TopoSPAM file' and 'mesh file'. A relative name is "
+                      "The input file for 'TopoSPAM file', 'mesh file' and 'checkpoint'. A relative name is "
                       "looked up in the working directory, then in the TopoFEM source directory.");
     prm.declare_entry("Merge tolerance", "1e-10", Double(0),
                       "TopoSPAM files list each junction once per cell: junctions closer than "
@@ -163,6 +165,9 @@ namespace topofem::vertex_model
                       "relaxation mode, a row every 100 iterations).");
     prm.declare_entry("Write frames", "true", Bool(),
                       "Write a .vtp file per frame (frames/) and the index tissue.pvd.");
+    prm.declare_entry("Write checkpoint", "true", Bool(),
+                      "At the end of a dynamics run, write checkpoint.txt, from which "
+                      "'Initial tissue/Source = checkpoint' continues the run exactly.");
     prm.declare_entry("Plots", "true", Bool(),
                       "At the end, plot Omega(t), rotational order, T1 rate, energy and mean shape "
                       "index into statistics.png (needs /usr/bin/python3 with matplotlib; the "
@@ -277,6 +282,7 @@ namespace topofem::vertex_model
     p.frame_interval = prm.get_double("Frame interval");
     p.write_frames   = prm.get_bool("Write frames");
     p.plots          = prm.get_bool("Plots");
+    p.write_checkpoint = prm.get_bool("Write checkpoint");
     prm.leave_subsection();
 
     // The initial tissue.
@@ -286,7 +292,7 @@ namespace topofem::vertex_model
     const std::string where  = section + "/Initial tissue/";
     try
       {
-        if (source == "TopoSPAM file" || source == "mesh file")
+        if (source == "TopoSPAM file" || source == "mesh file" || source == "checkpoint")
           {
             if (prm.get("File name").empty())
               throw InputError(where + "File name", "a file name is needed for the source '" + source + "'");
@@ -295,9 +301,17 @@ namespace topofem::vertex_model
               throw InputError(where + "File name", "the file '" + prm.get("File name") +
                                                       "' does not exist (looked in the working directory and in " +
                                                       TOPOFEM_SOURCE_DIR ")");
-            tissue = source == "TopoSPAM file" ?
-                       read_topospam_tissue(file, prm.get_double("Merge tolerance"), &input_warnings) :
-                       read_mesh_tissue(file, prm.get_bool("Dual of mesh"));
+            if (source == "checkpoint")
+              {
+                restart = read_checkpoint(file);
+                tissue  = restart->tissue;
+                if (p.mode == RunMode::relaxation)
+                  throw InputError(section + "/Run mode", "a checkpoint restarts the dynamics, not a relaxation");
+              }
+            else
+              tissue = source == "TopoSPAM file" ?
+                         read_topospam_tissue(file, prm.get_double("Merge tolerance"), &input_warnings) :
+                         read_mesh_tissue(file, prm.get_bool("Dual of mesh"));
           }
         else if (source == "generated")
           {
@@ -335,9 +349,9 @@ namespace topofem::vertex_model
       {
         const double R = std::sqrt(nc * p.mechanics.preferred_area / (4 * M_PI));
         p.active.sphere_radius = R;
-        if (p.active.sphere_constraint)
+        if (p.active.sphere_constraint && !restart)
           tissue.place_on_sphere(R);
-        else
+        else if (!restart)
           {
             // Scale about the centroid to a total area of Nc A0 (keep the shape).
             std::vector<Vec3> x = tissue.positions();

@@ -53,17 +53,36 @@ namespace
   }
 
   std::string
-  noisy_scene(unsigned int seed)
+  noisy_scene(unsigned int seed, double end_time = 20, const std::string &source = "")
   {
+    if (!source.empty())
+      return "subsection Vertex model\n"
+             " subsection Initial tissue\n  set Source = checkpoint\n  set File name = " + source + "\n end\n"
+             " subsection Activity\n  set Traction = 0.05\n end\n"
+             " subsection Polarity\n  set Alignment rate = 0.01\n  set Rotational diffusion = 0.01\n"
+             "  set Seed = " + std::to_string(seed) + "\n end\n"
+             " subsection T1 transitions\n  set Cutoff length = 0.1\n  set Opening length = 0.12\n end\n"
+             " subsection Time stepping\n  set End time = " + std::to_string(end_time) + "\n end\n"
+             " subsection Output\n  set Frame interval = 10\n  set Plots = false\n end\n"
+             "end\n";
     return "subsection Vertex model\n"
            " subsection Initial tissue\n  set Source = TopoSPAM file\n  set File name = " + organoid_file + "\n end\n"
            " subsection Activity\n  set Traction = 0.05\n end\n"
            " subsection Polarity\n  set Alignment rate = 0.01\n  set Rotational diffusion = 0.01\n"
            "  set Seed = " + std::to_string(seed) + "\n end\n"
            " subsection T1 transitions\n  set Cutoff length = 0.1\n  set Opening length = 0.12\n end\n"
-           " subsection Time stepping\n  set End time = 20\n end\n"
+           " subsection Time stepping\n  set End time = " + std::to_string(end_time) + "\n end\n"
            " subsection Output\n  set Frame interval = 20\n  set Plots = false\n end\n"
            "end\n";
+  }
+
+  std::string
+  text_of(const fs::path &file)
+  {
+    std::ifstream      in(file);
+    std::ostringstream s;
+    s << in.rdbuf();
+    return s.str();
   }
 
   std::string
@@ -125,6 +144,13 @@ main(int argc, char **argv)
   check("the final frame exists", a.size() > 1000);
   check("same seed -> identical final frame", a == b);
   check("different seed -> different final frame", a != c);
+
+  std::cout << "Checkpoint and restart:\n";
+  run(noisy_scene(7, 10), tmp / "half");
+  run(noisy_scene(7, 20, (tmp / "half" / "checkpoint.txt").string()), tmp / "restarted");
+  const std::string full = text_of(tmp / "a" / "checkpoint.txt"), restarted = text_of(tmp / "restarted" / "checkpoint.txt");
+  check("checkpoint written", full.size() > 1000);
+  check("run to 10 + restart to 20 == run to 20 (bit for bit, noise and T1s included)", full == restarted);
 
   std::cout << "Passive relaxation:\n";
   {

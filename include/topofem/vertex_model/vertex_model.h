@@ -11,11 +11,13 @@
 #include <deal.II/base/function_parser.h>
 
 #include <topofem/core/model.h>
+#include <topofem/vertex_model/checkpoint.h>
 #include <topofem/vertex_model/dynamics.h>
 #include <topofem/vertex_model/t1.h>
 #include <topofem/vertex_model/relaxer.h>
 
 #include <memory>
+#include <optional>
 #include <string>
 
 namespace topofem::vertex_model
@@ -66,6 +68,7 @@ namespace topofem::vertex_model
       double               frame_interval = 1;
       bool                 write_frames   = true;
       bool                 plots          = true;
+      bool                 write_checkpoint = true; // checkpoint.txt at the end of a dynamics run
     };
 
     const Parameters &
@@ -91,6 +94,7 @@ namespace topofem::vertex_model
 
     Parameters                                 params;
     std::vector<std::string>                   input_warnings; // printed by run()
+    std::optional<Checkpoint>                  restart;        // Source = checkpoint
     Tissue                                     tissue;
     std::unique_ptr<dealii::FunctionParser<3>> polarity_expression;
   };
