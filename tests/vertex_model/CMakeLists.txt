@@ -38,9 +38,7 @@ topofem_add_unit_test(vertex_model_runs model_runs.cc LIBRARIES ${VM_LIBS})
 # moment of inertia sum (R^2 I - X X^T) is (2/3) Nv R^2 I only on average), and
 # the torque identity holds to round-off at every step.
 vertex_scene_test(vertex_organoid_rotation ${CMAKE_SOURCE_DIR}/prm/organoid_rotation.prm
-  CHECK ${CHECK} rotation-rate 0.04 200 396 0.02 1 3.9894228)
-vertex_scene_test(vertex_organoid_torque ${CMAKE_SOURCE_DIR}/prm/organoid_rotation.prm
-  CHECK ${CHECK} max "max torque residual" 1e-12)
+  CHECK ${CHECK} rotation-rate 0.04 200 396 0.02 1 3.9894228 -- max "max torque residual" 1e-12)
 
 # Benchmarks (not in CI): sources in benchmarks/vertex_model/.
 topofem_add_unit_test(vertex_bench_step_cost ${CMAKE_SOURCE_DIR}/benchmarks/vertex_model/step_cost.cc

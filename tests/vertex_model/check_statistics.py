@@ -9,6 +9,7 @@
       Omega_z = (3/2)(Nc/Nv) F Phi / (xi R) at every row (torque identity with
       |X| = R and sum_m (R^2 I - X X^T) ~ (2/3) Nv R^2 I; Phi = rotational order),
       with Nc, Nv, F, xi, R passed as NC NV F XI R after RELTOL
+Several checks can be chained with "--": check_statistics.py max A 1 -- max B 2
 """
 import sys
 import numpy as np
@@ -55,4 +56,12 @@ def main(argv):
 
 
 if __name__ == "__main__":
-    sys.exit(main(sys.argv))
+    checks, current = [], [sys.argv[0]]
+    for arg in sys.argv[1:]:
+        if arg == "--":
+            checks.append(current)
+            current = [sys.argv[0]]
+        else:
+            current.append(arg)
+    checks.append(current)
+    sys.exit(max(main(c) for c in checks))
