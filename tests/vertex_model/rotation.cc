@@ -8,6 +8,7 @@
 #include <topofem/vertex_model/analysis.h>
 #include <topofem/vertex_model/initial_tissue.h>
 #include <topofem/vertex_model/integrators.h>
+#include <topofem/vertex_model/vtp_output.h>
 
 #include "check.h"
 
@@ -130,5 +131,46 @@ main()
       check_close("max ||p| - 1|", unit, 0, 1e-12);
       check_close("max |p.n|", tangent, 0, 1e-12);
     }
+  // Poincare-Hopf: the polarity e_phi on a sphere has total winding 2 (a +1
+  // defect at each pole), and the analysis finds exactly two defects.
+  {
+    Tissue tissue = voronoi_tissue(sphere_points(300, PointDistribution::repulsion, 9));
+    MechanicalParameters mech;
+    ActiveParameters     act;
+    act.sphere_radius = std::sqrt(300 / (4 * M_PI));
+    tissue.place_on_sphere(act.sphere_radius);
+    Dynamics d(mech, act);
+    d.set_network(tissue.network());
+    State s{tissue.positions(), {}};
+    s.p = axisymmetric(d, s.x, 0.4);
+    State rate;
+    d.evaluate(s, rate);
+    const FrameAnalysis a = analyse_frame(tissue, d, s, rate.x, d.geometry());
+    check("e_phi-like field (a0 = 0.4): total winding 2", a.total_winding == 2, std::to_string(a.total_winding));
+    check("... carried by two defects", a.n_defects == 2, std::to_string(a.n_defects));
+  }
+
+  // Traction along the elongation axis: a hexagon stretched along x, p mostly
+  // along -y but with p.x > 0: sum of the traction = F e_x.
+  {
+    Tissue            t = regular_polygon_tissue(6, 1.0);
+    std::vector<Vec3> x = t.positions();
+    for (Vec3 &q : x)
+      q.x *= 1.5;
+    MechanicalParameters mech;
+    ActiveParameters     act;
+    act.sphere_constraint = false;
+    act.traction          = 0.3;
+    act.coupling          = TractionCoupling::elongation;
+    Dynamics d(mech, act);
+    d.set_network(t.network());
+    State s{x, {normalized(Vec3{0.2, -1, 0})}};
+    State rate;
+    d.evaluate(s, rate);
+    Vec3 total;
+    for (const Vec3 &f : d.traction())
+      total += f;
+    check_close("elongation coupling: |sum f - F e_x|", norm(total - Vec3{0.3, 0, 0}), 0, 1e-14);
+  }
   return result();
 }
