@@ -1,6 +1,7 @@
 // verification.md §D: gradient descent decreases the energy monotonically and
 // the relaxed shape does not depend on the step size nor on the relaxer
-// (gradient descent with two initial steps, FIRE, L-BFGS, overdamped dynamics).
+// (gradient descent with two initial steps, FIRE, L-BFGS, overdamped and
+// Kelvin-Voigt dynamics).
 #include "dome_common.h"
 #include "model_driver.h"
 #include "test_tools.h"
@@ -45,6 +46,8 @@ main()
      "set Method = gradient descent\nsubsection Gradient descent\nset Initial step = 1\nend"},
     {"FIRE", "set Method = fire"},
     {"overdamped, dt = 0.05", "set Method = overdamped\nsubsection Overdamped\nset Time step = 0.05\nend"},
+    {"Kelvin-Voigt, dt = 0.05, eta = 0.2",
+     "set Method = kelvin-voigt\nsubsection Kelvin-Voigt\nset Time step = 0.05\nset Spring viscosity = 0.2\nend"},
   };
   for (const auto &[label, settings] : variants)
     {

@@ -3,6 +3,8 @@
 //    `overdamped` relaxer): one spring of stiffness k between two free nodes
 //    relaxes as l - l0 ~ exp(-2 k t / gamma); explicit Euler multiplies the
 //    mismatch by exactly (1 - 2 k dt / gamma) per step.
+//  - intrinsic viscosity by a dashpot eta per spring (Kelvin-Voigt): the
+//    mismatch decays by (1 - 2 k dt / (gamma + 2 eta)) per step.
 //  - intrinsic viscosity by rest-length remodelling (dl0/dt = (l - l0)/tau
 //    between force-balanced stages): at fixed shape a stage multiplies every
 //    mismatch l - l0 by (1 - f), f = 1 - exp(-dt/tau); so it scales the forces
@@ -47,6 +49,21 @@ main()
                 std::pow(1. - 2. * k * dt / gamma, steps), 1e-12);
     check_close("continuous: (l - l0) / (l(0) - l0) vs exp(-2 k t/gamma) (O(dt))", (l - l0) / 0.5,
                 std::exp(-2. * k * dt * steps / gamma), 0.01);
+
+    // With a dashpot eta on the spring (Kelvin-Voigt): rate 2k / (gamma + 2 eta).
+    const double eta = 0.7;
+    prm.enter_subsection("Kelvin-Voigt");
+    prm.set("Time step", std::to_string(dt));
+    prm.set("Friction coefficient", std::to_string(gamma));
+    prm.set("Spring viscosity", std::to_string(eta));
+    prm.leave_subsection();
+    auto kv = RelaxerRegistry::create("kelvin-voigt");
+    kv->parse_parameters(prm);
+    std::vector<double> y = flatten(two.reference);
+    kv->minimize(energy, y, rules);
+    const double lk = std::abs(y[3] - y[0]);
+    check_close("Kelvin-Voigt: (l - l0) / (l(0) - l0) vs (1 - 2 k dt/(gamma + 2 eta))^n", (lk - l0) / 0.5,
+                std::pow(1. - 2. * k * dt / (gamma + 2. * eta), steps), 1e-10);
   }
   {
     // Remodelling a dome: rest lengths follow the current lengths.

@@ -46,6 +46,13 @@ namespace topofem::spring_lattice
     void
     remove_rigid_motion(const std::vector<double> &x, std::vector<double> &direction) const override;
 
+    // The end nodes of every spring (for relaxers that need the connectivity).
+    std::pair<const std::vector<unsigned int> &, const std::vector<unsigned int> &>
+    connectivity() const
+    {
+      return {node_i, node_j};
+    }
+
   private:
     // The springs as flat arrays (structure of arrays) for a tight loop.
     std::vector<unsigned int> node_i, node_j;
