@@ -68,6 +68,30 @@ main()
       set Thickness = 0.1
     end)", "two-layer square, Poisson-disk sampling"), lambda, "Poisson-disk square");
 
+  // Closed sphere and spherical cap (frames vary from node to node, but an
+  // isotropic lambda = 1.2 I is uniform whatever the frame).
+  {
+    dealii::Tensor<2, 3> iso;
+    iso[0][0] = iso[1][1] = iso[2][2] = 1.2;
+    const std::string stretch = R"(
+      subsection Relaxer
+        set Force tolerance = 1e-10
+        set Maximum iterations = 20000
+      end
+      subsection Spontaneous deformation
+        subsection Principal stretches
+          set lp = 1.2
+          set ln = 1.2
+          set lt = 1.2
+        end
+      end
+)";
+    check_affine(relax(stretch + "subsection Lattice\nset Shape = sphere\nset Spacing = 0.25\nset Node placement = poisson disk\nend",
+                       "two-layer sphere, Poisson-disk"), iso, "sphere");
+    check_affine(relax(stretch + "subsection Lattice\nset Shape = spherical cap\nset Spacing = 0.1\nset Thickness = 0.05\nend",
+                       "two-layer spherical cap"), iso, "spherical cap");
+  }
+
   // A general SPD tensor (not aligned with the sheet's normal) applied directly.
   {
     Relaxed              r = relax(common + "subsection Lattice\n set Shape = annulus\n set Spacing = 0.15\n end",
