@@ -194,6 +194,9 @@ fig.tight_layout(); fig.savefig("convergence.png", dpi=100)
           if (interior[i])
             k_sum += curv.gaussian[i] * curv.area[i], h_sum += curv.mean[i] * curv.area[i],
               a_sum += curv.area[i];
+        log << "  relaxed mid-surface, interior (2 edges from the rim): mean K "
+            << (a_sum > 0 ? k_sum / a_sum : 0.) << ", mean H " << (a_sum > 0 ? h_sum / a_sum : 0.)
+            << std::endl;
         auto &stats = context.statistics();
         stats.add("stage", stage);
         stats.add("time", time);
