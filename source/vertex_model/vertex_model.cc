@@ -88,7 +88,7 @@ namespace topofem::vertex_model
 
     double        t = 0, dt = params.time_step, last_dt = 0;
     unsigned long step = 0;
-    unsigned int  t1_total = 0, t1_since = 0, frame = 0, rejected = 0;
+    unsigned int  t1_total = 0, t1_since = 0, frame = 0, rejected = 0, steps_at_minimum = 0;
     if (restart)
       {
         t        = restart->time;
@@ -188,6 +188,31 @@ namespace topofem::vertex_model
         rejected += r.rejected;
         if (params.integrator == IntegratorKind::dormand_prince && r.dt_taken >= dt_try * (1 - 1e-12))
           dt = r.dt_next;
+        // The adaptive step collapses to its minimum when a cell collapses
+        // (a shrinking triangle would need a T2 extrusion, not implemented).
+        steps_at_minimum = (params.integrator == IntegratorKind::dormand_prince &&
+                            r.dt_taken <= params.dt_min * (1 + 1e-9)) ?
+                             steps_at_minimum + 1 :
+                             0;
+        if (steps_at_minimum >= 100)
+          {
+            const CellGeometry &g = dynamics.geometry();
+            unsigned int smallest = 0;
+            for (unsigned int a = 1; a < g.area.size(); ++a)
+              if (g.area[a] < g.area[smallest])
+                smallest = a;
+            double shortest = 1e300;
+            for (const auto &b : dynamics.network().bonds)
+              shortest = std::min(shortest, norm(s.x[b.v1] - s.x[b.v0]));
+            throw std::runtime_error(
+              "the adaptive time step stayed at its minimum for 100 steps at t = " + std::to_string(t) +
+              " (shortest bond " + std::to_string(shortest) + ", smallest cell " + std::to_string(smallest) +
+              " with " + std::to_string(dynamics.network().n_sides(smallest)) + " sides and area " +
+              std::to_string(g.area[smallest]) +
+              "): most likely a bond shrinks to zero but cannot be exchanged (its T1 is refused: a "
+              "three-sided cell, cells already neighbours, or the exchange would fold a cell), or a "
+              "cell collapses (T2 extrusion is not implemented)");
+          }
         ++step;
         if (params.noise_off_time < 0 || t < params.noise_off_time)
           dynamics.apply_noise(s, r.dt_taken, rng);
