@@ -104,8 +104,10 @@ it = [int(r["iteration"]) for r in rows]
 fig, ax = plt.subplots(1, 2, figsize=(10, 4))
 e = [float(r["energy"]) for r in rows]
 e_min = min(e)
-ax[0].semilogy(it, [max(v - e_min, 1e-300) for v in e] if e_min > 0 else e)
-ax[0].set_xlabel("iteration"); ax[0].set_ylabel("E - E_final" if e_min > 0 else "E")
+floor = max(abs(e_min) * 1e-16, 1e-300)  # round-off of E
+if len(e) > 1:
+    ax[0].semilogy(it[:-1], [max(v - e_min, floor) for v in e[:-1]])
+ax[0].set_xlabel("iteration"); ax[0].set_ylabel("E - E_min")
 ax[1].semilogy(it, [float(r["max force"]) for r in rows])
 ax[1].set_xlabel("iteration"); ax[1].set_ylabel("max nodal force")
 fig.suptitle("spring lattice relaxation (%s)" % (sys.argv[1] if len(sys.argv) > 1 else ""))
