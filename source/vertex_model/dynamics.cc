@@ -212,13 +212,12 @@ namespace topofem::vertex_model
         for (unsigned int k = begin; k < end; ++k)
           c += x[net.corner_vertex[k]];
         c *= 1.0 / (end - begin);
-        if (!act.sphere_constraint)
-          for (unsigned int k = begin; k < end; ++k)
-            va += cross(x[net.corner_vertex[k]] - c, x[net.corner_vertex[k + 1 == end ? begin : k + 1]] - c);
-        const Vec3 up = act.sphere_constraint ? c : va;
         for (unsigned int k = begin; k < end; ++k)
-          if (dot(cross(x[net.corner_vertex[k]] - c, x[net.corner_vertex[k + 1 == end ? begin : k + 1]] - c), up) <= 0)
-            return false;
+          va += cross(x[net.corner_vertex[k]] - c, x[net.corner_vertex[k + 1 == end ? begin : k + 1]] - c);
+        // On the sphere the outward direction is the centre; an open tissue
+        // is only checked for a vanishing vector area.
+        if (act.sphere_constraint ? dot(va, c) <= 0 : norm(va) == 0)
+          return false;
       }
     return true;
   }

@@ -92,9 +92,9 @@ namespace topofem::vertex_model
     void
     project(State &state) const;
 
-    // True if no cell is folded at positions x: every fan triangle (centre,
-    // X_i, X_i+1) turns counter-clockwise about the cell's outward direction
-    // (its centre on the sphere, its vector area otherwise).
+    // True if no cell is inverted at positions x: each cell's vector area
+    // points along its centre (sphere); the criterion of
+    // Tissue::check_invariants. Non-convex cells are allowed.
     bool
     cells_upright(const std::vector<Vec3> &x) const;
 
