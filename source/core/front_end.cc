@@ -20,8 +20,12 @@ namespace topofem
     void
     declare_top_level(dealii::ParameterHandler &prm)
     {
+      // Stokes by default; a build without the FE areas defaults to its first model.
+      const auto &models = ModelRegistry::all();
+      const std::string default_model =
+        models.count("Stokes") || models.empty() ? "Stokes" : models.begin()->first;
       prm.declare_entry("Model",
-                        "Stokes",
+                        default_model,
                         dealii::Patterns::Selection(ModelRegistry::names_pattern()),
                         "The model to run." + ModelRegistry::documentation());
       prm.declare_entry("Dimension",

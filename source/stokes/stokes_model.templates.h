@@ -510,6 +510,8 @@ namespace topofem
         stats.add("Setup time", setup_time);
         stats.add("Assembly time", assembly_time);
         stats.add("Solve time", solve_time);
+        stats.add("Preconditioner setup time", report.preconditioner_setup_time);
+        stats.add("Iteration time", report.iteration_time);
         stats.add("Wall time", wall.wall_time());
         Utilities::System::MemoryStats memory;
         Utilities::System::get_memory_stats(memory);

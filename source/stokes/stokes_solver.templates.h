@@ -1,6 +1,7 @@
 #pragma once
 // Implementation of StokesSolver; instantiated in stokes_solver_2d.cc and _3d.cc.
 #include <deal.II/base/quadrature_lib.h>
+#include <deal.II/base/timer.h>
 #include <deal.II/dofs/dof_renumbering.h>
 #include <deal.II/dofs/dof_tools.h>
 #include <deal.II/fe/fe_q.h>
@@ -50,7 +51,7 @@ namespace topofem
       vmult(TrilinosWrappers::MPI::BlockVector &dst, const TrilinosWrappers::MPI::BlockVector &src) const
       {
         {
-          SolverControl control(1000, 1e-6 * src.block(1).l2_norm());
+          SolverControl control(1000, 1e-3 * src.block(1).l2_norm());
           SolverCG<TrilinosWrappers::MPI::Vector> cg(control);
           dst.block(1) = 0;
           if (src.block(1).l2_norm() > 0)
@@ -256,6 +257,9 @@ namespace topofem
     std::vector<double>                  q_eps(dofs_per_cell);
     std::vector<Tensor<2, dim>>          grad_phi(dofs_per_cell);
     const bool anisotropic = bool(data.anisotropic_viscosity) && bool(data.order_tensor);
+    std::vector<bool> is_pressure(dofs_per_cell);
+    for (unsigned int k = 0; k < dofs_per_cell; ++k)
+      is_pressure[k] = fe.system_to_component_index(k).first == dim;
     const FEValuesExtractors::Vector     velocities(0);
     const FEValuesExtractors::Scalar     pressure(dim);
 
@@ -288,15 +292,22 @@ namespace topofem
                 }
               for (unsigned int i = 0; i < dofs_per_cell; ++i)
                 {
+                  // Shape functions are primitive: each belongs to one component,
+                  // so only the nonzero couplings are computed.
                   for (unsigned int j = 0; j <= i; ++j)
-                    {
-                      cell_matrix(i, j) += (2 * eta * (eps_phi[i] * eps_phi[j]) -
-                                            div_phi[i] * phi_p[j] - phi_p[i] * div_phi[j]) * JxW;
-                      if (anisotropic)
-                        cell_matrix(i, j) += c * q_eps[i] * q_eps[j] * JxW;
-                      if (with_mass_matrix)
-                        cell_mass(i, j) += phi_p[i] * phi_p[j] / eta * JxW;
-                    }
+                    if (!is_pressure[i] && !is_pressure[j])
+                      {
+                        cell_matrix(i, j) += 2 * eta * (eps_phi[i] * eps_phi[j]) * JxW;
+                        if (anisotropic)
+                          cell_matrix(i, j) += c * q_eps[i] * q_eps[j] * JxW;
+                      }
+                    else if (is_pressure[i] && is_pressure[j])
+                      {
+                        if (with_mass_matrix)
+                          cell_mass(i, j) += phi_p[i] * phi_p[j] / eta * JxW;
+                      }
+                    else
+                      cell_matrix(i, j) -= (div_phi[i] * phi_p[j] + phi_p[i] * div_phi[j]) * JxW;
                   cell_rhs(i) += phi_u[i] * f * JxW;
                   if (data.extra_stress)
                     cell_rhs(i) -= scalar_product(stress, grad_phi[i]) * JxW;
@@ -385,6 +396,7 @@ namespace topofem
   StokesSolver<dim>::solve_iteratively()
   {
     StokesSolveReport report;
+    Timer             timer;
 
     TrilinosWrappers::PreconditionAMG velocity_amg;
     {
@@ -400,6 +412,8 @@ namespace topofem
     TrilinosWrappers::PreconditionJacobi mass_jacobi;
     mass_jacobi.initialize(schur_preconditioner_matrix.block(1, 1));
 
+    report.preconditioner_setup_time = timer.wall_time();
+    timer.restart();
     const internal::BlockSchurPreconditioner preconditioner(system_matrix,
                                                             schur_preconditioner_matrix.block(1, 1),
                                                             velocity_amg, mass_jacobi,
@@ -428,6 +442,7 @@ namespace topofem
       {
         throw std::runtime_error(internal::failure_message(e, report.initial_residual, required));
       }
+    report.iteration_time            = timer.wall_time();
     report.outer_iterations          = report.initial_residual > required ? control.last_step() : 0;
     report.final_residual            = report.initial_residual > required ? control.last_value() : report.initial_residual;
     report.inner_velocity_iterations = preconditioner.velocity_iterations;

@@ -68,6 +68,7 @@ namespace topofem
     unsigned int inner_velocity_iterations = 0;
     unsigned int inner_schur_iterations = 0;
     double       initial_residual = 0, final_residual = 0;
+    double       preconditioner_setup_time = 0, iteration_time = 0; // wall seconds
   };
 
   template <int dim>
