@@ -5,9 +5,6 @@ topofem_add_unit_test(lattice_topospam_dome topospam_dome.cc LIBRARIES ${libs})
 topofem_add_unit_test(lattice_topospam_replay topospam_replay.cc LIBRARIES ${libs})
 
 
-add_executable(lattice_scene_driver scene_driver.cc)
-deal_ii_setup_target(lattice_scene_driver)
-target_link_libraries(lattice_scene_driver -Wl,--no-as-needed ${libs} -Wl,--as-needed)
 topofem_add_unit_test(lattice_affine affine.cc LIBRARIES ${libs})
 topofem_add_unit_test(lattice_cone cone.cc LIBRARIES ${libs})
 topofem_add_unit_test(lattice_swelling swelling.cc LIBRARIES ${libs})
@@ -15,24 +12,9 @@ topofem_add_unit_test(lattice_bilayer bilayer.cc LIBRARIES ${libs})
 topofem_add_unit_test(lattice_curvature curvature.cc LIBRARIES ${libs})
 topofem_add_unit_test(lattice_relaxers relaxers.cc LIBRARIES ${libs})
 
-# Scenes run through `topofem` when the FEM area is built; in subset builds
-# (core;spring_lattice) through lattice_scene_driver, since the front end's
-# default model (Stokes) lives in the FEM area.
 set(check ${TOPOFEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_scene.py)
 function(lattice_scene_test name scene)
-  cmake_parse_arguments(T "" "" "CHECK;LABELS" ${ARGN})
-  if(TARGET topofem_fem)
-    topofem_add_scene_test(${name} ${CMAKE_SOURCE_DIR}/prm/${scene} CHECK ${T_CHECK} LABELS ${T_LABELS})
-  else()
-    set(out ${CMAKE_CURRENT_BINARY_DIR}/${name})
-    add_test(NAME ${name}
-             COMMAND ${CMAKE_COMMAND} -DOUT=${out} -DSCENE=${CMAKE_SOURCE_DIR}/prm/${scene}
-                     "-DRUN=$<TARGET_FILE:lattice_scene_driver>" "-DCHECK=${T_CHECK}"
-                     -P ${CMAKE_SOURCE_DIR}/tests/run_scene.cmake)
-    if(T_LABELS)
-      set_tests_properties(${name} PROPERTIES LABELS "${T_LABELS}")
-    endif()
-  endif()
+  topofem_add_scene_test(${name} ${CMAKE_SOURCE_DIR}/prm/${scene} ${ARGN})
 endfunction()
 
 lattice_scene_test(lattice_scene_cone cone.prm CHECK ${check} cone 1.25 1 2)

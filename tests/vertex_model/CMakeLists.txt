@@ -4,25 +4,6 @@
 
 set(VM_LIBS topofem_vertex_model topofem_core)
 
-add_executable(vertex_scene_driver scene_driver.cc)
-deal_ii_setup_target(vertex_scene_driver)
-target_link_libraries(vertex_scene_driver -Wl,--no-as-needed ${VM_LIBS} -Wl,--as-needed)
-
-# vertex_scene_test(name scene.prm CHECK command... [LABELS ...]) as
-# topofem_add_scene_test, but run by vertex_scene_driver.
-function(vertex_scene_test name scene)
-  cmake_parse_arguments(T "" "" "CHECK;LABELS" ${ARGN})
-  set(out ${CMAKE_CURRENT_BINARY_DIR}/${name})
-  string(REPLACE "@OUT@" "${out}" check "${T_CHECK}")
-  add_test(NAME ${name}
-           COMMAND ${CMAKE_COMMAND} -DOUT=${out} -DSCENE=${scene}
-                   "-DRUN=$<TARGET_FILE:vertex_scene_driver>" "-DCHECK=${check}"
-                   -P ${CMAKE_SOURCE_DIR}/tests/run_scene.cmake)
-  if(T_LABELS)
-    set_tests_properties(${name} PROPERTIES LABELS "${T_LABELS}")
-  endif()
-endfunction()
-
 topofem_add_unit_test(vertex_geometry_and_forces geometry_and_forces.cc LIBRARIES ${VM_LIBS})
 topofem_add_unit_test(vertex_rotation rotation.cc LIBRARIES ${VM_LIBS})
 topofem_add_unit_test(vertex_t1_transitions t1_transitions.cc LIBRARIES ${VM_LIBS})
@@ -30,14 +11,14 @@ topofem_add_unit_test(vertex_readers readers.cc LIBRARIES ${VM_LIBS})
 
 set(CHECK ${TOPOFEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_statistics.py)
 # Single hexagon: area deviation decays at sqrt(3) K A0 / xi = 1.2 sqrt(3).
-vertex_scene_test(vertex_hexagon_relaxation ${CMAKE_SOURCE_DIR}/prm/hexagon_relaxation.prm
+topofem_add_scene_test(vertex_hexagon_relaxation ${CMAKE_SOURCE_DIR}/prm/hexagon_relaxation.prm
   CHECK ${CHECK} decay-rate "rms area deviation" 2.0784610 0.005)
 topofem_add_unit_test(vertex_model_runs model_runs.cc LIBRARIES ${VM_LIBS})
 # The organoid scene (TopoSPAM's runcard): Omega_z follows the torque balance
 # (3/2)(Nc/Nv) F Phi/(xi R) within 4% (|c_a| < R by ~(l/2R)^2 ~ 2% and the
 # moment of inertia sum (R^2 I - X X^T) is (2/3) Nv R^2 I only on average), and
 # the torque identity holds to round-off at every step.
-vertex_scene_test(vertex_organoid_rotation ${CMAKE_SOURCE_DIR}/prm/organoid_rotation.prm
+topofem_add_scene_test(vertex_organoid_rotation ${CMAKE_SOURCE_DIR}/prm/organoid_rotation.prm
   CHECK ${CHECK} rotation-rate 0.04 200 396 0.02 1 3.9894228 -- max "max torque residual" 1e-12)
 
 # Benchmarks (not in CI): sources in benchmarks/vertex_model/.
