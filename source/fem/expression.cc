@@ -24,6 +24,18 @@ namespace topofem
     return parts;
   }
 
+  std::string
+  first_components(const std::string &text, const unsigned int n)
+  {
+    const auto parts = split_list(text, ';');
+    if (parts.size() <= n)
+      return text;
+    std::string s;
+    for (unsigned int i = 0; i < n; ++i)
+      s += (i ? "; " : "") + parts[i];
+    return s;
+  }
+
   std::vector<unsigned int>
   parse_boundary_ids(const std::string &entry, const std::string &text)
   {

@@ -31,21 +31,6 @@ namespace topofem
     prm.leave_subsection();
   }
 
-  namespace
-  {
-    // Drops the components beyond dim so that 2D scenes may keep 3D defaults.
-    std::string
-    first_components(const std::string &text, unsigned int n)
-    {
-      const auto parts = split_list(text, ';');
-      if (parts.size() <= n)
-        return text;
-      std::string s;
-      for (unsigned int i = 0; i < n; ++i)
-        s += (i ? "; " : "") + parts[i];
-      return s;
-    }
-  } // namespace
 
   template <int dim>
   void

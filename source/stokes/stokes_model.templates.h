@@ -172,25 +172,15 @@ namespace topofem
     velocity_degree = prm.get_integer("Velocity degree");
     const std::string viscosity = prm.get("Viscosity");
     viscosity_expression = parse_expression<dim>("Stokes/Viscosity", viscosity, 1);
-    {
-      auto parts = split_list(prm.get("Body force"), ';');
-      parts.resize(std::min<std::size_t>(parts.size(), dim));
-      std::string text;
-      for (std::size_t i = 0; i < parts.size(); ++i)
-        text += (i ? "; " : "") + parts[i];
-      body_force_expression = parse_expression<dim>("Stokes/Body force", text, dim);
-    }
+    body_force_expression =
+      parse_expression<dim>("Stokes/Body force", first_components(prm.get("Body force"), dim), dim);
     solver_parameters.parse_parameters(prm);
     if (prm.get("Anisotropic viscosity") != "0")
       {
         anisotropic_expression = parse_expression<dim>("Stokes/Anisotropic viscosity",
                                                        prm.get("Anisotropic viscosity"), 1);
-        auto parts = split_list(prm.get("Director"), ';');
-        parts.resize(std::min<std::size_t>(parts.size(), dim));
-        std::string text;
-        for (std::size_t i = 0; i < parts.size(); ++i)
-          text += (i ? "; " : "") + parts[i];
-        director_expression = parse_expression<dim>("Stokes/Director", text, dim);
+        director_expression =
+          parse_expression<dim>("Stokes/Director", first_components(prm.get("Director"), dim), dim);
       }
 
     prm.enter_subsection("Mesh refinement");

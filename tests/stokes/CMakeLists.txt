@@ -5,9 +5,11 @@ set(S ${CMAKE_CURRENT_SOURCE_DIR})
 set(CHECK ${TOPOFEM_PYTHON} ${CMAKE_SOURCE_DIR}/tests/check_table.py convergence.csv)
 set(COMPARE ${TOPOFEM_PYTHON} ${CMAKE_SOURCE_DIR}/tests/compare_tables.py)
 
-foreach(case step56_2d step56_3d taylor_couette_gmsh)
-  topofem_add_scene_test(stokes_${case} ${S}/${case}.prm
-    CHECK sh -c "${CHECK} 'u L2 rate' --min 2.8 --rows 2 && ${CHECK} 'u H1 rate' --min 1.8 --rows 2 && ${CHECK} 'p L2 rate' --min 1.8 --rows 2")
+set(OPTIMAL_RATES sh -c "${CHECK} 'u L2 rate' --min 2.8 --rows 2 && ${CHECK} 'u H1 rate' --min 1.8 --rows 2 && ${CHECK} 'p L2 rate' --min 1.8 --rows 2")
+set(ROUND_OFF sh -c "${CHECK} 'u L2 error' --max 1e-10 && ${CHECK} 'u H1 error' --max 1e-9 && ${CHECK} 'p L2 error' --max 1e-9")
+
+foreach(case step56_2d step56_3d taylor_couette_gmsh anisotropic_viscosity)
+  topofem_add_scene_test(stokes_${case} ${S}/${case}.prm CHECK ${OPTIMAL_RATES})
 endforeach()
 
 # Straight-sided cells on the curved walls: the velocity L2 rate saturates at 2.
@@ -15,9 +17,8 @@ topofem_add_scene_test(stokes_taylor_couette_q1_mapping ${S}/taylor_couette_q1_m
   CHECK ${CHECK} "u L2 rate" --min 1.8 --max 2.2 --rows 2)
 
 # Flows in the discrete space: exact to round-off on every level.
-foreach(case poiseuille poiseuille_traction couette_3d)
-  topofem_add_scene_test(stokes_${case} ${S}/${case}.prm
-    CHECK sh -c "${CHECK} 'u L2 error' --max 1e-10 && ${CHECK} 'u H1 error' --max 1e-9 && ${CHECK} 'p L2 error' --max 1e-9")
+foreach(case poiseuille poiseuille_traction couette_3d periodic_free_slip)
+  topofem_add_scene_test(stokes_${case} ${S}/${case}.prm CHECK ${ROUND_OFF})
 endforeach()
 
 # Corner singularity: uniform refinement converges at the singular rate alpha = 0.54
@@ -37,8 +38,6 @@ set_tests_properties(stokes_step56_2d_mpi2 PROPERTIES DEPENDS stokes_step56_2d P
 
 topofem_add_unit_test(stokes_exact_solutions exact_solutions.cc LIBRARIES topofem_fem topofem_core)
 
-topofem_add_scene_test(stokes_periodic_free_slip ${S}/periodic_free_slip.prm
-  CHECK sh -c "${CHECK} 'u L2 error' --max 1e-10 && ${CHECK} 'u H1 error' --max 1e-9 && ${CHECK} 'p L2 error' --max 1e-9")
 topofem_add_scene_test(stokes_step56_2d_direct ${S}/step56_2d_direct.prm
   CHECK ${COMPARE} same ${CMAKE_CURRENT_BINARY_DIR}/stokes_step56_2d/convergence.csv convergence.csv
         "u L2 error" "u H1 error" "p L2 error" --rtol 1e-7)
@@ -51,5 +50,3 @@ topofem_add_scene_test(stokes_output_files ${S}/output_files.prm
 topofem_add_scene_test(stokes_output_hdf5 ${S}/output_hdf5.prm NPROC 2
   CHECK sh -c "grep -q 'solution/solution-00001.h5' solution.xdmf && test -s solution/solution-00001.h5")
 set_tests_properties(stokes_output_hdf5 PROPERTIES PROCESSORS 2)
-topofem_add_scene_test(stokes_anisotropic_viscosity ${S}/anisotropic_viscosity.prm
-  CHECK sh -c "${CHECK} 'u L2 rate' --min 2.8 --rows 2 && ${CHECK} 'u H1 rate' --min 1.8 --rows 2 && ${CHECK} 'p L2 rate' --min 1.8 --rows 2")

@@ -16,6 +16,11 @@ namespace topofem
                    const std::string &text,
                    unsigned int       n_components);
 
+  // The first n of the ';'-separated expressions in text, so that 2D scenes may
+  // keep 3-component defaults.
+  std::string
+  first_components(const std::string &text, unsigned int n);
+
   // Splits "a; b; c" at ';' and trims the parts.
   std::vector<std::string>
   split_list(const std::string &text, char separator);
