@@ -171,8 +171,6 @@ namespace topofem
                                "cannot create the output directory '" + output.string() + "'");
             write_run_header(output, scene, prm);
           }
-        // Let the other ranks see the directory before they write into it.
-        status = dealii::Utilities::MPI::max(status, comm);
       }
     catch (const InputError &e)
       {
@@ -186,6 +184,8 @@ namespace topofem
           std::cerr << "topofem: error: " << e.what() << std::endl;
         status = 1;
       }
+    // One collective call on every rank: it also lets the other ranks see the
+    // directory before they write into it.
     status = dealii::Utilities::MPI::max(status, comm);
     if (status != 0)
       return status;

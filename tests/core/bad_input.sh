@@ -48,6 +48,9 @@ expect duplicate_boundary "set Output directory = out_duplicate_boundary\nsubsec
 expect unknown_field "set Output directory = out_unknown_field\nsubsection Output\n  set Fields = velocity, temperature\nend\n" \
   "unknown field 'temperature'"
 
+expect unwritable_output "set Output directory = /proc/topofem_no_such_dir/out\n" \
+  "unwritable_output.prm:1" "cannot create the output directory"
+
 # A good scene validates without running and without creating its output directory.
 printf 'set Output directory = out_valid\n' > valid.prm
 if "$topofem" --validate valid.prm > valid.out 2>&1 && grep -q valid valid.out && [ ! -e out_valid ]; then
@@ -72,5 +75,5 @@ else
   echo "ok   mpi: error printed once"
 fi
 
-echo "$((15 - failures)) passed, $failures failed"
+echo "$((16 - failures)) passed, $failures failed"
 [ $failures -eq 0 ]
