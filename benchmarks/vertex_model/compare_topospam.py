@@ -20,19 +20,13 @@ import sys
 
 import numpy as np
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "scripts"))
+from topofem_statistics import read_statistics  # noqa: E402
+
 here = os.path.dirname(os.path.abspath(__file__))
 default_ref = os.path.normpath(os.path.join(here, "../../../shared/reference/topospam/vertex_model/organoid_run"))
 
 
-def read_statistics(path):
-    names, rows = [], []
-    for line in open(path):
-        if line.startswith("#"):
-            names.append(line.split(":", 1)[1].strip())
-        elif line.strip():
-            rows.append([float(v) for v in line.split()])
-    data = np.array(rows)
-    return {n: data[:, i] for i, n in enumerate(names)}
 
 
 def rigid_rotation(x, v):

@@ -14,21 +14,13 @@ import sys
 
 import numpy as np
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "scripts"))
+from topofem_statistics import read_statistics  # noqa: E402
+
 here = os.path.dirname(os.path.abspath(__file__))
 base = os.path.normpath(os.path.join(here, "../../prm/organoid_phase_scan.prm"))
 tractions = [0.0, 0.01, 0.02, 0.05, 0.1, 0.2]
 alignments = [0.0, 0.005, 0.05, 0.5]
-
-
-def read(path):
-    names, rows = [], []
-    for line in open(path):
-        if line.startswith("#"):
-            names.append(line.split(":", 1)[1].strip())
-        elif line.strip():
-            rows.append([float(v) for v in line.split()])
-    data = np.array(rows)
-    return {n: data[:, i] for i, n in enumerate(names)}
 
 
 def main(exe, out):
@@ -48,7 +40,7 @@ def main(exe, out):
                 results.append((F, g, float("nan"), float("nan"), float("nan"), float("nan"), "failed"))
                 print(f"F = {F:5.3f}  gamma_p = {g:5.3f}:  run failed (exit code {rc})", flush=True)
                 continue
-            s = read(os.path.join(d, "statistics"))
+            s = read_statistics(os.path.join(d, "statistics"))
             half = s["time"] >= 0.5 * s["time"].max()
             phi = float(np.mean(s["rotational order"][half]))
             omega = float(np.mean(np.abs(s["|Omega|"][half])))

@@ -11,23 +11,16 @@
       with Nc, Nv, F, xi, R passed as NC NV F XI R after RELTOL
 Several checks can be chained with "--": check_statistics.py max A 1 -- max B 2
 """
+import os
 import sys
 import numpy as np
 
-
-def read(path="statistics"):
-    names, rows = [], []
-    for line in open(path):
-        if line.startswith("#"):
-            names.append(line.split(":", 1)[1].strip())
-        elif line.strip():
-            rows.append([float(v) for v in line.split()])
-    data = np.array(rows)
-    return {n: data[:, i] for i, n in enumerate(names)}
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "scripts"))
+from topofem_statistics import read_statistics  # noqa: E402
 
 
 def main(argv):
-    s = read()
+    s = read_statistics()
     kind = argv[1]
     if kind == "decay-rate":
         col, expected, tol = argv[2], float(argv[3]), float(argv[4])
