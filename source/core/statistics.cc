@@ -33,7 +33,20 @@ namespace topofem
   {
     rows.push_back(current);
     current.clear();
-    write();
+    if (std::chrono::steady_clock::now() - last_write > std::chrono::seconds(1))
+      write();
+  }
+
+  void
+  Statistics::flush() const
+  {
+    if (rows_written != rows.size())
+      write();
+  }
+
+  Statistics::~Statistics()
+  {
+    flush();
   }
 
   std::string
@@ -48,6 +61,8 @@ namespace topofem
   {
     if (!writes)
       return;
+    last_write   = std::chrono::steady_clock::now();
+    rows_written = rows.size();
     write_file_atomically(file, [&](std::ostream &out) {
       for (std::size_t c = 0; c < columns.size(); ++c)
         out << "# " << c + 1 << ": " << columns[c] << '\n';

@@ -86,8 +86,15 @@ namespace topofem
 
   template <int dim>
   std::unique_ptr<dealii::FunctionParser<dim>>
-  parse_expression(const std::string &entry, const std::string &text, const unsigned int n_components)
+  parse_expression(const std::string &entry, const std::string &text, const unsigned int n_components,
+                   const std::map<std::string, double> &constants)
   {
+    std::map<std::string, double> all_constants = constants;
+    all_constants["pi"] = M_PI;
+    all_constants["e"]  = M_E;
+    std::string constant_names;
+    for (const auto &[name, value] : all_constants)
+      constant_names += (constant_names.empty() ? "" : ", ") + name;
     const std::vector<std::string> parts = split_list(text, ';');
     if (parts.size() != n_components)
       throw InputError(entry,
@@ -101,7 +108,7 @@ namespace topofem
     std::streambuf    *cerr_buffer = std::cerr.rdbuf(complaint.rdbuf());
     try
       {
-        function->initialize(variables, parts, {{"pi", M_PI}, {"e", M_E}}, true);
+        function->initialize(variables, parts, all_constants, true);
         // muparser reports unknown variables only on evaluation.
         dealii::Vector<double> value(n_components);
         function->vector_value(dealii::Point<dim>(), value);
@@ -113,14 +120,16 @@ namespace topofem
         const auto  begin = why.find("Message:");
         why = begin == std::string::npos ? "syntax error" : why.substr(begin + 8, why.find('\n', begin) - begin - 8);
         throw InputError(entry, "cannot evaluate the expression '" + text + "' (variables " +
-                                  variables + ", constants pi, e):" + why);
+                                  variables + ", constants " + constant_names + "):" + why);
       }
     std::cerr.rdbuf(cerr_buffer);
     return function;
   }
 
   template std::unique_ptr<dealii::FunctionParser<2>>
-  parse_expression<2>(const std::string &, const std::string &, unsigned int);
+  parse_expression<2>(const std::string &, const std::string &, unsigned int,
+                      const std::map<std::string, double> &);
   template std::unique_ptr<dealii::FunctionParser<3>>
-  parse_expression<3>(const std::string &, const std::string &, unsigned int);
+  parse_expression<3>(const std::string &, const std::string &, unsigned int,
+                      const std::map<std::string, double> &);
 } // namespace topofem

@@ -14,6 +14,7 @@
 #include <topofem/core/run_context.h>
 #include <topofem/fem/expression.h>
 #include <topofem/fem/field_output.h>
+#include <topofem/fem/postprocessors.h>
 #include <topofem/stokes/exact_solution.h>
 #include <topofem/stokes/stokes_model.h>
 #include <topofem/stokes/stokes_solver.h>
@@ -28,45 +29,6 @@ namespace topofem
   namespace internal
   {
     inline const std::string stokes_fields = "velocity|pressure|vorticity|partition|error";
-
-    // Vorticity: scalar curl in 2D, the curl vector in 3D.
-    template <int dim>
-    class Vorticity : public DataPostprocessor<dim>
-    {
-    public:
-      void
-      evaluate_vector_field(const DataPostprocessorInputs::Vector<dim> &in,
-                            std::vector<Vector<double>>                &out) const override
-      {
-        for (unsigned int q = 0; q < in.solution_gradients.size(); ++q)
-          {
-            const auto &g = in.solution_gradients[q];
-            if (dim == 2)
-              out[q](0) = g[1][0] - g[0][1];
-            else
-              for (unsigned int d = 0; d < 3; ++d)
-                out[q](d) = g[(d + 2) % 3][(d + 1) % 3] - g[(d + 1) % 3][(d + 2) % 3];
-          }
-      }
-      std::vector<std::string>
-      get_names() const override
-      {
-        return std::vector<std::string>(dim == 2 ? 1 : dim, "vorticity");
-      }
-      std::vector<DataComponentInterpretation::DataComponentInterpretation>
-      get_data_component_interpretation() const override
-      {
-        return std::vector<DataComponentInterpretation::DataComponentInterpretation>(
-          dim == 2 ? 1 : dim,
-          dim == 2 ? DataComponentInterpretation::component_is_scalar
-                   : DataComponentInterpretation::component_is_part_of_vector);
-      }
-      UpdateFlags
-      get_needed_update_flags() const override
-      {
-        return update_gradients;
-      }
-    };
   } // namespace internal
 
   template <int dim>
@@ -359,7 +321,7 @@ namespace topofem
       std::fill(names.begin(), names.begin() + dim, "unused_velocity");
     if (field_output.wants("velocity") || field_output.wants("pressure"))
       data_out.add_data_vector(solver.solution(), names, DataOut<dim>::type_dof_data, kinds);
-    internal::Vorticity<dim> vorticity;
+    Vorticity<dim> vorticity;
     if (field_output.wants("vorticity"))
       data_out.add_data_vector(solver.solution(), vorticity);
     Vector<float> partition(solver.get_dof_handler().get_triangulation().n_active_cells());

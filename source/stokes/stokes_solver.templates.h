@@ -18,6 +18,7 @@
 
 #include <topofem/stokes/stokes_solver.h>
 
+#include <numeric>
 #include <sstream>
 
 namespace topofem
@@ -157,6 +158,25 @@ namespace topofem
       if (!constrained.count(id))
         pressure_nullspace = false;
 
+    find_translation_modes();
+    for (const unsigned int d : translation_directions)
+        {
+          // Pin one unconstrained velocity DoF of component d (the mean is
+          // removed after the solve), chosen on rank 0 and known to all: the
+          // matrix becomes nonsingular and the AMG hierarchy well posed.
+          types::global_dof_index pin = numbers::invalid_dof_index;
+          if (Utilities::MPI::this_mpi_process(communicator) == 0)
+            for (const auto i : velocity_component_dofs[d])
+              if (!constraints.is_constrained(i))
+                {
+                  pin = i;
+                  break;
+                }
+          pin = Utilities::MPI::broadcast(communicator, pin, 0);
+          if (relevant_dofs.is_element(pin) && !constraints.is_constrained(pin))
+            constraints.add_line(pin);
+        }
+
     // A direct solver needs a nonsingular matrix: pin the first pressure DoF
     // (mean-zero normalisation follows the solve).
     pinned_pressure_dof = numbers::invalid_dof_index;
@@ -171,8 +191,86 @@ namespace topofem
 
   template <int dim>
   void
+  StokesSolver<dim>::find_translation_modes()
+  {
+    std::set<types::boundary_id> periodic;
+    for (const PeriodicPair &pair : periodic_pairs)
+      {
+        periodic.insert(pair.boundary_1);
+        periodic.insert(pair.boundary_2);
+      }
+    std::vector<double> free(dim, 1.0);
+    const QGauss<dim - 1> face_quadrature(2);
+    FEFaceValues<dim>     face_values(mapping, fe, face_quadrature, update_normal_vectors);
+    for (const auto &cell : dof_handler.active_cell_iterators())
+      if (cell->is_locally_owned())
+        for (const unsigned int f : cell->face_indices())
+          if (cell->at_boundary(f) && !periodic.count(cell->face(f)->boundary_id()))
+            {
+              if (!boundary_conditions.free_slip.count(cell->face(f)->boundary_id()))
+                {
+                  std::fill(free.begin(), free.end(), 0.0);
+                  continue;
+                }
+              face_values.reinit(cell, f);
+              for (unsigned int q = 0; q < face_quadrature.size(); ++q)
+                for (unsigned int d = 0; d < dim; ++d)
+                  if (std::abs(face_values.normal_vector(q)[d]) > 1e-8)
+                    free[d] = 0;
+            }
+    translation_directions.clear();
+    for (unsigned int d = 0; d < dim; ++d)
+      if (Utilities::MPI::min(free[d], communicator) > 0)
+        translation_directions.push_back(d);
+  }
+
+  template <int dim>
+  template <typename VectorType>
+  void
+  StokesSolver<dim>::remove_net_force(VectorType &rhs) const
+  {
+    // Velocity DoFs come first, so block 0 and the monolithic vector share
+    // their indices.
+    for (unsigned int k = 0; k < translation_directions.size(); ++k)
+      {
+        const unsigned int d     = translation_directions[k];
+        double             force = 0, volume = 0;
+        for (const auto i : velocity_component_dofs[d])
+          {
+            force += rhs[i];
+            volume += translation_weights[k][i];
+          }
+        force  = Utilities::MPI::sum(force, communicator);
+        volume = Utilities::MPI::sum(volume, communicator);
+        for (const auto i : owned[0])
+          rhs[i] -= force / volume * translation_weights[k][i];
+        rhs.compress(VectorOperation::insert);
+      }
+  }
+
+  template <int dim>
+  void
+  StokesSolver<dim>::remove_mean_velocity(BlockVector &solution) const
+  {
+    for (unsigned int k = 0; k < translation_directions.size(); ++k)
+      {
+        const unsigned int d      = translation_directions[k];
+        const double       volume = Utilities::MPI::sum(
+          std::accumulate(translation_weights[k].begin(), translation_weights[k].end(), 0.0), communicator);
+        const double mean = (translation_weights[k] * solution.block(0)) / volume;
+        for (const auto i : velocity_component_dofs[d])
+          solution.block(0)[i] -= mean;
+        solution.compress(VectorOperation::insert);
+      }
+  }
+
+  template <int dim>
+  void
   StokesSolver<dim>::setup_dofs(const double time)
   {
+    velocity_amg.reset();
+    mass_jacobi.reset();
+    direct_factorisation.reset();
     dof_handler.distribute_dofs(fe);
     std::vector<unsigned int> block_of_component(dim + 1, 0);
     block_of_component[dim] = 1;
@@ -185,8 +283,41 @@ namespace topofem
     const IndexSet relevant_dofs = DoFTools::extract_locally_relevant_dofs(dof_handler);
     owned    = {owned_dofs.get_view(0, n_u), owned_dofs.get_view(n_u, n_u + n_p)};
     relevant = {relevant_dofs.get_view(0, n_u), relevant_dofs.get_view(n_u, n_u + n_p)};
+    velocity_component_dofs.clear();
+    for (unsigned int d = 0; d < dim; ++d)
+      velocity_component_dofs.push_back(
+        DoFTools::extract_dofs(dof_handler, fe.component_mask(FEValuesExtractors::Scalar(d))));
 
     make_constraints(time);
+
+    // int phi_i for the velocity DoFs of each translation direction.
+    translation_weights.clear();
+    if (!translation_directions.empty())
+      {
+        BlockVector        weights(owned, communicator);
+        const QGauss<dim>  quadrature = this->quadrature();
+        FEValues<dim>      fe_values(mapping, fe, quadrature, update_values | update_JxW_values);
+        Vector<double>     cell_vector(fe.n_dofs_per_cell());
+        std::vector<types::global_dof_index> dofs(fe.n_dofs_per_cell());
+        for (const unsigned int d : translation_directions)
+          {
+            weights = 0;
+            for (const auto &cell : dof_handler.active_cell_iterators())
+              if (cell->is_locally_owned())
+                {
+                  fe_values.reinit(cell);
+                  cell_vector = 0;
+                  for (unsigned int i = 0; i < fe.n_dofs_per_cell(); ++i)
+                    if (fe.system_to_component_index(i).first == d)
+                      for (unsigned int q = 0; q < quadrature.size(); ++q)
+                        cell_vector(i) += fe_values.shape_value(i, q) * fe_values.JxW(q);
+                  cell->get_dof_indices(dofs);
+                  constraints.distribute_local_to_global(cell_vector, dofs, weights);
+                }
+            weights.compress(VectorOperation::add);
+            translation_weights.push_back(weights.block(0));
+          }
+      }
 
     Table<2, DoFTools::Coupling> coupling(dim + 1, dim + 1), mass_coupling(dim + 1, dim + 1);
     for (unsigned int c = 0; c < dim + 1; ++c)
@@ -228,16 +359,17 @@ namespace topofem
   template <typename MatrixType, typename VectorType>
   void
   StokesSolver<dim>::assemble_into(const Data &data, MatrixType &matrix, VectorType &rhs,
-                                   const bool with_mass_matrix)
+                                   const bool matrix_too, const bool with_mass_matrix)
   {
-    matrix = 0;
-    rhs    = 0;
+    const bool cell_matrices = matrix_too;
+    if (matrix_too)
+      matrix = 0;
+    rhs = 0;
     if (with_mass_matrix)
       schur_preconditioner_matrix = 0;
 
-    const unsigned int degree = fe.degree;
-    const QGauss<dim>     quadrature(degree + 1);
-    const QGauss<dim - 1> face_quadrature(degree + 1);
+    const QGauss<dim>     quadrature = this->quadrature();
+    const QGauss<dim - 1> face_quadrature(fe.degree + 1);
     FEValues<dim>         fe_values(mapping, fe, quadrature,
                             update_values | update_gradients | update_quadrature_points |
                               update_JxW_values);
@@ -256,12 +388,15 @@ namespace topofem
     std::vector<Tensor<1, dim>>          phi_u(dofs_per_cell);
     std::vector<double>                  q_eps(dofs_per_cell);
     std::vector<Tensor<2, dim>>          grad_phi(dofs_per_cell);
-    const bool anisotropic = bool(data.anisotropic_viscosity) && bool(data.order_tensor);
+    const bool anisotropic  = data.cell_coefficients ? data.cell_anisotropic_viscosity
+                                                     : bool(data.anisotropic_viscosity) && bool(data.order_tensor);
+    const bool extra_stress = data.cell_coefficients ? data.cell_extra_stress : bool(data.extra_stress);
     std::vector<bool> is_pressure(dofs_per_cell);
     for (unsigned int k = 0; k < dofs_per_cell; ++k)
       is_pressure[k] = fe.system_to_component_index(k).first == dim;
-    const FEValuesExtractors::Vector     velocities(0);
-    const FEValuesExtractors::Scalar     pressure(dim);
+    const FEValuesExtractors::Vector velocities(0);
+    const FEValuesExtractors::Scalar pressure(dim);
+    std::vector<typename Data::PointCoefficients> coefficients(n_q);
 
     for (const auto &cell : dof_handler.active_cell_iterators())
       if (cell->is_locally_owned())
@@ -270,55 +405,74 @@ namespace topofem
           cell_matrix = 0;
           cell_mass   = 0;
           cell_rhs    = 0;
+          if (data.cell_coefficients)
+            data.cell_coefficients(cell, coefficients);
+          else
+            for (unsigned int q = 0; q < n_q; ++q)
+              {
+                const Point<dim> &x      = fe_values.quadrature_point(q);
+                coefficients[q].viscosity  = data.viscosity(x);
+                coefficients[q].body_force = data.body_force(x);
+                if (anisotropic)
+                  {
+                    coefficients[q].anisotropic_viscosity = data.anisotropic_viscosity(x);
+                    coefficients[q].order_tensor          = data.order_tensor(x);
+                  }
+                if (extra_stress)
+                  coefficients[q].extra_stress = data.extra_stress(x);
+              }
           for (unsigned int q = 0; q < n_q; ++q)
             {
-              const Point<dim>    &x   = fe_values.quadrature_point(q);
-              const double         eta = data.viscosity(x);
-              const Tensor<1, dim> f   = data.body_force(x);
-              const double         JxW = fe_values.JxW(q);
-              const double c = anisotropic ? data.anisotropic_viscosity(x) : 0.0;
-              const SymmetricTensor<2, dim> order = anisotropic ? data.order_tensor(x) : SymmetricTensor<2, dim>();
-              const Tensor<2, dim> stress = data.extra_stress ? data.extra_stress(x) : Tensor<2, dim>();
+              const auto  &coefficient = coefficients[q];
+              const double eta         = coefficient.viscosity;
+              const double JxW         = fe_values.JxW(q);
               for (unsigned int k = 0; k < dofs_per_cell; ++k)
                 {
-                  eps_phi[k] = fe_values[velocities].symmetric_gradient(k, q);
-                  div_phi[k] = fe_values[velocities].divergence(k, q);
-                  phi_u[k]   = fe_values[velocities].value(k, q);
-                  phi_p[k]   = fe_values[pressure].value(k, q);
-                  if (anisotropic)
-                    q_eps[k] = order * eps_phi[k];
-                  if (data.extra_stress)
+                  phi_u[k] = fe_values[velocities].value(k, q);
+                  if (cell_matrices)
+                    {
+                      eps_phi[k] = fe_values[velocities].symmetric_gradient(k, q);
+                      div_phi[k] = fe_values[velocities].divergence(k, q);
+                      phi_p[k]   = fe_values[pressure].value(k, q);
+                      if (anisotropic)
+                        q_eps[k] = coefficient.order_tensor * eps_phi[k];
+                    }
+                  if (extra_stress)
                     grad_phi[k] = fe_values[velocities].gradient(k, q);
                 }
               for (unsigned int i = 0; i < dofs_per_cell; ++i)
                 {
                   // Shape functions are primitive: each belongs to one component,
                   // so only the nonzero couplings are computed.
-                  for (unsigned int j = 0; j <= i; ++j)
-                    if (!is_pressure[i] && !is_pressure[j])
-                      {
-                        cell_matrix(i, j) += 2 * eta * (eps_phi[i] * eps_phi[j]) * JxW;
-                        if (anisotropic)
-                          cell_matrix(i, j) += c * q_eps[i] * q_eps[j] * JxW;
-                      }
-                    else if (is_pressure[i] && is_pressure[j])
-                      {
-                        if (with_mass_matrix)
-                          cell_mass(i, j) += phi_p[i] * phi_p[j] / eta * JxW;
-                      }
-                    else
-                      cell_matrix(i, j) -= (div_phi[i] * phi_p[j] + phi_p[i] * div_phi[j]) * JxW;
-                  cell_rhs(i) += phi_u[i] * f * JxW;
-                  if (data.extra_stress)
-                    cell_rhs(i) -= scalar_product(stress, grad_phi[i]) * JxW;
+                  if (cell_matrices)
+                    {
+                    for (unsigned int j = 0; j <= i; ++j)
+                      if (!is_pressure[i] && !is_pressure[j])
+                        {
+                          cell_matrix(i, j) += 2 * eta * (eps_phi[i] * eps_phi[j]) * JxW;
+                          if (anisotropic)
+                            cell_matrix(i, j) += coefficient.anisotropic_viscosity * q_eps[i] * q_eps[j] * JxW;
+                        }
+                      else if (is_pressure[i] && is_pressure[j])
+                        {
+                          if (with_mass_matrix)
+                            cell_mass(i, j) += phi_p[i] * phi_p[j] / eta * JxW;
+                        }
+                      else
+                        cell_matrix(i, j) -= (div_phi[i] * phi_p[j] + phi_p[i] * div_phi[j]) * JxW;
+                    }
+                  cell_rhs(i) += phi_u[i] * coefficient.body_force * JxW;
+                  if (extra_stress)
+                    cell_rhs(i) -= scalar_product(coefficient.extra_stress, grad_phi[i]) * JxW;
                 }
             }
-          for (unsigned int i = 0; i < dofs_per_cell; ++i)
-            for (unsigned int j = i + 1; j < dofs_per_cell; ++j)
-              {
-                cell_matrix(i, j) = cell_matrix(j, i);
-                cell_mass(i, j)   = cell_mass(j, i);
-              }
+          if (cell_matrices)
+            for (unsigned int i = 0; i < dofs_per_cell; ++i)
+              for (unsigned int j = i + 1; j < dofs_per_cell; ++j)
+                {
+                  cell_matrix(i, j) = cell_matrix(j, i);
+                  cell_mass(i, j)   = cell_mass(j, i);
+                }
 
           if (!boundary_conditions.traction.empty())
             for (const unsigned int f : cell->face_indices())
@@ -336,11 +490,15 @@ namespace topofem
                 }
 
           cell->get_dof_indices(dof_indices);
-          constraints.distribute_local_to_global(cell_matrix, cell_rhs, dof_indices, matrix, rhs);
+          if (matrix_too)
+            constraints.distribute_local_to_global(cell_matrix, cell_rhs, dof_indices, matrix, rhs);
+          else
+            constraints.distribute_local_to_global(cell_rhs, dof_indices, rhs);
           if (with_mass_matrix)
             constraints.distribute_local_to_global(cell_mass, dof_indices, schur_preconditioner_matrix);
         }
-    matrix.compress(VectorOperation::add);
+    if (matrix_too)
+      matrix.compress(VectorOperation::add);
     rhs.compress(VectorOperation::add);
     if (with_mass_matrix)
       schur_preconditioner_matrix.compress(VectorOperation::add);
@@ -348,12 +506,23 @@ namespace topofem
 
   template <int dim>
   void
-  StokesSolver<dim>::assemble(const Data &data)
+  StokesSolver<dim>::assemble(const Data &data, bool matrix_too)
   {
+    // Inhomogeneous constraints lift the boundary values into the right-hand
+    // side through the matrix: it is assembled again (its values, and so the
+    // preconditioner, do not change).
+    const bool new_matrix = matrix_too;
+    matrix_too            = matrix_too || constraints.has_inhomogeneities();
+    if (new_matrix)
+      {
+        velocity_amg.reset();
+        mass_jacobi.reset();
+        direct_factorisation.reset();
+      }
     if (parameters.direct)
-      assemble_into(data, monolithic_matrix, monolithic_rhs, false);
+      assemble_into(data, monolithic_matrix, monolithic_rhs, matrix_too, false);
     else
-      assemble_into(data, system_matrix, system_rhs, true);
+      assemble_into(data, system_matrix, system_rhs, matrix_too, matrix_too);
   }
 
   template <int dim>
@@ -398,27 +567,29 @@ namespace topofem
     StokesSolveReport report;
     Timer             timer;
 
-    TrilinosWrappers::PreconditionAMG velocity_amg;
-    {
-      TrilinosWrappers::PreconditionAMG::AdditionalData amg;
-      DoFTools::extract_constant_modes(dof_handler, fe.component_mask(FEValuesExtractors::Vector(0)),
-                                       amg.constant_modes);
-      amg.elliptic              = true;
-      amg.higher_order_elements = true;
-      amg.smoother_sweeps       = 2;
-      amg.aggregation_threshold = 0.02;
-      velocity_amg.initialize(system_matrix.block(0, 0), amg);
-    }
-    TrilinosWrappers::PreconditionJacobi mass_jacobi;
-    mass_jacobi.initialize(schur_preconditioner_matrix.block(1, 1));
+    if (!velocity_amg)
+      {
+        TrilinosWrappers::PreconditionAMG::AdditionalData amg;
+        DoFTools::extract_constant_modes(dof_handler, fe.component_mask(FEValuesExtractors::Vector(0)),
+                                         amg.constant_modes);
+        amg.elliptic              = true;
+        amg.higher_order_elements = true;
+        amg.smoother_sweeps       = 2;
+        amg.aggregation_threshold = 0.02;
+        velocity_amg = std::make_unique<TrilinosWrappers::PreconditionAMG>();
+        velocity_amg->initialize(system_matrix.block(0, 0), amg);
+        mass_jacobi = std::make_unique<TrilinosWrappers::PreconditionJacobi>();
+        mass_jacobi->initialize(schur_preconditioner_matrix.block(1, 1));
+      }
 
     report.preconditioner_setup_time = timer.wall_time();
     timer.restart();
     const internal::BlockSchurPreconditioner preconditioner(system_matrix,
                                                             schur_preconditioner_matrix.block(1, 1),
-                                                            velocity_amg, mass_jacobi,
+                                                            *velocity_amg, *mass_jacobi,
                                                             parameters.inner_cg_velocity_block);
 
+    remove_net_force(system_rhs.block(0));
     // Start from the current solution, made consistent with the constraints.
     constraints.set_zero(owned_solution);
     BlockVector residual(owned, communicator);
@@ -449,6 +620,7 @@ namespace topofem
     report.inner_schur_iterations    = preconditioner.schur_iterations;
 
     constraints.distribute(owned_solution);
+    remove_mean_velocity(owned_solution);
     normalise_pressure(owned_solution);
     ghosted_solution = owned_solution;
     return report;
@@ -458,17 +630,29 @@ namespace topofem
   StokesSolveReport
   StokesSolver<dim>::solve_directly()
   {
-    StokesSolveReport                  report;
-    TrilinosWrappers::MPI::Vector      x(monolithic_rhs);
-    SolverControl                      control(1, 0);
-    // MUMPS factorises the indefinite saddle-point matrix robustly (KLU loses
-    // accuracy on it beyond some 10^4 unknowns).
-    TrilinosWrappers::SolverDirect     direct(control, TrilinosWrappers::SolverDirect::AdditionalData(false, "Amesos_Mumps"));
-    direct.solve(monolithic_matrix, x, monolithic_rhs);
+    StokesSolveReport             report;
+    TrilinosWrappers::MPI::Vector x(monolithic_rhs);
+    Timer                         timer;
+    if (!direct_factorisation)
+      {
+        // MUMPS factorises the indefinite saddle-point matrix robustly (KLU
+        // loses accuracy on it beyond some 10^4 unknowns); the factorisation is
+        // kept while the matrix is.
+        direct_control       = std::make_unique<SolverControl>(1, 0);
+        direct_factorisation = std::make_unique<TrilinosWrappers::SolverDirect>(
+          *direct_control, TrilinosWrappers::SolverDirect::AdditionalData(false, "Amesos_Mumps"));
+        direct_factorisation->initialize(monolithic_matrix);
+      }
+    report.preconditioner_setup_time = timer.wall_time();
+    timer.restart();
+    remove_net_force(monolithic_rhs);
+    direct_factorisation->solve(x, monolithic_rhs);
+    report.iteration_time = timer.wall_time();
     for (const auto i : x.locally_owned_elements())
       owned_solution(i) = x(i);
     owned_solution.compress(VectorOperation::insert);
     constraints.distribute(owned_solution);
+    remove_mean_velocity(owned_solution);
     normalise_pressure(owned_solution);
     ghosted_solution = owned_solution;
     report.outer_iterations = 1;

@@ -1,6 +1,7 @@
 #pragma once
 // The statistics table of a run: one row per step or cycle, named columns, kept
 // on disk after every row (written atomically) so a killed run loses nothing.
+#include <chrono>
 #include <filesystem>
 #include <map>
 #include <string>
@@ -21,8 +22,16 @@ namespace topofem
     add(const std::string &column, const std::string &value);
 
     // Closes the current row and rewrites the file.
+    // Completes a row. The file is rewritten (atomically) at most once per
+    // second of wall time, so that long runs do not spend their time on it.
     void
     end_row();
+
+    // Writes the file now, with every completed row.
+    void
+    flush() const;
+
+    ~Statistics();
 
     // Writes the table also as CSV (header line, comma-separated).
     void
@@ -47,5 +56,7 @@ namespace topofem
     std::vector<std::string>                        columns;
     std::vector<std::map<std::string, std::string>> rows;
     std::map<std::string, std::string>              current;
+    mutable std::chrono::steady_clock::time_point   last_write{};
+    mutable std::size_t                             rows_written = 0;
   };
 } // namespace topofem

@@ -5,16 +5,19 @@
 #include <deal.II/base/function_parser.h>
 #include <deal.II/base/point.h>
 
+#include <map>
 #include <memory>
 #include <string>
 
 namespace topofem
 {
+  // `constants` adds named numbers (e.g. a model's parameters) to pi and e.
   template <int dim>
   std::unique_ptr<dealii::FunctionParser<dim>>
-  parse_expression(const std::string &entry,
-                   const std::string &text,
-                   unsigned int       n_components);
+  parse_expression(const std::string                   &entry,
+                   const std::string                   &text,
+                   unsigned int                         n_components,
+                   const std::map<std::string, double> &constants = {});
 
   // The first n of the ';'-separated expressions in text, so that 2D scenes may
   // keep 3-component defaults.

@@ -11,6 +11,7 @@
 // or a sparse direct solver for small problems.
 #include <deal.II/base/function.h>
 #include <deal.II/base/parameter_handler.h>
+#include <deal.II/base/quadrature_lib.h>
 #include <deal.II/base/symmetric_tensor.h>
 #include <deal.II/distributed/tria.h>
 #include <deal.II/dofs/dof_handler.h>
@@ -19,6 +20,8 @@
 #include <deal.II/lac/affine_constraints.h>
 #include <deal.II/lac/trilinos_block_sparse_matrix.h>
 #include <deal.II/lac/trilinos_parallel_block_vector.h>
+#include <deal.II/lac/trilinos_precondition.h>
+#include <deal.II/lac/trilinos_solver.h>
 #include <deal.II/lac/trilinos_sparse_matrix.h>
 
 #include <topofem/mesh/mesh.h>
@@ -91,6 +94,23 @@ namespace topofem
       std::function<double(const dealii::Point<dim> &)>                 anisotropic_viscosity;
       std::function<dealii::SymmetricTensor<2, dim>(const dealii::Point<dim> &)> order_tensor;
       std::function<dealii::Tensor<2, dim>(const dealii::Point<dim> &)> extra_stress;
+
+      // Coefficients at one quadrature point.
+      struct PointCoefficients
+      {
+        double                          viscosity             = 0;
+        double                          anisotropic_viscosity = 0;
+        dealii::SymmetricTensor<2, dim> order_tensor;
+        dealii::Tensor<1, dim>          body_force;
+        dealii::Tensor<2, dim>          extra_stress;
+      };
+      // For coefficients that are finite element fields: fills the coefficients
+      // at the points of quadrature() on one cell, and replaces the pointwise
+      // functions above. The flags say which terms it supplies.
+      std::function<void(const typename dealii::Triangulation<dim>::active_cell_iterator &,
+                         std::vector<PointCoefficients> &)>
+           cell_coefficients;
+      bool cell_anisotropic_viscosity = false, cell_extra_stress = false;
     };
 
     StokesSolver(const dealii::parallel::distributed::Triangulation<dim> &triangulation,
@@ -105,8 +125,18 @@ namespace topofem
     void
     setup_dofs(double time = 0);
 
+    // Assembles matrix and right-hand side, or (matrix_too = false, when only
+    // the forcing changed) the right-hand side alone, keeping the matrix and
+    // its preconditioner.
     void
-    assemble(const Data &data);
+    assemble(const Data &data, bool matrix_too = true);
+
+    // The cell quadrature of the assembly (for cell_coefficients).
+    dealii::QGauss<dim>
+    quadrature() const
+    {
+      return dealii::QGauss<dim>(fe.degree + 1);
+    }
 
     // Solves with the current solution as the initial guess; throws
     // std::runtime_error naming initial, final and required residual on failure.
@@ -164,7 +194,7 @@ namespace topofem
 
     template <typename MatrixType, typename VectorType>
     void
-    assemble_into(const Data &data, MatrixType &matrix, VectorType &rhs, bool with_mass_matrix);
+    assemble_into(const Data &data, MatrixType &matrix, VectorType &rhs, bool matrix_too, bool with_mass_matrix);
 
     StokesSolveReport
     solve_iteratively();
@@ -186,6 +216,19 @@ namespace topofem
     dealii::AffineConstraints<double> constraints;
     std::vector<dealii::IndexSet>     owned, relevant;
     bool                              pressure_nullspace = false;
+    // Directions d in which a uniform translation is a null mode (periodic or
+    // free-slip walls parallel to e_d only); the net force along them is
+    // removed from the right-hand side and the mean velocity from the solution.
+    std::vector<unsigned int>                       translation_directions;
+    std::vector<dealii::IndexSet>                   velocity_component_dofs; // owned, per component
+    std::vector<dealii::TrilinosWrappers::MPI::Vector> translation_weights;  // int phi_i, per direction
+    void
+    find_translation_modes();
+    template <typename VectorType>
+    void
+    remove_net_force(VectorType &rhs) const;
+    void
+    remove_mean_velocity(BlockVector &solution) const;
     dealii::types::global_dof_index   pinned_pressure_dof = dealii::numbers::invalid_dof_index;
 
     dealii::TrilinosWrappers::BlockSparseMatrix system_matrix;
@@ -193,5 +236,11 @@ namespace topofem
     dealii::TrilinosWrappers::SparseMatrix      monolithic_matrix;           // direct solver only
     dealii::TrilinosWrappers::MPI::Vector       monolithic_rhs;
     BlockVector                                 system_rhs, owned_solution, ghosted_solution;
+
+    // Kept between solves with the same matrix.
+    std::unique_ptr<dealii::TrilinosWrappers::PreconditionAMG>    velocity_amg;
+    std::unique_ptr<dealii::TrilinosWrappers::PreconditionJacobi> mass_jacobi;
+    std::unique_ptr<dealii::SolverControl>                        direct_control;
+    std::unique_ptr<dealii::TrilinosWrappers::SolverDirect>       direct_factorisation;
   };
 } // namespace topofem

@@ -1,0 +1,153 @@
+#pragma once
+// Parameters of the active polar fluid (subsection "Active fluid"), read once
+// and then fixed: which physics terms a scene enables follows from them.
+#include <deal.II/base/function_parser.h>
+#include <deal.II/base/parameter_handler.h>
+#include <deal.II/base/point.h>
+
+#include <topofem/active_fluid/frank_elasticity.h>
+
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace topofem
+{
+  // Material constants (physics.md §1 names).
+  template <int dim>
+  struct ActiveFluidPhysics
+  {
+    double eta = 1, gamma = 1, nu = 0, zeta = 0, lambda = 0;
+    FrankElasticity<dim> frank;
+    // dmu(x, t); null when the scene is passive (dmu = 0).
+    std::shared_ptr<dealii::FunctionParser<dim>> dmu;
+    // External force density; null when absent.
+    std::shared_ptr<dealii::FunctionParser<dim>> external_force;
+
+    double
+    zeta_eff() const
+    {
+      return zeta + nu * gamma * lambda;
+    }
+    bool
+    active() const
+    {
+      return dmu && zeta_eff() != 0;
+    }
+    // gamma nu^2, the coefficient of the implicit anisotropic viscosity.
+    double
+    anisotropic_viscosity() const
+    {
+      return gamma * nu * nu;
+    }
+    // Names usable as constants in every expression of the scene.
+    std::map<std::string, double>
+    constants() const;
+  };
+
+  // A point (2D) or line along z (3D) defect of the initial polarity angle:
+  // theta += charge * atan2(y - y0, x - x0) + phase.
+  struct PolarityDefect
+  {
+    std::string kind; // aster, vortex, spiral, antivortex
+    double      x0 = 0, y0 = 0, charge = 1, phase = 0;
+  };
+
+  template <int dim>
+  struct InitialPolarity
+  {
+    std::shared_ptr<dealii::FunctionParser<dim>> angle;  // in-plane angle theta(x)
+    std::shared_ptr<dealii::FunctionParser<dim>> vector; // or a vector field (overrides the angle)
+    std::vector<PolarityDefect>                  defects;
+    double       random_amplitude = 0; // uniform angle noise in [-a, a]
+    unsigned int seed             = 1;
+
+    // The unit polarity at x (zero only if the expression is zero there).
+    dealii::Tensor<1, dim>
+    value(const dealii::Point<dim> &x) const;
+  };
+
+  // Polarity boundary conditions per boundary id.
+  enum class Anchoring
+  {
+    initial,      // p keeps its initial value
+    normal,       // p = n
+    tangent,      // p = n rotated by +90 degrees (2D); in 3D the tangential part of the initial p
+    angle,        // p = (cos a, sin a, 0) with a = "Anchoring angle"
+    vector        // p = "Anchoring vector", normalised
+  };
+
+  template <int dim>
+  struct PolarityBoundaryConditions
+  {
+    std::map<unsigned int, Anchoring> strong, weak;
+    double                            weak_strength = 1; // W in F_s = W/2 |p - p0|^2 on the boundary
+    std::shared_ptr<dealii::FunctionParser<dim>> angle, vector;
+  };
+
+  enum class TimeIntegrator
+  {
+    explicit_abm2, // Adams-Bashforth-Moulton 2 predictor-corrector (PECE), explicit
+    imex_bdf2      // BDF2 with the elastic operator implicit, the rest extrapolated
+  };
+
+  struct TimeStepping
+  {
+    TimeIntegrator integrator       = TimeIntegrator::imex_bdf2;
+    double         end_time         = 1;
+    double         initial_step     = 1e-3;
+    double         tolerance        = 1e-5;
+    double         minimum_step     = 1e-12;
+    double         maximum_step     = 1;
+    bool           fixed_step       = false;
+    unsigned int   maximum_steps    = 1000000;
+  };
+
+  struct PolarityRefinement
+  {
+    unsigned int every            = 0; // steps; 0: never
+    double       refine_fraction  = 0.3;
+    double       coarsen_fraction = 0.1;
+    unsigned int minimum_level    = 0;
+    unsigned int maximum_level    = 8;
+  };
+
+  template <int dim>
+  struct ActiveFluidPostprocessors
+  {
+    bool                  mode = false; // Fourier mode of one polarity component
+    dealii::Tensor<1, dim> mode_wave_vector;
+    unsigned int          mode_component = 1;
+    std::shared_ptr<dealii::FunctionParser<dim>> exact_velocity; // relative velocity error
+    bool                  defects = false; // count winding-number defects (2D)
+  };
+
+  // The fields the model can write ("a|b|c").
+  extern const std::string active_fluid_fields;
+
+  // Declares every parameter of the model (also those of the shared parts).
+  void
+  declare_active_fluid_parameters(dealii::ParameterHandler &prm);
+
+  template <int dim>
+  struct ActiveFluidParameters
+  {
+    void
+    parse(dealii::ParameterHandler &prm);
+
+    unsigned int                     polarity_degree = 2, velocity_degree = 2;
+    ActiveFluidPhysics<dim>          physics;
+    InitialPolarity<dim>             initial;
+    PolarityBoundaryConditions<dim>  polarity_bc;
+    TimeStepping                     time;
+    PolarityRefinement               refinement;
+    ActiveFluidPostprocessors<dim>   postprocessors;
+    double                           output_interval = 0;
+    double                           backflow_stabilisation = -1; // < 0: automatic
+    // The Ericksen stress as the body force -(grad p)^T h (its divergence up to
+    // a gradient absorbed in the pressure): makes the semi-discrete energy
+    // balance exact. With traction boundaries the stress form is used instead.
+    bool ericksen_as_body_force = true;
+  };
+} // namespace topofem

@@ -1,0 +1,1327 @@
+#pragma once
+// Implementation of the active polar fluid; instantiated in
+// active_fluid_model_2d.cc and _3d.cc. See active_fluid_model.h for the
+// discretisation.
+#include <deal.II/base/quadrature_lib.h>
+#include <deal.II/base/timer.h>
+#include <deal.II/distributed/grid_refinement.h>
+#include <deal.II/distributed/solution_transfer.h>
+#include <deal.II/dofs/dof_tools.h>
+#include <deal.II/fe/fe_q.h>
+#include <deal.II/fe/fe_system.h>
+#include <deal.II/fe/fe_values.h>
+#include <deal.II/fe/mapping_q.h>
+#include <deal.II/lac/dynamic_sparsity_pattern.h>
+#include <deal.II/lac/solver_cg.h>
+#include <deal.II/lac/solver_control.h>
+#include <deal.II/lac/sparsity_tools.h>
+#include <deal.II/lac/trilinos_precondition.h>
+#include <deal.II/lac/trilinos_sparse_matrix.h>
+#include <deal.II/lac/trilinos_vector.h>
+#include <deal.II/numerics/data_out.h>
+#include <deal.II/numerics/error_estimator.h>
+#include <deal.II/numerics/vector_tools.h>
+
+#include <topofem/active_fluid/active_fluid_model.h>
+#include <topofem/active_fluid/parameters.h>
+#include <topofem/core/input_error.h>
+#include <topofem/core/progress.h>
+#include <topofem/core/run_context.h>
+#include <topofem/fem/field_output.h>
+#include <topofem/fem/postprocessors.h>
+#include <topofem/mesh/mesh.h>
+#include <topofem/stokes/stokes_solver.h>
+
+#include <cmath>
+#include <complex>
+#include <iomanip>
+#include <set>
+#include <sstream>
+
+namespace topofem
+{
+  using namespace dealii;
+
+  namespace internal
+  {
+    // Frank energy density of p (for output).
+    template <int dim>
+    class FrankEnergyDensity : public DataPostprocessorScalar<dim>
+    {
+    public:
+      explicit FrankEnergyDensity(const FrankElasticity<dim> &frank)
+        : DataPostprocessorScalar<dim>("frank_energy", update_values | update_gradients)
+        , frank(frank)
+      {}
+      void
+      evaluate_vector_field(const DataPostprocessorInputs::Vector<dim> &in,
+                            std::vector<Vector<double>>                &out) const override
+      {
+        for (unsigned int q = 0; q < in.solution_values.size(); ++q)
+          {
+            Tensor<1, dim> p;
+            Tensor<2, dim> g;
+            for (unsigned int a = 0; a < dim; ++a)
+              {
+                p[a] = in.solution_values[q](a);
+                g[a] = in.solution_gradients[q][a];
+              }
+            out[q](0) = frank.evaluate(p, g).energy_density;
+          }
+      }
+
+    private:
+      const FrankElasticity<dim> frank;
+    };
+
+    // I - p p / max(|p|^2, 1e-12): the projector onto the plane normal to p,
+    // bounded near defect cores.
+    template <int dim>
+    inline Tensor<2, dim>
+    normal_projector(const Tensor<1, dim> &p)
+    {
+      return unit_symmetric_tensor<dim>() - outer_product(p, p) / std::max(p * p, 1e-12);
+    }
+
+    template <int dim>
+    inline SymmetricTensor<2, dim>
+    order_tensor(const Tensor<1, dim> &p)
+    {
+      return symmetrize(outer_product(p, p)) - (p * p / dim) * unit_symmetric_tensor<dim>();
+    }
+  } // namespace internal
+
+  template <int dim>
+  class ActiveFluidModel : public Model
+  {
+  public:
+    using Vector = TrilinosWrappers::MPI::Vector;
+
+    void
+    parse_parameters(ParameterHandler &prm) override;
+    void
+    run(RunContext &context) override;
+
+  private:
+    // Integrals over the domain at one state, for statistics and the energy balance.
+    struct Diagnostics
+    {
+      double frank_energy = 0, kinetic_energy = 0, max_velocity = 0;
+      double elastic_dissipation = 0, viscous_dissipation = 0, active_power = 0, external_power = 0;
+      double mode_amplitude = 0, velocity_error = 0;
+      unsigned int stokes_iterations = 0;
+      // dF/dt predicted by the energy balance.
+      double
+      energy_rate() const
+      {
+        return -elastic_dissipation - viscous_dissipation + active_power + external_power;
+      }
+    };
+
+    // One evaluation of the right-hand side at a state p (after solving for h and v).
+    struct Evaluation
+    {
+      Vector      rate;          // d_t p at the nodes (M^-1 r)
+      Vector      explicit_part; // IMEX: r + B p / gamma, assembled
+      Vector      assembled;     // r, assembled
+      Diagnostics diagnostics;
+    };
+
+    // Mesh-dependent set-up.
+    void
+    setup_polarity_space();
+    void
+    assemble_constant_matrices();
+    std::vector<std::array<types::global_dof_index, dim>>
+    owned_nodes() const;
+    void
+    apply_strong_anchoring(Vector &p) const;
+    Tensor<1, dim>
+    anchoring_direction(Anchoring kind, const Point<dim> &x, const Tensor<1, dim> &normal) const;
+    void
+    renormalise(Vector &p) const;
+    // max over the nodes of the part of p_new - p_reference normal to p_new:
+    // the local error of a step, blind to the length that renormalisation restores.
+    double
+    step_difference(const Vector &p_new, const Vector &p_reference) const;
+
+    // The pieces of one evaluation.
+    void
+    compute_molecular_field(const Vector &p, double time, double &frank_energy);
+    void
+    solve_flow(double time, Diagnostics &diagnostics);
+    void
+    assemble_rate(double time, bool with_explicit_part, Evaluation &e);
+    void
+    evaluate(const Vector &p, double time, bool with_explicit_part, Evaluation &e);
+    void
+    solve_mass(const Vector &rhs, Vector &x) const;
+
+    // Time integrators: one attempted step of size dt from the state p^n
+    // (with `current` its evaluation); returns the estimated local error
+    // divided by the tolerance and sets p_new (not yet renormalised).
+    double
+    attempt_abm2(double dt, Vector &p_new);
+    double
+    attempt_bdf2(double dt, Vector &p_new);
+    // Extrapolation of the last accepted states to time + dt.
+    void
+    extrapolate(double dt, unsigned int order, Vector &p_predicted) const;
+
+    void
+    adapt_mesh();
+    unsigned int
+    count_defects(const Vector &p) const;
+    void
+    write_output(double time, RunContext &context);
+    void
+    report_startup(std::ostream &log) const;
+
+    ActiveFluidParameters<dim>      prm;
+    Mesh<dim>                       mesh;
+    VelocityBoundaryConditions<dim> velocity_bc;
+    StokesSolverParameters          stokes_parameters;
+    FieldOutput<dim>                field_output;
+
+    std::unique_ptr<parallel::distributed::Triangulation<dim>> triangulation;
+    std::unique_ptr<Mapping<dim>>                              mapping;
+    std::unique_ptr<StokesSolver<dim>>                         stokes;
+    std::unique_ptr<FESystem<dim>>                             fe;
+    std::unique_ptr<DoFHandler<dim>>                           dof_handler;
+    MPI_Comm                                                   communicator;
+
+    IndexSet                          owned_dofs, relevant_dofs;
+    AffineConstraints<double>         increment_constraints; // hanging, periodic, zero on anchored boundaries
+    AffineConstraints<double>         field_constraints;     // hanging, periodic (for h)
+    TrilinosWrappers::SparseMatrix    mass, field_mass, elastic_operator, implicit_matrix;
+    std::unique_ptr<TrilinosWrappers::PreconditionJacobi> mass_preconditioner, field_mass_preconditioner;
+    std::unique_ptr<TrilinosWrappers::PreconditionAMG>    implicit_preconditioner;
+    double                            implicit_matrix_factor = -1;
+    std::vector<std::array<types::global_dof_index, dim>> nodes;
+
+    // p and h (ghosted) of the evaluation in progress.
+    Vector polarity, molecular_field;
+    // The accepted states p^n, p^(n-1), p^(n-2) (owned) and their spacing.
+    Vector       state, state_1, state_2;
+    double       time = 0, dt_1 = 0, dt_2 = 0;
+    unsigned int history_length = 0; // accepted steps since the last (re)start
+    Evaluation   current, previous;  // at p^n and p^(n-1)
+    Evaluation   trial;              // ABM2: at the predictor
+    // The implicit operator is (1 + s) B / gamma: B/gamma relaxes the Frank
+    // energy, and s = gamma (1 + |nu|)^2 / (4 eta) bounds the extra relaxation
+    // by backflow (the flow coupling, extrapolated), so that the explicit
+    // remainder is dominated by the implicit part and SBDF2 stays stable at
+    // any dt (the scalar model y' = -a y_implicit + b y_extrapolated is stable
+    // for 0 <= b < a).
+    double       implicit_scale = 1;
+    bool         stokes_matrix_current = false;
+    bool         stokes_matrix_depends_on_p = false;
+    unsigned int total_rejected = 0;
+  };
+
+
+  template <int dim>
+  void
+  ActiveFluidModel<dim>::parse_parameters(ParameterHandler &handler)
+  {
+    mesh.parse_parameters(handler);
+    velocity_bc.parse_parameters(handler);
+    prm.parse(handler);
+    handler.enter_subsection("Active fluid");
+    stokes_parameters.parse_parameters(handler);
+    field_output.parse_parameters(handler, active_fluid_fields);
+    handler.leave_subsection();
+    if (prm.polarity_degree > prm.velocity_degree)
+      throw InputError("Active fluid/Polarity degree",
+                       "may not exceed the velocity degree (" + std::to_string(prm.velocity_degree) +
+                         "): both share one quadrature");
+    if (!velocity_bc.traction.empty())
+      prm.ericksen_as_body_force = false;
+    stokes_matrix_depends_on_p = prm.physics.anisotropic_viscosity() != 0;
+    const double stabilisation = prm.backflow_stabilisation >= 0
+                                   ? prm.backflow_stabilisation
+                                   : prm.physics.gamma * std::pow(1 + std::abs(prm.physics.nu), 2) / (4 * prm.physics.eta);
+    implicit_scale = (1 + stabilisation) / prm.physics.gamma;
+  }
+
+
+  template <int dim>
+  std::vector<std::array<types::global_dof_index, dim>>
+  ActiveFluidModel<dim>::owned_nodes() const
+  {
+    // The dim DoFs of every locally owned support point.
+    std::map<types::global_dof_index, std::array<types::global_dof_index, dim>> groups;
+    std::vector<types::global_dof_index> dofs(fe->n_dofs_per_cell());
+    const unsigned int n_base = fe->base_element(0).n_dofs_per_cell();
+    for (const auto &cell : dof_handler->active_cell_iterators())
+      if (cell->is_locally_owned())
+        {
+          cell->get_dof_indices(dofs);
+          for (unsigned int j = 0; j < n_base; ++j)
+            {
+              std::array<types::global_dof_index, dim> node;
+              for (unsigned int c = 0; c < dim; ++c)
+                node[c] = dofs[fe->component_to_system_index(c, j)];
+              if (owned_dofs.is_element(node[0]))
+                groups[node[0]] = node;
+            }
+        }
+    std::vector<std::array<types::global_dof_index, dim>> result;
+    for (const auto &[key, node] : groups)
+      result.push_back(node);
+    return result;
+  }
+
+
+  template <int dim>
+  void
+  ActiveFluidModel<dim>::setup_polarity_space()
+  {
+    dof_handler->distribute_dofs(*fe);
+    owned_dofs    = dof_handler->locally_owned_dofs();
+    relevant_dofs = DoFTools::extract_locally_relevant_dofs(*dof_handler);
+
+    field_constraints.clear();
+    field_constraints.reinit(relevant_dofs);
+    DoFTools::make_hanging_node_constraints(*dof_handler, field_constraints);
+    for (const PeriodicPair &pair : mesh.periodic_pairs())
+      DoFTools::make_periodicity_constraints(*dof_handler, pair.boundary_1, pair.boundary_2, pair.direction,
+                                             field_constraints);
+    field_constraints.close();
+
+    increment_constraints.clear();
+    increment_constraints.reinit(relevant_dofs);
+    increment_constraints.merge(field_constraints);
+    std::set<types::boundary_id> anchored;
+    for (const auto &[id, kind] : prm.polarity_bc.strong)
+      anchored.insert(id);
+    if (!anchored.empty())
+      {
+        AffineConstraints<double> dirichlet(relevant_dofs);
+        for (const types::boundary_id id : anchored)
+          DoFTools::make_zero_boundary_constraints(*dof_handler, id, dirichlet);
+        dirichlet.close();
+        increment_constraints.merge(dirichlet, AffineConstraints<double>::left_object_wins);
+      }
+    increment_constraints.close();
+
+    polarity.reinit(owned_dofs, relevant_dofs, communicator);
+    molecular_field.reinit(owned_dofs, relevant_dofs, communicator);
+    state.reinit(owned_dofs, communicator);
+    state_1.reinit(owned_dofs, communicator);
+    state_2.reinit(owned_dofs, communicator);
+    nodes = owned_nodes();
+    assemble_constant_matrices();
+    implicit_matrix_factor = -1;
+    history_length         = 0;
+  }
+
+
+  template <int dim>
+  void
+  ActiveFluidModel<dim>::assemble_constant_matrices()
+  {
+    // Mass matrices (with and without the anchoring rows) and the implicit
+    // elastic operator B (Frank, plus the weak anchoring's W |p|^2 term).
+    auto make_matrix = [&](TrilinosWrappers::SparseMatrix &matrix, const AffineConstraints<double> &constraints) {
+      DynamicSparsityPattern dsp(relevant_dofs);
+      DoFTools::make_sparsity_pattern(*dof_handler, dsp, constraints, false);
+      SparsityTools::distribute_sparsity_pattern(dsp, owned_dofs, communicator, relevant_dofs);
+      matrix.reinit(owned_dofs, owned_dofs, dsp, communicator);
+    };
+    make_matrix(mass, increment_constraints);
+    make_matrix(field_mass, field_constraints);
+    make_matrix(elastic_operator, increment_constraints);
+    make_matrix(implicit_matrix, increment_constraints);
+
+    const QGauss<dim>     quadrature = stokes->quadrature();
+    const QGauss<dim - 1> face_quadrature(prm.velocity_degree + 1);
+    FEValues<dim>         values(*mapping, *fe, quadrature, update_values | update_gradients | update_JxW_values);
+    FEFaceValues<dim>     face_values(*mapping, *fe, face_quadrature, update_values | update_JxW_values);
+    const unsigned int    n = fe->n_dofs_per_cell();
+    FullMatrix<double>    cell_mass(n, n), cell_operator(n, n);
+    std::vector<types::global_dof_index> dofs(n);
+    const FEValuesExtractors::Vector     polarity_components(0);
+    std::vector<Tensor<1, dim>>          phi(n);
+    std::vector<Tensor<2, dim>>          grad_phi(n), flux_phi(n);
+    for (const auto &cell : dof_handler->active_cell_iterators())
+      if (cell->is_locally_owned())
+        {
+          values.reinit(cell);
+          cell_mass     = 0;
+          cell_operator = 0;
+          for (unsigned int q = 0; q < quadrature.size(); ++q)
+            {
+              for (unsigned int k = 0; k < n; ++k)
+                {
+                  phi[k]      = values[polarity_components].value(k, q);
+                  grad_phi[k] = values[polarity_components].gradient(k, q);
+                  flux_phi[k] = prm.physics.frank.implicit_flux(grad_phi[k]);
+                }
+              for (unsigned int i = 0; i < n; ++i)
+                for (unsigned int j = 0; j < n; ++j)
+                  {
+                    cell_mass(i, j) += phi[i] * phi[j] * values.JxW(q);
+                    cell_operator(i, j) += scalar_product(flux_phi[j], grad_phi[i]) * values.JxW(q);
+                  }
+            }
+          for (const unsigned int f : cell->face_indices())
+            if (cell->at_boundary(f) && prm.polarity_bc.weak.count(cell->face(f)->boundary_id()))
+              {
+                face_values.reinit(cell, f);
+                for (unsigned int q = 0; q < face_quadrature.size(); ++q)
+                  for (unsigned int i = 0; i < n; ++i)
+                    for (unsigned int j = 0; j < n; ++j)
+                      cell_operator(i, j) += prm.polarity_bc.weak_strength *
+                                             (face_values[polarity_components].value(i, q) *
+                                              face_values[polarity_components].value(j, q)) *
+                                             face_values.JxW(q);
+              }
+          cell->get_dof_indices(dofs);
+          increment_constraints.distribute_local_to_global(cell_mass, dofs, mass);
+          field_constraints.distribute_local_to_global(cell_mass, dofs, field_mass);
+          increment_constraints.distribute_local_to_global(cell_operator, dofs, elastic_operator);
+        }
+    mass.compress(VectorOperation::add);
+    field_mass.compress(VectorOperation::add);
+    elastic_operator.compress(VectorOperation::add);
+    mass_preconditioner       = std::make_unique<TrilinosWrappers::PreconditionJacobi>();
+    field_mass_preconditioner = std::make_unique<TrilinosWrappers::PreconditionJacobi>();
+    mass_preconditioner->initialize(mass);
+    field_mass_preconditioner->initialize(field_mass);
+  }
+
+
+  template <int dim>
+  Tensor<1, dim>
+  ActiveFluidModel<dim>::anchoring_direction(const Anchoring kind, const Point<dim> &x,
+                                             const Tensor<1, dim> &normal) const
+  {
+    Tensor<1, dim> p;
+    switch (kind)
+      {
+        case Anchoring::initial:
+          p = prm.initial.value(x);
+          break;
+        case Anchoring::normal:
+          p = normal;
+          break;
+        case Anchoring::tangent:
+          if constexpr (dim == 2)
+            {
+              p[0] = -normal[1];
+              p[1] = normal[0];
+            }
+          else
+            {
+              const Tensor<1, dim> p0 = prm.initial.value(x);
+              p                       = p0 - (p0 * normal) * normal;
+              if (p.norm() < 1e-12)
+                p = p0;
+            }
+          break;
+        case Anchoring::angle:
+          {
+            const double a = prm.polarity_bc.angle->value(x);
+            p[0]           = std::cos(a);
+            p[1]           = std::sin(a);
+            break;
+          }
+        case Anchoring::vector:
+          for (unsigned int d = 0; d < dim; ++d)
+            p[d] = prm.polarity_bc.vector->value(x, d);
+          break;
+      }
+    const double norm = p.norm();
+    return norm > 0 ? p / norm : p;
+  }
+
+
+  template <int dim>
+  void
+  ActiveFluidModel<dim>::apply_strong_anchoring(Vector &p) const
+  {
+    // Nodal values on anchored boundaries, from the averaged face normals at
+    // each boundary node (corners get the mean direction). Ghost cells are
+    // included so that every owned node sees all its faces.
+    if (prm.polarity_bc.strong.empty())
+      return;
+    const Quadrature<dim - 1> nodes_on_face(fe->base_element(0).get_unit_face_support_points());
+    FEFaceValues<dim> face_values(*mapping, fe->base_element(0), nodes_on_face,
+                                  update_quadrature_points | update_normal_vectors);
+    struct Node
+    {
+      Point<dim>     x;
+      Tensor<1, dim> normal_sum;
+      Anchoring      kind;
+      std::array<types::global_dof_index, dim> dofs;
+    };
+    std::map<types::global_dof_index, Node> boundary_nodes;
+    std::vector<types::global_dof_index>    face_dofs(fe->n_dofs_per_face());
+    for (const auto &cell : dof_handler->active_cell_iterators())
+      if (cell->is_locally_owned() || cell->is_ghost())
+        for (const unsigned int f : cell->face_indices())
+          if (cell->at_boundary(f) && prm.polarity_bc.strong.count(cell->face(f)->boundary_id()))
+            {
+              face_values.reinit(cell, f);
+              cell->face(f)->get_dof_indices(face_dofs);
+              std::map<unsigned int, std::array<types::global_dof_index, dim>> by_node;
+              for (unsigned int i = 0; i < face_dofs.size(); ++i)
+                {
+                  const auto base = fe->face_system_to_base_index(i);
+                  by_node[base.second][base.first.second] = face_dofs[i];
+                }
+              for (const auto &[j, dofs] : by_node)
+                {
+                  Node &node = boundary_nodes[dofs[0]];
+                  node.x     = face_values.quadrature_point(j);
+                  node.normal_sum += face_values.normal_vector(j);
+                  node.kind = prm.polarity_bc.strong.at(cell->face(f)->boundary_id());
+                  node.dofs = dofs;
+                }
+            }
+    for (const auto &[key, node] : boundary_nodes)
+      if (owned_dofs.is_element(key))
+        {
+          const Tensor<1, dim> value =
+            anchoring_direction(node.kind, node.x, node.normal_sum / std::max(node.normal_sum.norm(), 1e-300));
+          for (unsigned int c = 0; c < dim; ++c)
+            p[node.dofs[c]] = value[c];
+        }
+    p.compress(VectorOperation::insert);
+  }
+
+
+  template <int dim>
+  void
+  ActiveFluidModel<dim>::renormalise(Vector &p) const
+  {
+    for (const auto &node : nodes)
+      {
+        if (increment_constraints.is_constrained(node[0]))
+          continue; // anchored or hanging
+        double norm2 = 0;
+        for (unsigned int c = 0; c < dim; ++c)
+          norm2 += p[node[c]] * p[node[c]];
+        if (norm2 < 1e-20)
+          continue; // an exact defect core stays at p = 0
+        const double scale = 1 / std::sqrt(norm2);
+        for (unsigned int c = 0; c < dim; ++c)
+          p[node[c]] *= scale;
+      }
+    p.compress(VectorOperation::insert);
+    increment_constraints.distribute(p);
+  }
+
+
+  template <int dim>
+  double
+  ActiveFluidModel<dim>::step_difference(const Vector &p_new, const Vector &p_reference) const
+  {
+    double largest = 0;
+    for (const auto &node : nodes)
+      {
+        Tensor<1, dim> p, d;
+        for (unsigned int c = 0; c < dim; ++c)
+          {
+            p[c] = p_new[node[c]];
+            d[c] = p_new[node[c]] - p_reference[node[c]];
+          }
+        largest = std::max(largest, (internal::normal_projector(p) * d).norm());
+      }
+    return Utilities::MPI::max(largest, communicator);
+  }
+
+
+  template <int dim>
+  void
+  ActiveFluidModel<dim>::solve_mass(const Vector &rhs, Vector &x) const
+  {
+    x.reinit(owned_dofs, communicator);
+    SolverControl control(1000, 1e-13 * rhs.l2_norm() + 1e-300);
+    SolverCG<Vector> cg(control);
+    cg.solve(mass, x, rhs, *mass_preconditioner);
+    increment_constraints.set_zero(x);
+    increment_constraints.distribute(x);
+  }
+
+
+  template <int dim>
+  void
+  ActiveFluidModel<dim>::compute_molecular_field(const Vector &p, const double t, double &frank_energy)
+  {
+    // (h, phi) = -int (df/dp . phi + P : grad phi) + oint_anchored (P n) . phi
+    //            - W oint_weak (p - p0) . phi
+    const QGauss<dim>     quadrature = stokes->quadrature();
+    const QGauss<dim - 1> face_quadrature(prm.velocity_degree + 1);
+    FEValues<dim>         values(*mapping, *fe, quadrature, update_values | update_gradients | update_JxW_values);
+    FEFaceValues<dim>     face_values(*mapping, *fe, face_quadrature,
+                                  update_values | update_gradients | update_normal_vectors |
+                                    update_quadrature_points | update_JxW_values);
+    const FEValuesExtractors::Vector components(0);
+    const unsigned int               n = fe->n_dofs_per_cell();
+    dealii::Vector<double>           cell_rhs(n);
+    std::vector<types::global_dof_index> dofs(n);
+    std::vector<Tensor<1, dim>>      p_values(quadrature.size()), p_face(face_quadrature.size());
+    std::vector<Tensor<2, dim>>      p_gradients(quadrature.size()), p_face_gradients(face_quadrature.size());
+    Vector                           rhs(owned_dofs, communicator);
+    double                           energy = 0;
+    (void)t;
+    for (const auto &cell : dof_handler->active_cell_iterators())
+      if (cell->is_locally_owned())
+        {
+          values.reinit(cell);
+          values[components].get_function_values(p, p_values);
+          values[components].get_function_gradients(p, p_gradients);
+          cell_rhs = 0;
+          for (unsigned int q = 0; q < quadrature.size(); ++q)
+            {
+              const auto d = prm.physics.frank.evaluate(p_values[q], p_gradients[q]);
+              energy += d.energy_density * values.JxW(q);
+              for (unsigned int i = 0; i < n; ++i)
+                cell_rhs(i) -= (d.d_p * values[components].value(i, q) +
+                                scalar_product(d.d_grad_p, values[components].gradient(i, q))) *
+                               values.JxW(q);
+            }
+          for (const unsigned int f : cell->face_indices())
+            if (cell->at_boundary(f))
+              {
+                const types::boundary_id id     = cell->face(f)->boundary_id();
+                const bool               strong = prm.polarity_bc.strong.count(id);
+                const auto               weak   = prm.polarity_bc.weak.find(id);
+                if (!strong && weak == prm.polarity_bc.weak.end())
+                  continue;
+                face_values.reinit(cell, f);
+                face_values[components].get_function_values(p, p_face);
+                face_values[components].get_function_gradients(p, p_face_gradients);
+                for (unsigned int q = 0; q < face_quadrature.size(); ++q)
+                  {
+                    Tensor<1, dim> boundary_force; // (P n) or -W (p - p0)
+                    if (strong)
+                      boundary_force = prm.physics.frank.evaluate(p_face[q], p_face_gradients[q]).d_grad_p *
+                                       face_values.normal_vector(q);
+                    else
+                      {
+                        const Tensor<1, dim> p0 = anchoring_direction(weak->second, face_values.quadrature_point(q),
+                                                                      face_values.normal_vector(q));
+                        const Tensor<1, dim> difference = p_face[q] - p0;
+                        energy += 0.5 * prm.polarity_bc.weak_strength * (difference * difference) * face_values.JxW(q);
+                        boundary_force = -prm.polarity_bc.weak_strength * difference;
+                      }
+                    for (unsigned int i = 0; i < n; ++i)
+                      cell_rhs(i) += boundary_force * face_values[components].value(i, q) * face_values.JxW(q);
+                  }
+              }
+          cell->get_dof_indices(dofs);
+          field_constraints.distribute_local_to_global(cell_rhs, dofs, rhs);
+        }
+    rhs.compress(VectorOperation::add);
+    frank_energy = Utilities::MPI::sum(energy, communicator);
+
+    Vector        h(owned_dofs, communicator);
+    SolverControl control(1000, 1e-13 * rhs.l2_norm() + 1e-300);
+    SolverCG<Vector> cg(control);
+    cg.solve(field_mass, h, rhs, *field_mass_preconditioner);
+    field_constraints.distribute(h);
+    molecular_field = h;
+  }
+
+
+  template <int dim>
+  void
+  ActiveFluidModel<dim>::solve_flow(const double t, Diagnostics &diagnostics)
+  {
+    const auto &physics = prm.physics;
+    if (physics.dmu)
+      physics.dmu->set_time(t);
+    if (physics.external_force)
+      physics.external_force->set_time(t);
+    const QGauss<dim> quadrature = stokes->quadrature();
+    FEValues<dim>     values(*mapping, *fe, quadrature, update_values | update_gradients | update_quadrature_points);
+    const FEValuesExtractors::Vector components(0);
+    std::vector<Tensor<1, dim>> p_values(quadrature.size()), h_values(quadrature.size());
+    std::vector<Tensor<2, dim>> p_gradients(quadrature.size());
+    const bool   alignment   = physics.nu != 0;
+    const bool   active      = physics.active();
+    const double c_aniso     = physics.anisotropic_viscosity();
+    const double zeta_eff    = physics.zeta_eff();
+
+    typename StokesSolver<dim>::Data data;
+    data.cell_anisotropic_viscosity = alignment;
+    data.cell_extra_stress          = true;
+    data.cell_coefficients = [&](const typename Triangulation<dim>::active_cell_iterator &tria_cell,
+                                 std::vector<typename StokesSolver<dim>::Data::PointCoefficients> &coefficients) {
+      const typename DoFHandler<dim>::active_cell_iterator cell(&dof_handler->get_triangulation(), tria_cell->level(),
+                                                                tria_cell->index(), dof_handler.get());
+      values.reinit(cell);
+      values[components].get_function_values(polarity, p_values);
+      values[components].get_function_gradients(polarity, p_gradients);
+      values[components].get_function_values(molecular_field, h_values);
+      for (unsigned int q = 0; q < quadrature.size(); ++q)
+        {
+          auto                          &c = coefficients[q];
+          const Tensor<1, dim>          &p = p_values[q];
+          const Tensor<1, dim>          &h = h_values[q];
+          const Tensor<1, dim>           h_perp = internal::normal_projector(p) * h;
+          const SymmetricTensor<2, dim>  order  = internal::order_tensor(p);
+          c.viscosity = physics.eta;
+          if (alignment)
+            {
+              c.anisotropic_viscosity = c_aniso;
+              c.order_tensor          = order;
+            }
+          // Antisymmetric and flow-alignment stresses.
+          const Tensor<2, dim> ph = outer_product(p, h_perp), hp = outer_product(h_perp, p);
+          c.extra_stress = 0.5 * (ph - hp);
+          if (alignment)
+            c.extra_stress += 0.5 * physics.nu * (ph + hp);
+          if (active)
+            c.extra_stress -= zeta_eff * physics.dmu->value(values.quadrature_point(q)) * Tensor<2, dim>(order);
+          c.body_force = Tensor<1, dim>();
+          if (physics.external_force)
+            for (unsigned int d = 0; d < dim; ++d)
+              c.body_force[d] = physics.external_force->value(values.quadrature_point(q), d);
+          if (prm.ericksen_as_body_force)
+            c.body_force -= transpose(p_gradients[q]) * h;
+          else
+            {
+              const Tensor<2, dim> P = physics.frank.evaluate(p, p_gradients[q]).d_grad_p;
+              // sigma_e[a][b] = -P[g][b] d_a p_g
+              c.extra_stress -= transpose(p_gradients[q]) * P;
+            }
+        }
+    };
+    const bool matrix_too = !stokes_matrix_current || stokes_matrix_depends_on_p;
+    stokes->assemble(data, matrix_too);
+    stokes_matrix_current = true;
+    const StokesSolveReport report = stokes->solve();
+    diagnostics.stokes_iterations  = report.outer_iterations;
+  }
+
+
+  template <int dim>
+  void
+  ActiveFluidModel<dim>::assemble_rate(const double t, const bool with_explicit_part, Evaluation &e)
+  {
+    // r_i = int R . phi_i with R = -(v.grad)p - w.p + (I - pp)(h/gamma - nu u.p),
+    // and the diagnostics of the energy balance at this state.
+    const auto       &physics = prm.physics;
+    const QGauss<dim> quadrature = stokes->quadrature();
+    const QGauss<dim - 1> face_quadrature(prm.velocity_degree + 1);
+    FEValues<dim> values(*mapping, *fe, quadrature, update_values | update_gradients | update_quadrature_points |
+                                                      update_JxW_values);
+    FEValues<dim> flow_values(*mapping, stokes->get_fe(), quadrature, update_values | update_gradients);
+    FEFaceValues<dim> face_values(*mapping, *fe, face_quadrature, update_values | update_JxW_values);
+    const FEValuesExtractors::Vector components(0), velocity(0);
+    const unsigned int               n = fe->n_dofs_per_cell();
+    dealii::Vector<double>           cell_rate(n), cell_explicit(n);
+    std::vector<types::global_dof_index> dofs(n);
+    const unsigned int nq = quadrature.size();
+    std::vector<Tensor<1, dim>> p_values(nq), h_values(nq), v_values(nq), p_face(face_quadrature.size());
+    std::vector<Tensor<2, dim>> p_gradients(nq), v_gradients(nq);
+    e.assembled.reinit(owned_dofs, communicator);
+    if (with_explicit_part)
+      e.explicit_part.reinit(owned_dofs, communicator);
+    Diagnostics &d = e.diagnostics;
+    d.elastic_dissipation = d.viscous_dissipation = d.active_power = d.external_power = 0;
+    d.kinetic_energy = d.max_velocity = 0;
+    std::complex<double> mode = 0;
+    double               volume = 0, error2 = 0, exact2 = 0;
+    const double         zeta_eff = physics.zeta_eff();
+    const auto          &flow     = stokes->solution();
+    if (prm.postprocessors.exact_velocity)
+      prm.postprocessors.exact_velocity->set_time(t);
+
+    for (const auto &cell : dof_handler->active_cell_iterators())
+      if (cell->is_locally_owned())
+        {
+          values.reinit(cell);
+          const typename DoFHandler<dim>::active_cell_iterator flow_cell(
+            &dof_handler->get_triangulation(), cell->level(), cell->index(), &stokes->get_dof_handler());
+          flow_values.reinit(flow_cell);
+          values[components].get_function_values(polarity, p_values);
+          values[components].get_function_gradients(polarity, p_gradients);
+          values[components].get_function_values(molecular_field, h_values);
+          flow_values[velocity].get_function_values(flow, v_values);
+          flow_values[velocity].get_function_gradients(flow, v_gradients);
+          cell_rate     = 0;
+          cell_explicit = 0;
+          for (unsigned int q = 0; q < nq; ++q)
+            {
+              const Tensor<1, dim> &p = p_values[q], &h = h_values[q], &v = v_values[q];
+              const Tensor<2, dim> &grad_v = v_gradients[q];
+              const Tensor<2, dim>  strain    = 0.5 * (grad_v + transpose(grad_v));
+              const Tensor<2, dim>  vorticity = 0.5 * (transpose(grad_v) - grad_v); // w_ab = (d_a v_b - d_b v_a)/2
+              const Tensor<2, dim>  projector = internal::normal_projector(p);
+              const Tensor<1, dim>  h_perp    = projector * h;
+              Tensor<1, dim>        rate      = -(p_gradients[q] * v) - vorticity * p + h_perp / physics.gamma;
+              if (physics.nu != 0)
+                rate -= physics.nu * (projector * (strain * p));
+              const double JxW = values.JxW(q);
+              for (unsigned int i = 0; i < n; ++i)
+                cell_rate(i) += rate * values[components].value(i, q) * JxW;
+              if (with_explicit_part)
+                {
+                  const Tensor<2, dim> flux = physics.frank.implicit_flux(p_gradients[q]) * implicit_scale;
+                  for (unsigned int i = 0; i < n; ++i)
+                    cell_explicit(i) += scalar_product(flux, values[components].gradient(i, q)) * JxW;
+                }
+
+              // Energy balance terms (physics.md §1), with q : u as in the operator.
+              const SymmetricTensor<2, dim> order = internal::order_tensor(p);
+              const double q_strain = order * symmetrize(strain);
+              d.elastic_dissipation += (h_perp * h_perp) / physics.gamma * JxW;
+              d.viscous_dissipation +=
+                (2 * physics.eta * scalar_product(strain, strain) + physics.anisotropic_viscosity() * q_strain * q_strain) * JxW;
+              const Point<dim> &x = values.quadrature_point(q);
+              if (physics.active())
+                d.active_power += zeta_eff * physics.dmu->value(x) * q_strain * JxW;
+              if (physics.external_force)
+                for (unsigned int c = 0; c < dim; ++c)
+                  d.external_power += physics.external_force->value(x, c) * v[c] * JxW;
+              d.kinetic_energy += 0.5 * (v * v) * JxW;
+              d.max_velocity = std::max(d.max_velocity, v.norm());
+              volume += JxW;
+              if (prm.postprocessors.mode)
+                mode += p[prm.postprocessors.mode_component] *
+                        std::exp(std::complex<double>(0, -(prm.postprocessors.mode_wave_vector * x))) * JxW;
+              if (prm.postprocessors.exact_velocity)
+                for (unsigned int c = 0; c < dim; ++c)
+                  {
+                    const double exact = prm.postprocessors.exact_velocity->value(x, c);
+                    error2 += (v[c] - exact) * (v[c] - exact) * JxW;
+                    exact2 += exact * exact * JxW;
+                  }
+            }
+          if (with_explicit_part && !prm.polarity_bc.weak.empty())
+            for (const unsigned int f : cell->face_indices())
+              if (cell->at_boundary(f) && prm.polarity_bc.weak.count(cell->face(f)->boundary_id()))
+                {
+                  face_values.reinit(cell, f);
+                  face_values[components].get_function_values(polarity, p_face);
+                  for (unsigned int q = 0; q < face_quadrature.size(); ++q)
+                    for (unsigned int i = 0; i < n; ++i)
+                      cell_explicit(i) += prm.polarity_bc.weak_strength * implicit_scale *
+                                          (p_face[q] * face_values[components].value(i, q)) * face_values.JxW(q);
+                }
+          cell->get_dof_indices(dofs);
+          increment_constraints.distribute_local_to_global(cell_rate, dofs, e.assembled);
+          if (with_explicit_part)
+            {
+              cell_explicit += cell_rate;
+              increment_constraints.distribute_local_to_global(cell_explicit, dofs, e.explicit_part);
+            }
+        }
+    e.assembled.compress(VectorOperation::add);
+    if (with_explicit_part)
+      e.explicit_part.compress(VectorOperation::add);
+    double sums[] = {d.elastic_dissipation, d.viscous_dissipation, d.active_power, d.external_power,
+                     d.kinetic_energy,      volume,                mode.real(),    mode.imag(),
+                     error2,                exact2};
+    Utilities::MPI::sum(ArrayView<const double>(sums, 10), communicator, ArrayView<double>(sums, 10));
+    d.elastic_dissipation = sums[0];
+    d.viscous_dissipation = sums[1];
+    d.active_power        = sums[2];
+    d.external_power      = sums[3];
+    d.kinetic_energy      = sums[4];
+    d.max_velocity        = Utilities::MPI::max(d.max_velocity, communicator);
+    d.mode_amplitude      = 2 * std::abs(std::complex<double>(sums[6], sums[7])) / sums[5];
+    d.velocity_error      = sums[9] > 0 ? std::sqrt(sums[8] / sums[9]) : std::sqrt(sums[8]);
+  }
+
+
+  template <int dim>
+  void
+  ActiveFluidModel<dim>::evaluate(const Vector &p, const double t, const bool with_explicit_part, Evaluation &e)
+  {
+    polarity = p;
+    compute_molecular_field(polarity, t, e.diagnostics.frank_energy);
+    solve_flow(t, e.diagnostics);
+    assemble_rate(t, with_explicit_part, e);
+    solve_mass(e.assembled, e.rate);
+  }
+
+
+  namespace internal
+  {
+    inline bool
+    finite(const TrilinosWrappers::MPI::Vector &v)
+    {
+      return std::isfinite(v.l2_norm());
+    }
+  } // namespace internal
+
+
+
+  template <int dim>
+  void
+  ActiveFluidModel<dim>::extrapolate(const double dt, const unsigned int order, Vector &p) const
+  {
+    // Lagrange extrapolation through the last order + 1 states.
+    p = state;
+    if (order >= 1)
+      {
+        const double w = dt / dt_1;
+        p.sadd(1 + w, -w, state_1);
+      }
+    if (order >= 2)
+      {
+        // Nodes at 0, -dt_1, -(dt_1 + dt_2); evaluate at dt.
+        const double t0 = 0, t1 = -dt_1, t2 = -(dt_1 + dt_2);
+        const double l0 = (dt - t1) * (dt - t2) / ((t0 - t1) * (t0 - t2));
+        const double l1 = (dt - t0) * (dt - t2) / ((t1 - t0) * (t1 - t2));
+        const double l2 = (dt - t0) * (dt - t1) / ((t2 - t0) * (t2 - t1));
+        p = state;
+        p.sadd(l0, l1, state_1);
+        p.add(l2, state_2);
+      }
+  }
+
+
+  template <int dim>
+  double
+  ActiveFluidModel<dim>::attempt_abm2(const double dt, Vector &p_new)
+  {
+    // PECE: AB2 predictor (Euler on the first step), evaluation, AM2
+    // (trapezoidal) corrector. Milne's device estimates the corrector's local
+    // error: (1/6)|p_C - p_P| for AB2/AM2, (1/2)|p_C - p_P| for Euler/trapezoid.
+    const bool first = history_length == 0;
+    Vector     predicted(state);
+    if (first)
+      predicted.add(dt, current.rate);
+    else
+      {
+        const double w = dt / dt_1;
+        predicted.add(dt * (1 + w / 2), current.rate, -dt * w / 2, previous.rate);
+      }
+    if (!internal::finite(predicted))
+      return std::numeric_limits<double>::infinity();
+    evaluate(predicted, time + dt, false, trial);
+    p_new = state;
+    p_new.add(dt / 2, current.rate, dt / 2, trial.rate);
+    if (!internal::finite(p_new))
+      return std::numeric_limits<double>::infinity();
+    return (first ? 0.5 : 1.0 / 6.0) * step_difference(p_new, predicted) / prm.time.tolerance;
+  }
+
+
+  template <int dim>
+  double
+  ActiveFluidModel<dim>::attempt_bdf2(const double dt, Vector &p_new)
+  {
+    // Variable-step SBDF2 for the increment delta = p^(n+1) - p^n:
+    //   (a0 M + dt B/gamma) delta = a2 M (p^n - p^(n-1))
+    //                               + dt [(b0 - 1) N^n - b1 N^(n-1) + r^n],
+    // N = r + B p/gamma the explicit remainder, r the full rate; SBDF1 first.
+    // B/gamma stands for (1 + s) B/gamma (see implicit_scale).
+    // The error estimate compares with the extrapolation of past states (which
+    // carry no stiff transients, unlike an explicit predictor).
+    const unsigned int order = history_length == 0 ? 1 : 2;
+    double             a0 = 1, a2 = 0, b0 = 1, b1 = 0;
+    if (order == 2)
+      {
+        const double w = dt / dt_1;
+        a0             = (1 + 2 * w) / (1 + w);
+        a2             = w * w / (1 + w);
+        b0             = 1 + w;
+        b1             = w;
+      }
+    const double factor = dt * implicit_scale / a0;
+    if (factor != implicit_matrix_factor)
+      {
+        implicit_matrix.copy_from(elastic_operator);
+        implicit_matrix *= factor;
+        implicit_matrix.add(1.0, mass);
+        implicit_preconditioner = std::make_unique<TrilinosWrappers::PreconditionAMG>();
+        TrilinosWrappers::PreconditionAMG::AdditionalData amg;
+        amg.elliptic              = true;
+        amg.higher_order_elements = prm.polarity_degree > 1;
+        amg.n_cycles              = 1;
+        implicit_preconditioner->initialize(implicit_matrix, amg);
+        implicit_matrix_factor = factor;
+      }
+    Vector rhs(owned_dofs, communicator);
+    rhs.add(dt / a0, current.assembled);
+    if (order == 2)
+      {
+        Vector difference(state);
+        difference -= state_1;
+        mass.vmult(rhs, difference);
+        rhs *= a2 / a0;
+        rhs.add(dt * (b0 - 1) / a0, current.explicit_part, -dt * b1 / a0, previous.explicit_part);
+        rhs.add(dt / a0, current.assembled);
+      }
+    increment_constraints.set_zero(rhs);
+    Vector        delta(owned_dofs, communicator);
+    SolverControl control(1000, 1e-12 * rhs.l2_norm() + 1e-300);
+    SolverCG<Vector> cg(control);
+    try
+      {
+        cg.solve(implicit_matrix, delta, rhs, *implicit_preconditioner);
+      }
+    catch (const SolverControl::NoConvergence &)
+      {
+        return std::numeric_limits<double>::infinity();
+      }
+    increment_constraints.distribute(delta);
+    p_new = state;
+    p_new += delta;
+    if (!internal::finite(p_new))
+      return std::numeric_limits<double>::infinity();
+
+    Vector predicted(owned_dofs, communicator);
+    if (history_length >= 2)
+      {
+        extrapolate(dt, 2, predicted);
+        // BDF2 error constant 2/9 against the extrapolation's (dt (dt+dt1) (dt+dt1+dt2))/6, in units of y'''.
+        const double c_corrector = 2.0 / 9.0 * dt * dt * dt;
+        const double c_predictor = dt * (dt + dt_1) * (dt + dt_1 + dt_2) / 6;
+        return c_corrector / (c_corrector + c_predictor) * step_difference(p_new, predicted) /
+               prm.time.tolerance;
+      }
+    if (history_length == 1)
+      extrapolate(dt, 1, predicted);
+    else
+      {
+        predicted = state;
+        predicted.add(dt, current.rate);
+      }
+    return 0.5 * step_difference(p_new, predicted) / prm.time.tolerance;
+  }
+
+
+  template <int dim>
+  void
+  ActiveFluidModel<dim>::adapt_mesh()
+  {
+    // Kelly indicator of p; p moves to the new mesh and the integrator restarts
+    // at first order (its history lives on the old mesh).
+    Vector ghosted(owned_dofs, relevant_dofs, communicator);
+    ghosted = state;
+    dealii::Vector<float> indicators(triangulation->n_active_cells());
+    KellyErrorEstimator<dim>::estimate(*mapping, *dof_handler, QGauss<dim - 1>(prm.polarity_degree + 1), {},
+                                       ghosted, indicators);
+    parallel::distributed::GridRefinement::refine_and_coarsen_fixed_number(
+      *triangulation, indicators, prm.refinement.refine_fraction, prm.refinement.coarsen_fraction);
+    for (const auto &cell : triangulation->active_cell_iterators())
+      if (cell->is_locally_owned())
+        {
+          if (cell->level() >= int(prm.refinement.maximum_level))
+            cell->clear_refine_flag();
+          if (cell->level() <= int(prm.refinement.minimum_level))
+            cell->clear_coarsen_flag();
+        }
+    parallel::distributed::SolutionTransfer<dim, Vector> transfer(*dof_handler);
+    triangulation->prepare_coarsening_and_refinement();
+    transfer.prepare_for_coarsening_and_refinement(ghosted);
+    triangulation->execute_coarsening_and_refinement();
+    stokes->setup_dofs(time);
+    stokes_matrix_current = false;
+    setup_polarity_space();
+    transfer.interpolate(state);
+    increment_constraints.distribute(state);
+    renormalise(state);
+  }
+
+
+  template <int dim>
+  unsigned int
+  ActiveFluidModel<dim>::count_defects(const Vector &p) const
+  {
+    // Winding of p around each cell's vertices (2D): a cell around which the
+    // angle turns by +-2 pi holds a defect.
+    if (dim != 2)
+      return 0;
+    Vector ghosted(owned_dofs, relevant_dofs, communicator);
+    ghosted = p;
+    unsigned int count = 0;
+    const unsigned int order[] = {0, 1, 3, 2};
+    for (const auto &cell : dof_handler->active_cell_iterators())
+      if (cell->is_locally_owned())
+        {
+          double winding = 0;
+          for (unsigned int k = 0; k < 4; ++k)
+            {
+              const unsigned int a = order[k], b = order[(k + 1) % 4];
+              const double       angle_a = std::atan2(ghosted[cell->vertex_dof_index(a, 1)], ghosted[cell->vertex_dof_index(a, 0)]);
+              const double       angle_b = std::atan2(ghosted[cell->vertex_dof_index(b, 1)], ghosted[cell->vertex_dof_index(b, 0)]);
+              winding += std::remainder(angle_b - angle_a, 2 * M_PI);
+            }
+          if (std::abs(winding) > M_PI)
+            ++count;
+        }
+    return Utilities::MPI::sum(count, communicator);
+  }
+
+
+  template <int dim>
+  void
+  ActiveFluidModel<dim>::write_output(const double t, RunContext &context)
+  {
+    if (!field_output.enabled())
+      return;
+    // The fields on the output are those of the state p^n.
+    Vector p(owned_dofs, relevant_dofs, communicator);
+    p = state;
+    DataOut<dim> data_out;
+    data_out.attach_triangulation(*triangulation);
+    const std::vector<DataComponentInterpretation::DataComponentInterpretation> vector_kind(
+      dim, DataComponentInterpretation::component_is_part_of_vector);
+    if (field_output.wants("polarity"))
+      data_out.add_data_vector(*dof_handler, p, std::vector<std::string>(dim, "polarity"), vector_kind);
+    VectorMagnitude<dim> magnitude("polarity_magnitude");
+    if (field_output.wants("polarity magnitude"))
+      data_out.add_data_vector(*dof_handler, p, magnitude);
+    if (field_output.wants("molecular field"))
+      data_out.add_data_vector(*dof_handler, molecular_field, std::vector<std::string>(dim, "molecular_field"),
+                               vector_kind);
+    internal::FrankEnergyDensity<dim> frank(prm.physics.frank);
+    if (field_output.wants("frank energy"))
+      data_out.add_data_vector(*dof_handler, p, frank);
+    std::vector<std::string> flow_names(dim, "velocity");
+    flow_names.emplace_back("pressure");
+    auto flow_kind = vector_kind;
+    flow_kind.push_back(DataComponentInterpretation::component_is_scalar);
+    if (!field_output.wants("velocity"))
+      std::fill(flow_names.begin(), flow_names.begin() + dim, "unused_velocity");
+    if (!field_output.wants("pressure"))
+      flow_names.back() = "unused_pressure";
+    const auto &flow = stokes->solution();
+    if (field_output.wants("velocity") || field_output.wants("pressure"))
+      data_out.add_data_vector(stokes->get_dof_handler(), flow, flow_names, flow_kind);
+    Vorticity<dim>  vorticity;
+    StrainRate<dim> strain_rate;
+    if (field_output.wants("vorticity"))
+      data_out.add_data_vector(stokes->get_dof_handler(), flow, vorticity);
+    if (field_output.wants("strain rate"))
+      data_out.add_data_vector(stokes->get_dof_handler(), flow, strain_rate);
+    dealii::Vector<float> partition(triangulation->n_active_cells());
+    if (field_output.wants("partition"))
+      {
+        partition = Utilities::MPI::this_mpi_process(communicator);
+        data_out.add_data_vector(partition, "partition");
+      }
+    data_out.build_patches(*mapping, field_output.patch_subdivisions(prm.velocity_degree),
+                           DataOut<dim>::curved_inner_cells);
+    field_output.write(data_out, t, context);
+  }
+
+
+  template <int dim>
+  void
+  ActiveFluidModel<dim>::report_startup(std::ostream &log) const
+  {
+    const auto &physics = prm.physics;
+    log << "  active polar fluid, " << dim << "D: mesh " << mesh.description() << ", "
+        << triangulation->n_global_active_cells() << " cells; p Q" << prm.polarity_degree << " ("
+        << dof_handler->n_dofs() << " DoFs), v/Pi Q" << prm.velocity_degree << "/Q" << prm.velocity_degree - 1
+        << " (" << stokes->n_dofs() << " DoFs)\n  terms: viscous (eta " << physics.eta << "), Frank ("
+        << (dim == 2 ? "Ks, Kb = " + std::to_string(physics.frank.splay) + ", " + std::to_string(physics.frank.bend)
+                     : "Ks, Kt, Kb = " + std::to_string(physics.frank.splay) + ", " +
+                         std::to_string(physics.frank.twist) + ", " + std::to_string(physics.frank.bend))
+        << "), rotational viscosity gamma " << physics.gamma << ", antisymmetric and Ericksen stress ("
+        << (prm.ericksen_as_body_force ? "as the body force -(grad p)^T h" : "as a stress") << ")";
+    if (physics.nu != 0)
+      log << ", flow alignment nu " << physics.nu << " with implicit anisotropic viscosity gamma nu^2 = "
+          << physics.anisotropic_viscosity();
+    if (physics.active())
+      log << ", activity zeta_eff = zeta + nu gamma lambda = " << physics.zeta_eff() << " times dmu";
+    else
+      log << "; passive";
+    if (physics.external_force)
+      log << ", external force";
+    log << "\n  polarity boundaries:";
+    if (prm.polarity_bc.strong.empty() && prm.polarity_bc.weak.empty())
+      log << " none anchored";
+    for (const auto &[id, kind] : prm.polarity_bc.strong)
+      log << " " << id << " strong";
+    for (const auto &[id, kind] : prm.polarity_bc.weak)
+      log << " " << id << " weak (W " << prm.polarity_bc.weak_strength << ")";
+    log << "; integrator "
+        << (prm.time.integrator == TimeIntegrator::imex_bdf2
+              ? "IMEX BDF2 (implicit operator (1 + " + std::to_string(implicit_scale * prm.physics.gamma - 1) +
+                  ") B/gamma)"
+              : "explicit ABM2")
+        << (prm.time.fixed_step ? ", fixed dt " : ", adaptive dt from ") << prm.time.initial_step;
+    if (!prm.time.fixed_step)
+      log << ", tolerance " << prm.time.tolerance;
+    log << ", end time " << prm.time.end_time << std::endl;
+  }
+
+
+  template <int dim>
+  void
+  ActiveFluidModel<dim>::run(RunContext &context)
+  {
+    std::ostream &log = context.log();
+    communicator      = context.communicator();
+    triangulation     = std::make_unique<parallel::distributed::Triangulation<dim>>(
+      communicator, typename Triangulation<dim>::MeshSmoothing(Triangulation<dim>::smoothing_on_refinement |
+                                                               Triangulation<dim>::smoothing_on_coarsening));
+    mesh.create(*triangulation);
+    mapping = std::make_unique<MappingQ<dim>>(mesh.mapping_degree(prm.velocity_degree));
+    stokes  = std::make_unique<StokesSolver<dim>>(*triangulation, *mapping, prm.velocity_degree, velocity_bc,
+                                                 mesh.periodic_pairs(), stokes_parameters);
+    fe          = std::make_unique<FESystem<dim>>(FE_Q<dim>(prm.polarity_degree), dim);
+    dof_handler = std::make_unique<DoFHandler<dim>>(*triangulation);
+    stokes->setup_dofs(0);
+    setup_polarity_space();
+
+    // Initial polarity at the nodes, then the anchoring values.
+    {
+      struct Initial : public Function<dim>
+      {
+        const InitialPolarity<dim> &initial;
+        explicit Initial(const InitialPolarity<dim> &initial)
+          : Function<dim>(dim)
+          , initial(initial)
+        {}
+        void
+        vector_value(const Point<dim> &x, dealii::Vector<double> &value) const override
+        {
+          const Tensor<1, dim> p = initial.value(x);
+          for (unsigned int d = 0; d < dim; ++d)
+            value[d] = p[d];
+        }
+      } initial(prm.initial);
+      VectorTools::interpolate(*mapping, *dof_handler, initial, state);
+      apply_strong_anchoring(state);
+      increment_constraints.distribute(state);
+    }
+    report_startup(log);
+
+    Statistics &stats = context.statistics();
+    Progress    progress(log, 0, prm.time.end_time);
+    Timer       wall;
+    unsigned int step = 0, rejected_in_a_row = 0;
+    double       dt = prm.time.initial_step, next_output = prm.output_interval;
+    double       previous_energy = 0, previous_rate = 0;
+
+    evaluate(state, time, prm.time.integrator == TimeIntegrator::imex_bdf2, current);
+    auto record = [&](const double step_dt, const double error) {
+      const Diagnostics &d = current.diagnostics;
+      stats.add("Step", step);
+      stats.add("Time", time);
+      stats.add("dt", step_dt);
+      stats.add("Error estimate", error);
+      stats.add("Rejected steps", total_rejected);
+      stats.add("Frank energy", d.frank_energy);
+      stats.add("Kinetic energy", d.kinetic_energy);
+      stats.add("Max velocity", d.max_velocity);
+      stats.add("Elastic dissipation", d.elastic_dissipation);
+      stats.add("Viscous dissipation", d.viscous_dissipation);
+      stats.add("Active power", d.active_power);
+      // Energy balance over the step: measured dF/dt against the trapezoidal
+      // mean of the predicted rates, relative to the largest term.
+      double residual = 0;
+      if (step > 0)
+        {
+          const double measured  = (d.frank_energy - previous_energy) / step_dt;
+          const double predicted = 0.5 * (previous_rate + d.energy_rate());
+          const double scale     = std::max({std::abs(predicted), d.elastic_dissipation, d.viscous_dissipation,
+                                         std::abs(d.active_power), 1e-300});
+          residual = std::abs(measured - predicted) / scale;
+        }
+      stats.add("Energy balance residual", residual);
+      stats.add("Stokes iterations", d.stokes_iterations);
+      stats.add("Min nodal |p|", [&] {
+        double m = std::numeric_limits<double>::max();
+        for (const auto &node : nodes)
+          {
+            double s = 0;
+            for (unsigned int c = 0; c < dim; ++c)
+              s += state[node[c]] * state[node[c]];
+            m = std::min(m, std::sqrt(s));
+          }
+        return Utilities::MPI::min(m, communicator);
+      }());
+      if (prm.postprocessors.mode)
+        stats.add("Mode amplitude", d.mode_amplitude);
+      if (prm.postprocessors.exact_velocity)
+        stats.add("Velocity error", d.velocity_error);
+      if (prm.postprocessors.defects)
+        stats.add("Defects", count_defects(state));
+      stats.add("Cells", double(triangulation->n_global_active_cells()));
+      stats.add("Wall time", wall.wall_time());
+      stats.end_row();
+      previous_energy = d.frank_energy;
+      previous_rate   = d.energy_rate();
+    };
+    record(0, 0);
+    write_output(time, context);
+
+    const double end = prm.time.end_time;
+    while (time < end * (1 - 1e-12) && step < prm.time.maximum_steps)
+      {
+        dt = std::min({dt, prm.time.maximum_step, end - time});
+        Vector       p_new(owned_dofs, communicator);
+        const double error = prm.time.integrator == TimeIntegrator::imex_bdf2 ? attempt_bdf2(dt, p_new)
+                                                                              : attempt_abm2(dt, p_new);
+        const unsigned int order = history_length == 0 ? 1 : 2;
+        const double exponent = 1.0 / (order + 1);
+        if (!prm.time.fixed_step && !(error <= 1))
+          {
+            ++total_rejected;
+            ++rejected_in_a_row;
+            const double shrink = std::isfinite(error) ? std::max(0.2, 0.9 * std::pow(error, -exponent)) : 0.25;
+            log << "  step " << step + 1 << " at t = " << time << " rejected: dt " << dt
+                << (std::isfinite(error) ? ", error/tolerance " + std::to_string(error) : ", non-finite state")
+                << "; retrying with dt " << dt * shrink << std::endl;
+            dt *= shrink;
+            if (dt < prm.time.minimum_step || rejected_in_a_row > 30)
+              {
+                std::ostringstream why;
+                why << "the time step fell below " << prm.time.minimum_step << " at t = " << time
+                    << " (last error/tolerance " << error << "). The polarity changes faster than the "
+                    << "integrator can follow: activity far above the instability threshold, a mesh too "
+                    << "coarse for the defect cores, or a tolerance too tight. The last good state is in the output.";
+                write_output(time, context);
+                throw std::runtime_error(why.str());
+              }
+            continue;
+          }
+        if (!std::isfinite(error))
+          throw std::runtime_error("non-finite polarity at t = " + std::to_string(time + dt) +
+                                   " with the fixed time step " + std::to_string(dt) +
+                                   "; use a smaller step or the adaptive integrator");
+        rejected_in_a_row = 0;
+        renormalise(p_new);
+        state_2 = state_1;
+        state_1 = state;
+        state   = p_new;
+        dt_2    = dt_1;
+        dt_1    = dt;
+        time += dt;
+        ++step;
+        ++history_length;
+        std::swap(previous, current);
+        evaluate(state, time, prm.time.integrator == TimeIntegrator::imex_bdf2, current);
+        if (!std::isfinite(current.diagnostics.frank_energy) || !std::isfinite(current.diagnostics.max_velocity))
+          throw std::runtime_error("the flow or the elastic energy became non-finite at t = " + std::to_string(time));
+        record(dt, prm.time.fixed_step ? 0 : error);
+
+        const bool last = time >= end * (1 - 1e-12) || step == prm.time.maximum_steps;
+        if (last || prm.output_interval == 0 || time >= next_output * (1 - 1e-12))
+          {
+            write_output(time, context);
+            if (prm.output_interval > 0)
+              while (next_output <= time * (1 + 1e-12))
+                next_output += prm.output_interval;
+          }
+        progress.report(step, time, dt, last);
+
+        if (!prm.time.fixed_step)
+          dt *= std::min(2.0, std::max(0.2, 0.9 * std::pow(std::max(error, 1e-10), -exponent)));
+        if (prm.refinement.every > 0 && step % prm.refinement.every == 0 && !last)
+          {
+            adapt_mesh();
+            evaluate(state, time, prm.time.integrator == TimeIntegrator::imex_bdf2, current);
+          }
+      }
+    log << "  " << step << " steps (" << total_rejected << " rejected), final dt " << dt_1 << ", F "
+        << current.diagnostics.frank_energy << ", max |v| " << current.diagnostics.max_velocity << std::endl;
+    stats.write_csv(context.output_directory() / "statistics.csv");
+    if (!field_output.enabled())
+      context.set_main_result("statistics.csv");
+  }
+} // namespace topofem

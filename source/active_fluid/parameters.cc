@@ -1,0 +1,367 @@
+#include <topofem/active_fluid/parameters.h>
+#include <topofem/core/input_error.h>
+#include <topofem/fem/expression.h>
+#include <topofem/fem/field_output.h>
+#include <topofem/mesh/mesh.h>
+#include <topofem/stokes/stokes_solver.h>
+
+#include <cmath>
+#include <random>
+#include <sstream>
+
+namespace topofem
+{
+  using namespace dealii;
+
+  const std::string active_fluid_fields =
+    "polarity|polarity magnitude|velocity|pressure|vorticity|strain rate|molecular field|"
+    "frank energy|partition";
+
+  void
+  declare_active_fluid_parameters(ParameterHandler &prm)
+  {
+    Mesh<2>::declare_parameters(prm);
+    Mesh<3>::declare_parameters(prm);
+    VelocityBoundaryConditions<2>::declare_parameters(prm);
+
+    prm.enter_subsection("Active fluid");
+    prm.declare_entry("Polarity degree", "2", Patterns::Integer(1, 4),
+                      "Degree of the continuous Lagrange elements of each polarity component "
+                      "(and of the molecular field h, its L2 projection).");
+    prm.declare_entry("Velocity degree", "2", Patterns::Integer(2, 4),
+                      "Degree k+1 of the Taylor-Hood pair Q(k+1)/Q(k) for velocity and pressure.");
+
+    prm.enter_subsection("Physics");
+    prm.declare_entry("eta", "1", Patterns::Double(0), "Shear viscosity (> 0).");
+    prm.declare_entry("gamma", "1", Patterns::Double(0), "Rotational viscosity (> 0).");
+    prm.declare_entry("nu", "0", Patterns::Double(), "Flow-alignment parameter (|nu| > 1: flow aligning).");
+    prm.declare_entry("zeta", "0", Patterns::Double(),
+                      "Active stress coefficient: the active stress is -zeta_eff dmu q with "
+                      "zeta_eff = zeta + nu gamma lambda; zeta dmu > 0 is extensile.");
+    prm.declare_entry("dmu", "0", Patterns::Anything(),
+                      "Chemical potential difference dmu(x, t): an expression in x, y, (z,) t. "
+                      "0 makes the run passive (no active term is assembled).");
+    prm.declare_entry("lambda", "0", Patterns::Double(),
+                      "Active polar coupling; enters only through zeta_eff.");
+    prm.declare_entry("Ks", "1", Patterns::Double(0), "Splay elastic constant.");
+    prm.declare_entry("Kt", "1", Patterns::Double(0), "Twist elastic constant (3D only).");
+    prm.declare_entry("Kb", "1", Patterns::Double(0), "Bend elastic constant.");
+    prm.declare_entry("External force", "0; 0; 0", Patterns::Anything(),
+                      "External force density f_ext: 'Dimension' expressions in x, y, (z,) t.");
+    prm.leave_subsection();
+
+    prm.enter_subsection("Initial polarity");
+    prm.declare_entry("Angle", "0", Patterns::Anything(),
+                      "In-plane angle theta(x, y, z) of p = (cos theta, sin theta, 0). The "
+                      "constants eta, gamma, nu, zeta, lambda, Ks, Kt, Kb, zeta_eff may be used.");
+    prm.declare_entry("Vector", "", Patterns::Anything(),
+                      "If not empty: p(x) as 'Dimension' expressions (normalised at each node); "
+                      "replaces 'Angle'.");
+    prm.declare_entry("Defects", "", Patterns::Anything(),
+                      "Point defects (2D) or line defects along z (3D) added to the angle, "
+                      "separated by ';': 'aster x0 y0', 'vortex x0 y0', 'spiral x0 y0 psi', "
+                      "'antivortex x0 y0' (charge -1). Each adds charge * atan2(y - y0, x - x0) + psi.");
+    prm.declare_entry("Random perturbation", "0", Patterns::Double(0),
+                      "Amplitude a of a uniform random angle perturbation in [-a, a] at each node.");
+    prm.declare_entry("Seed", "1", Patterns::Integer(0),
+                      "Seed of the random perturbation; the value at a node depends only on the "
+                      "seed and the node's position, so runs on any number of processes agree.");
+    prm.leave_subsection();
+
+    prm.enter_subsection("Polarity boundary conditions");
+    prm.declare_entry("Strong anchoring", "", Patterns::Anything(),
+                      "Dirichlet conditions for p, 'id: kind' separated by ','; kinds: initial "
+                      "(keep the initial p), normal, tangent, angle ('Anchoring angle'), vector "
+                      "('Anchoring vector'). Boundaries not listed (and not periodic) are free.");
+    prm.declare_entry("Weak anchoring", "", Patterns::Anything(),
+                      "Robin conditions: the surface energy W/2 |p - p0|^2 on 'id: kind' boundaries "
+                      "(kinds as for strong anchoring).");
+    prm.declare_entry("Anchoring strength", "1", Patterns::Double(0), "W of the weak anchoring.");
+    prm.declare_entry("Anchoring angle", "0", Patterns::Anything(),
+                      "Angle a(x) of the 'angle' anchoring, p = (cos a, sin a, 0).");
+    prm.declare_entry("Anchoring vector", "1; 0; 0", Patterns::Anything(),
+                      "Direction of the 'vector' anchoring: 'Dimension' expressions.");
+    prm.leave_subsection();
+
+    prm.enter_subsection("Time stepping");
+    prm.declare_entry("Integrator", "IMEX BDF2", Patterns::Selection("IMEX BDF2|explicit ABM2"),
+                      "'IMEX BDF2': second-order BDF with the Frank elasticity implicit and the "
+                      "flow coupling extrapolated (stable at dt >> gamma h^2/K); 'explicit ABM2': "
+                      "Adams-Bashforth-Moulton predictor-corrector as in TopoSPAM (two Stokes "
+                      "solves per step, dt ~ gamma h^2/K). Both adapt dt to 'Tolerance'.");
+    prm.declare_entry("End time", "1", Patterns::Double(0), "The run stops at this time.");
+    prm.declare_entry("Initial time step", "1e-3", Patterns::Double(0), "First dt.");
+    prm.declare_entry("Tolerance", "1e-5", Patterns::Double(0),
+                      "Local error per step allowed in max |p| (absolute; p is a unit vector).");
+    prm.declare_entry("Minimum time step", "1e-12", Patterns::Double(0),
+                      "A step that needs a smaller dt stops the run with an explanation.");
+    prm.declare_entry("Maximum time step", "1", Patterns::Double(0), "Upper bound of dt.");
+    prm.declare_entry("Fixed time step", "false", Patterns::Bool(),
+                      "true: every step uses 'Initial time step' (no error control), for time "
+                      "convergence studies.");
+    prm.declare_entry("Maximum steps", "1000000", Patterns::Integer(1), "Step budget of the run.");
+    prm.declare_entry("Backflow stabilisation", "auto", Patterns::Anything(),
+                      "IMEX: the implicit operator is (1 + s) B/gamma, B the Frank operator; s bounds "
+                      "the relaxation added by backflow, whose flow coupling is extrapolated. 'auto': "
+                      "s = gamma (1 + |nu|)^2 / (4 eta), which keeps the scheme stable at any dt; or a "
+                      "number >= 0.");
+    prm.leave_subsection();
+
+    prm.enter_subsection("Mesh refinement");
+    prm.declare_entry("Refine every", "0", Patterns::Integer(0),
+                      "Adapt the mesh to the polarity (Kelly indicator of p) every N steps; 0: never.");
+    prm.declare_entry("Refine fraction", "0.3", Patterns::Double(0, 1), "Fraction of cells refined.");
+    prm.declare_entry("Coarsen fraction", "0.1", Patterns::Double(0, 1), "Fraction of cells coarsened.");
+    prm.declare_entry("Minimum level", "0", Patterns::Integer(0), "No cell is coarsened below this level.");
+    prm.declare_entry("Maximum level", "8", Patterns::Integer(0), "No cell is refined beyond this level.");
+    prm.leave_subsection();
+
+    StokesSolverParameters::declare_parameters(prm);
+    FieldOutput<2>::declare_parameters(prm, active_fluid_fields, "polarity, velocity");
+    prm.enter_subsection("Output");
+    prm.declare_entry("Interval", "0", Patterns::Double(0),
+                      "Model time between two frames (0: every step); the first and the last "
+                      "state are always written.");
+    prm.leave_subsection();
+
+    prm.enter_subsection("Postprocessors");
+    prm.declare_entry("Mode wave vector", "", Patterns::Anything(),
+                      "If not empty, 'kx, ky(, kz)': the statistics get the amplitude of the "
+                      "Fourier mode exp(i k.x) of polarity component 'Mode component'.");
+    prm.declare_entry("Mode component", "1", Patterns::Integer(0, 2), "Polarity component of the mode.");
+    prm.declare_entry("Exact velocity", "", Patterns::Anything(),
+                      "If not empty: a velocity field ('Dimension' expressions; the model "
+                      "constants may be used) against which the relative L2 velocity error is "
+                      "reported each step.");
+    prm.declare_entry("Count defects", "false", Patterns::Bool(),
+                      "2D: count the cells around which p winds (point defects) each step.");
+    prm.leave_subsection();
+    prm.leave_subsection();
+  }
+
+  template <int dim>
+  std::map<std::string, double>
+  ActiveFluidPhysics<dim>::constants() const
+  {
+    return {{"eta", eta},        {"gamma", gamma},        {"nu", nu},           {"zeta", zeta},
+            {"lambda", lambda},  {"Ks", frank.splay},     {"Kt", frank.twist},  {"Kb", frank.bend},
+            {"zeta_eff", zeta_eff()}};
+  }
+
+  namespace
+  {
+    std::map<unsigned int, Anchoring>
+    parse_anchoring(const std::string &entry, const std::string &text)
+    {
+      static const std::map<std::string, Anchoring> kinds = {{"initial", Anchoring::initial},
+                                                             {"normal", Anchoring::normal},
+                                                             {"tangent", Anchoring::tangent},
+                                                             {"angle", Anchoring::angle},
+                                                             {"vector", Anchoring::vector}};
+      std::map<unsigned int, Anchoring> result;
+      for (const std::string &item : split_list(text, ','))
+        {
+          const auto colon = item.find(':');
+          if (colon == std::string::npos)
+            throw InputError(entry, "'" + item + "' is not of the form 'id: kind'");
+          const auto ids  = parse_boundary_ids(entry, item.substr(0, colon));
+          const auto kind = split_list(item.substr(colon + 1), ' ');
+          if (ids.size() != 1 || kind.size() != 1 || !kinds.count(kind[0]))
+            throw InputError(entry, "'" + item +
+                                      "' is not of the form 'id: kind' with kind one of initial, "
+                                      "normal, tangent, angle, vector");
+          result[ids[0]] = kinds.at(kind[0]);
+        }
+      return result;
+    }
+
+    std::vector<PolarityDefect>
+    parse_defects(const std::string &entry, const std::string &text)
+    {
+      std::vector<PolarityDefect> defects;
+      for (const std::string &item : split_list(text, ';'))
+        {
+          std::istringstream in(item);
+          PolarityDefect     d;
+          in >> d.kind >> d.x0 >> d.y0;
+          if (d.kind == "spiral")
+            in >> d.phase;
+          else if (d.kind == "vortex")
+            d.phase = M_PI / 2;
+          else if (d.kind == "antivortex")
+            d.charge = -1;
+          else if (d.kind != "aster")
+            throw InputError(entry, "unknown defect '" + d.kind +
+                                      "'; use aster x0 y0, vortex x0 y0, spiral x0 y0 psi, antivortex x0 y0");
+          std::string rest;
+          if (in.fail() || (in >> rest))
+            throw InputError(entry, "cannot read the defect '" + item + "'");
+          defects.push_back(d);
+        }
+      return defects;
+    }
+  } // namespace
+
+  template <int dim>
+  Tensor<1, dim>
+  InitialPolarity<dim>::value(const Point<dim> &x) const
+  {
+    Tensor<1, dim> p;
+    if (vector)
+      {
+        for (unsigned int d = 0; d < dim; ++d)
+          p[d] = vector->value(x, d);
+      }
+    else
+      {
+        double theta = angle->value(x);
+        for (const PolarityDefect &d : defects)
+          theta += d.charge * std::atan2(x[1] - d.y0, x[0] - d.x0) + d.phase;
+        if (random_amplitude > 0)
+          {
+            // A generator seeded by the seed and the rounded position: the same
+            // node gets the same number whatever the partition.
+            std::size_t key = seed;
+            for (unsigned int d = 0; d < dim; ++d)
+              key = key * 1000003u ^ std::hash<long long>()(std::llround(x[d] * 1e9));
+            std::mt19937_64 generator(key);
+            theta += random_amplitude * std::uniform_real_distribution<double>(-1, 1)(generator);
+          }
+        p[0] = std::cos(theta);
+        p[1] = std::sin(theta);
+      }
+    const double norm = p.norm();
+    return norm > 0 ? p / norm : p;
+  }
+
+  template <int dim>
+  void
+  ActiveFluidParameters<dim>::parse(ParameterHandler &prm)
+  {
+    const std::string section = "Active fluid/";
+    prm.enter_subsection("Active fluid");
+    polarity_degree = prm.get_integer("Polarity degree");
+    velocity_degree = prm.get_integer("Velocity degree");
+
+    prm.enter_subsection("Physics");
+    physics.eta    = prm.get_double("eta");
+    physics.gamma  = prm.get_double("gamma");
+    physics.nu     = prm.get_double("nu");
+    physics.zeta   = prm.get_double("zeta");
+    physics.lambda = prm.get_double("lambda");
+    physics.frank.splay = prm.get_double("Ks");
+    physics.frank.twist = prm.get_double("Kt");
+    physics.frank.bend  = prm.get_double("Kb");
+    if (physics.eta <= 0)
+      throw InputError(section + "Physics/eta", "the viscosity must be positive");
+    if (physics.gamma <= 0)
+      throw InputError(section + "Physics/gamma", "the rotational viscosity must be positive");
+    const auto constants = physics.constants();
+    if (prm.get("dmu") != "0")
+      physics.dmu = parse_expression<dim>(section + "Physics/dmu", prm.get("dmu"), 1, constants);
+    const std::string force = first_components(prm.get("External force"), dim);
+    bool              zero  = true;
+    for (const std::string &c : split_list(force, ';'))
+      zero = zero && c == "0";
+    if (!zero)
+      physics.external_force = parse_expression<dim>(section + "Physics/External force", force, dim, constants);
+    prm.leave_subsection();
+
+    prm.enter_subsection("Initial polarity");
+    initial.angle = parse_expression<dim>(section + "Initial polarity/Angle", prm.get("Angle"), 1, constants);
+    if (!prm.get("Vector").empty())
+      initial.vector = parse_expression<dim>(section + "Initial polarity/Vector",
+                                             first_components(prm.get("Vector"), dim), dim, constants);
+    initial.defects          = parse_defects(section + "Initial polarity/Defects", prm.get("Defects"));
+    initial.random_amplitude = prm.get_double("Random perturbation");
+    initial.seed             = prm.get_integer("Seed");
+    if (initial.vector && (!initial.defects.empty() || initial.random_amplitude > 0))
+      throw InputError(section + "Initial polarity/Vector",
+                       "defects and random perturbations act on the angle; give 'Angle' instead of 'Vector'");
+    prm.leave_subsection();
+
+    prm.enter_subsection("Polarity boundary conditions");
+    polarity_bc.strong = parse_anchoring(section + "Polarity boundary conditions/Strong anchoring",
+                                         prm.get("Strong anchoring"));
+    polarity_bc.weak = parse_anchoring(section + "Polarity boundary conditions/Weak anchoring",
+                                       prm.get("Weak anchoring"));
+    for (const auto &[id, kind] : polarity_bc.weak)
+      if (polarity_bc.strong.count(id))
+        throw InputError(section + "Polarity boundary conditions/Weak anchoring",
+                         "boundary " + std::to_string(id) + " also has strong anchoring");
+    polarity_bc.weak_strength = prm.get_double("Anchoring strength");
+    polarity_bc.angle  = parse_expression<dim>(section + "Polarity boundary conditions/Anchoring angle",
+                                              prm.get("Anchoring angle"), 1, constants);
+    polarity_bc.vector = parse_expression<dim>(section + "Polarity boundary conditions/Anchoring vector",
+                                               first_components(prm.get("Anchoring vector"), dim), dim,
+                                               constants);
+    prm.leave_subsection();
+
+    prm.enter_subsection("Time stepping");
+    time.integrator   = prm.get("Integrator") == "IMEX BDF2" ? TimeIntegrator::imex_bdf2 : TimeIntegrator::explicit_abm2;
+    time.end_time     = prm.get_double("End time");
+    time.initial_step = prm.get_double("Initial time step");
+    time.tolerance    = prm.get_double("Tolerance");
+    time.minimum_step = prm.get_double("Minimum time step");
+    time.maximum_step = prm.get_double("Maximum time step");
+    time.fixed_step   = prm.get_bool("Fixed time step");
+    time.maximum_steps = prm.get_integer("Maximum steps");
+    if (prm.get("Backflow stabilisation") != "auto")
+      {
+        std::size_t used = 0;
+        try
+          {
+            backflow_stabilisation = std::stod(prm.get("Backflow stabilisation"), &used);
+          }
+        catch (...)
+          {}
+        if (used == 0 || used != prm.get("Backflow stabilisation").size() || backflow_stabilisation < 0)
+          throw InputError(section + "Time stepping/Backflow stabilisation", "must be 'auto' or a number >= 0");
+      }
+    if (time.initial_step <= 0)
+      throw InputError(section + "Time stepping/Initial time step", "must be positive");
+    if (time.tolerance <= 0 && !time.fixed_step)
+      throw InputError(section + "Time stepping/Tolerance", "must be positive (or set 'Fixed time step')");
+    prm.leave_subsection();
+
+    prm.enter_subsection("Mesh refinement");
+    refinement.every            = prm.get_integer("Refine every");
+    refinement.refine_fraction  = prm.get_double("Refine fraction");
+    refinement.coarsen_fraction = prm.get_double("Coarsen fraction");
+    refinement.minimum_level    = prm.get_integer("Minimum level");
+    refinement.maximum_level    = prm.get_integer("Maximum level");
+    if (refinement.refine_fraction + refinement.coarsen_fraction > 1)
+      throw InputError(section + "Mesh refinement/Refine fraction",
+                       "refine and coarsen fractions must add up to at most 1");
+    prm.leave_subsection();
+
+    prm.enter_subsection("Output");
+    output_interval = prm.get_double("Interval");
+    prm.leave_subsection();
+
+    prm.enter_subsection("Postprocessors");
+    if (!prm.get("Mode wave vector").empty())
+      {
+        postprocessors.mode = true;
+        const Point<dim> k  = parse_point<dim>(section + "Postprocessors/Mode wave vector", prm.get("Mode wave vector"));
+        postprocessors.mode_wave_vector = k;
+      }
+    postprocessors.mode_component = prm.get_integer("Mode component");
+    if (postprocessors.mode_component >= dim)
+      throw InputError(section + "Postprocessors/Mode component", "must be below the dimension");
+    if (!prm.get("Exact velocity").empty())
+      postprocessors.exact_velocity =
+        parse_expression<dim>(section + "Postprocessors/Exact velocity",
+                              first_components(prm.get("Exact velocity"), dim), dim, constants);
+    postprocessors.defects = prm.get_bool("Count defects");
+    prm.leave_subsection();
+    prm.leave_subsection();
+  }
+
+  template struct ActiveFluidPhysics<2>;
+  template struct ActiveFluidPhysics<3>;
+  template struct InitialPolarity<2>;
+  template struct InitialPolarity<3>;
+  template struct ActiveFluidParameters<2>;
+  template struct ActiveFluidParameters<3>;
+} // namespace topofem
