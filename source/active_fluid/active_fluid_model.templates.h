@@ -510,7 +510,7 @@ namespace topofem
           p[node[c]] *= scale;
       }
     p.compress(VectorOperation::insert);
-    increment_constraints.distribute(p);
+    field_constraints.distribute(p);
   }
 
 
@@ -1019,7 +1019,8 @@ namespace topofem
     stokes_matrix_current = false;
     setup_polarity_space();
     transfer.interpolate(state);
-    increment_constraints.distribute(state);
+    apply_strong_anchoring(state);
+    field_constraints.distribute(state);
     renormalise(state);
   }
 
@@ -1186,7 +1187,7 @@ namespace topofem
       } initial(prm.initial);
       VectorTools::interpolate(*mapping, *dof_handler, initial, state);
       apply_strong_anchoring(state);
-      increment_constraints.distribute(state);
+      field_constraints.distribute(state);
     }
     report_startup(log);
 

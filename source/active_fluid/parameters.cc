@@ -165,7 +165,10 @@ namespace topofem
           if (colon == std::string::npos)
             throw InputError(entry, "'" + item + "' is not of the form 'id: kind'");
           const auto ids  = parse_boundary_ids(entry, item.substr(0, colon));
-          const auto kind = split_list(item.substr(colon + 1), ' ');
+          std::vector<std::string> kind;
+          std::istringstream       words(item.substr(colon + 1));
+          for (std::string word; words >> word;)
+            kind.push_back(word);
           if (ids.size() != 1 || kind.size() != 1 || !kinds.count(kind[0]))
             throw InputError(entry, "'" + item +
                                       "' is not of the form 'id: kind' with kind one of initial, "
@@ -216,7 +219,13 @@ namespace topofem
       {
         double theta = angle->value(x);
         for (const PolarityDefect &d : defects)
-          theta += d.charge * std::atan2(x[1] - d.y0, x[0] - d.x0) + d.phase;
+          {
+            // The direction is undefined on the core: p = 0 there (a node on a
+            // core keeps |p| = 0; nothing divides by it).
+            if (std::hypot(x[0] - d.x0, x[1] - d.y0) < 1e-10 * (1 + std::hypot(d.x0, d.y0)))
+              return Tensor<1, dim>();
+            theta += d.charge * std::atan2(x[1] - d.y0, x[0] - d.x0) + d.phase;
+          }
         if (random_amplitude > 0)
           {
             // A generator seeded by the seed and the rounded position: the same

@@ -1,0 +1,50 @@
+# Active polar fluid against theory (verification.md §A); every number is
+# recomputed by check_active_fluid.py from the run's parameters.json.
+set(S ${CMAKE_CURRENT_SOURCE_DIR})
+set(CHECK ${TOPOFEM_PYTHON} ${S}/check_active_fluid.py)
+set(B ${CMAKE_CURRENT_BINARY_DIR})
+
+# A1 (and A2 at dmu = 0): growth rates of single modes in a periodic box, 0.5%.
+foreach(case a1_bend a1_splay a1_oblique a1_lambda a1_unequal_constants a1_flow_aligning a2_passive)
+  topofem_add_scene_test(active_fluid_${case} ${S}/${case}.prm CHECK ${CHECK} growth-rate --tolerance 0.005)
+endforeach()
+
+# A3: spontaneous-flow thresholds bracketed at 0.99 and 1.01 x theory; the
+# interpolated zero of the growth rate within 1%.
+foreach(case parallel_free_slip parallel_no_slip perpendicular_free_slip)
+  topofem_add_scene_test(active_fluid_a3_${case}_below ${S}/a3_${case}_below.prm
+    CHECK ${CHECK} decays --source kinetic --skip 0.2)
+  topofem_add_scene_test(active_fluid_a3_${case}_above ${S}/a3_${case}_above.prm
+    CHECK sh -c "${CHECK} grows --source kinetic --skip 0.2 && ${CHECK} threshold ${B}/active_fluid_a3_${case}_below --source kinetic --skip 0.2")
+  set_tests_properties(active_fluid_a3_${case}_above PROPERTIES DEPENDS active_fluid_a3_${case}_below)
+endforeach()
+# Growth rate above the threshold (free slip, parallel), 0.5%; the sign flips.
+topofem_add_scene_test(active_fluid_a3_parallel_free_slip_growth ${S}/a3_parallel_free_slip_growth.prm
+  CHECK ${CHECK} growth-rate --theory channel --source kinetic --skip 0.2 --tolerance 0.005)
+topofem_add_scene_test(active_fluid_a3_parallel_flow_aligning_extensile ${S}/a3_parallel_flow_aligning_extensile.prm
+  CHECK ${CHECK} grows --source kinetic --skip 0.2)
+topofem_add_scene_test(active_fluid_a3_parallel_nu_minus_one ${S}/a3_parallel_nu_minus_one.prm
+  CHECK ${CHECK} decays --source kinetic --skip 0.2)
+
+# A5: energy balance every step; passive runs never raise F.
+topofem_add_scene_test(active_fluid_a5_energy_balance_active ${S}/a5_energy_balance_active.prm
+  CHECK ${CHECK} energy-balance --max 1e-3)
+topofem_add_scene_test(active_fluid_a5_energy_balance_passive ${S}/a5_energy_balance_passive.prm
+  CHECK sh -c "${CHECK} energy-balance --max 1e-3 && ${CHECK} monotone-energy")
+
+# A6: lambda-zeta equivalence.
+topofem_add_scene_test(active_fluid_a6_zeta ${S}/a6_zeta.prm)
+topofem_add_scene_test(active_fluid_a6_lambda ${S}/a6_lambda.prm CHECK ${CHECK} same-as ${B}/active_fluid_a6_zeta --max 1e-9)
+set_tests_properties(active_fluid_a6_lambda PROPERTIES DEPENDS active_fluid_a6_zeta)
+
+# A8: spiral in an annulus (0.5%), aster flow-free at order >= 2.
+topofem_add_scene_test(active_fluid_a8_spiral_annulus ${S}/a8_spiral_annulus.prm CHECK ${CHECK} velocity-error --max 0.005)
+topofem_add_scene_test(active_fluid_a8_aster_coarse ${S}/a8_aster_coarse.prm)
+topofem_add_scene_test(active_fluid_a8_aster_fine ${S}/a8_aster_fine.prm
+  CHECK ${CHECK} order ${B}/active_fluid_a8_aster_coarse --min 2)
+set_tests_properties(active_fluid_a8_aster_fine PROPERTIES DEPENDS active_fluid_a8_aster_coarse)
+
+# The same periodic run on 2 processes agrees with the serial one.
+topofem_add_scene_test(active_fluid_a6_zeta_mpi2 ${S}/a6_zeta.prm NPROC 2
+  CHECK ${CHECK} same-as ${B}/active_fluid_a6_zeta --max 1e-6)
+set_tests_properties(active_fluid_a6_zeta_mpi2 PROPERTIES DEPENDS active_fluid_a6_zeta)

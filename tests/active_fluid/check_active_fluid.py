@@ -1,0 +1,164 @@
+#!/usr/bin/env python3
+"""Checks of active-fluid runs against linear theory (verification.md §A).
+
+Every theoretical number is computed here from the run's own parameters.json,
+so a scene's parameters can change without touching the check.
+
+  growth-rate [--tolerance r] [--source mode|kinetic] [--theory bulk|channel]
+      measured d ln(amplitude)/dt against sigma(k) (A1) or the channel formula (A3)
+  decays | grows            sign of the measured rate (A3 brackets, sign flips)
+  threshold OTHER_RUN       the threshold interpolated from this and another run (A3, 1%)
+  energy-balance --max r    the per-step energy residual (A5)
+  monotone-energy           passive runs: F never increases (A2, A5)
+  same-as OTHER_RUN         identical statistics (A6)
+  velocity-error --max r    relative L2 velocity error against the exact velocity (A8)
+  order OTHER_RUN --min q   ||v|| of this (finer) run against a coarser one (A8 aster)
+"""
+import argparse
+import json
+import math
+import os
+import sys
+
+import numpy as np
+
+sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "..", "scripts"))
+from topofem_statistics import read_statistics  # noqa: E402
+
+
+def parameters(run):
+    raw = json.load(open(os.path.join(run, "parameters.json")))
+
+    def get(path):
+        node = raw
+        for part in path.split("/"):
+            node = node[part]
+        return node["value"]
+
+    physics = {k: float(get("Active fluid/Physics/" + k))
+               for k in ("eta", "gamma", "nu", "zeta", "lambda", "Ks", "Kb", "Kt")}
+    physics["dmu"] = float(get("Active fluid/Physics/dmu"))  # constant in these scenes
+    physics["zeta_eff_dmu"] = (physics["zeta"] + physics["nu"] * physics["gamma"] * physics["lambda"]) * physics["dmu"]
+    wave = get("Active fluid/Postprocessors/Mode wave vector")
+    physics["k"] = [float(v) for v in wave.split(",")] if wave.strip() else None
+    # Perpendicular anchoring: the base state p = e_y (initial angle pi/2 + ...).
+    physics["perpendicular"] = get("Active fluid/Initial polarity/Angle").replace(" ", "").startswith("pi/2")
+    physics["free_slip"] = get("Boundary conditions/Free-slip boundaries").strip() != ""
+    physics["height"] = [float(v) for v in get("Mesh/Box/Upper corner").split(",")][1] - \
+        [float(v) for v in get("Mesh/Box/Lower corner").split(",")][1]
+    return physics
+
+
+def bulk_rate(P):
+    """A1: sigma(k) for p0 = e_x, phi the angle between k and p0."""
+    kx, ky = P["k"][0], P["k"][1]
+    k2 = kx * kx + ky * ky
+    phi = math.atan2(ky, kx)
+    c2, s2 = math.cos(2 * phi), math.sin(2 * phi)
+    K = P["Ks"] * math.sin(phi) ** 2 + P["Kb"] * math.cos(phi) ** 2
+    eta_eff = P["eta"] + P["gamma"] * P["nu"] ** 2 / 4 * s2 ** 2
+    return (-K * k2 * (1 / P["gamma"] + (1 - P["nu"] * c2) ** 2 / (4 * eta_eff))
+            + P["zeta_eff_dmu"] * c2 * (1 - P["nu"] * c2) / (2 * eta_eff))
+
+
+def channel(P):
+    """A3: (rate of the slowest mode, threshold |zeta_eff dmu_c|, unstable sign)."""
+    q = (math.pi if P["free_slip"] else 2 * math.pi) / P["height"]
+    perpendicular = P["perpendicular"]
+    eta, gamma, nu = P["eta"], P["gamma"], P["nu"]
+    if perpendicular:  # p = e_y: the splay-free bend mode
+        K, a = P["Kb"], 1 - nu
+        rate = -K * q * q * (1 / gamma + a * a / (4 * eta)) + P["zeta_eff_dmu"] * a / (2 * eta)
+    else:  # p = e_x
+        K, a = P["Ks"], 1 + nu
+        rate = -K * q * q * (1 / gamma + a * a / (4 * eta)) - P["zeta_eff_dmu"] * a / (2 * eta)
+    threshold = K * q * q * (4 * eta + gamma * a * a) / (2 * gamma * abs(a)) if a != 0 else math.inf
+    return rate, threshold
+
+
+def measured_rate(run, source, skip):
+    s = read_statistics(os.path.join(run, "statistics"))
+    t = s["Time"]
+    if source == "mode":
+        y = np.log(s["Mode amplitude"])
+    else:
+        y = 0.5 * np.log(s["Kinetic energy"])
+    keep = t >= skip * t[-1]
+    return np.polyfit(t[keep], y[keep], 1)[0]
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("check")
+    parser.add_argument("other", nargs="?")
+    parser.add_argument("--run", default=".")
+    parser.add_argument("--tolerance", type=float, default=0.005)
+    parser.add_argument("--source", default="mode", choices=["mode", "kinetic"])
+    parser.add_argument("--theory", default="bulk", choices=["bulk", "channel"])
+    parser.add_argument("--skip", type=float, default=0.0, help="fit only t >= skip * t_end")
+    parser.add_argument("--max", type=float)
+    parser.add_argument("--min", type=float)
+    a = parser.parse_args()
+    P = parameters(a.run)
+    ok = True
+    if a.check == "growth-rate":
+        sigma = measured_rate(a.run, a.source, a.skip)
+        theory = bulk_rate(P) if a.theory == "bulk" else channel(P)[0]
+        error = abs(sigma / theory - 1)
+        print(f"growth rate: measured {sigma:.6g}, theory {theory:.6g}, relative difference {error:.3g} "
+              f"(allowed {a.tolerance})")
+        ok = error <= a.tolerance
+    elif a.check in ("decays", "grows"):
+        sigma = measured_rate(a.run, a.source, a.skip)
+        rate, threshold = channel(P)
+        print(f"rate {sigma:.4g} (theory {rate:.4g}); |zeta_eff dmu| = {abs(P['zeta_eff_dmu']):.5g}, "
+              f"threshold {threshold:.5g}")
+        ok = sigma < 0 if a.check == "decays" else sigma > 0
+    elif a.check == "threshold":
+        # sigma is linear in the activity: interpolate its zero between the two runs.
+        Q = parameters(a.other)
+        s1, s2 = measured_rate(a.other, a.source, a.skip), measured_rate(a.run, a.source, a.skip)
+        z1, z2 = abs(Q["zeta_eff_dmu"]), abs(P["zeta_eff_dmu"])
+        measured = z1 + (z2 - z1) * s1 / (s1 - s2)
+        theory = channel(P)[1]
+        error = abs(measured / theory - 1)
+        print(f"threshold |zeta_eff dmu_c|: bracketed by {z1:.5g} (rate {s1:.3g}) and {z2:.5g} (rate {s2:.3g}), "
+              f"interpolated {measured:.6g}, theory {theory:.6g}, relative difference {error:.2g}")
+        ok = error <= 0.01 and s1 * s2 < 0
+    elif a.check == "energy-balance":
+        s = read_statistics(os.path.join(a.run, "statistics"))
+        worst = s["Energy balance residual"][1:].max()
+        print(f"largest energy-balance residual over {len(s['Time']) - 1} steps: {worst:.3g} (allowed {a.max})")
+        ok = worst <= a.max
+    elif a.check == "monotone-energy":
+        F = read_statistics(os.path.join(a.run, "statistics"))["Frank energy"]
+        rise = np.max(np.diff(F) / F[:-1])
+        print(f"largest relative rise of F per step: {rise:.3g}")
+        ok = rise <= 1e-12
+    elif a.check == "same-as":
+        s, o = read_statistics(os.path.join(a.run, "statistics")), read_statistics(os.path.join(a.other, "statistics"))
+        worst = 0
+        for column in ("Frank energy", "Kinetic energy", "Max velocity"):
+            worst = max(worst, np.max(np.abs(s[column] - o[column]) / np.maximum(np.abs(o[column]), 1e-300)))
+        print(f"largest relative difference of F, kinetic energy, max |v|: {worst:.3g} (allowed {a.max})")
+        ok = len(s["Time"]) == len(o["Time"]) and worst <= a.max
+    elif a.check == "velocity-error":
+        e = read_statistics(os.path.join(a.run, "statistics"))["Velocity error"][-1]
+        print(f"relative L2 velocity error {e:.3g} (allowed {a.max})")
+        ok = e <= a.max
+    elif a.check == "order":
+        fine = read_statistics(os.path.join(a.run, "statistics"))
+        coarse = read_statistics(os.path.join(a.other, "statistics"))
+        vf, vc = math.sqrt(fine["Kinetic energy"][-1]), math.sqrt(coarse["Kinetic energy"][-1])
+        hf, hc = fine["Cells"][-1] ** -0.5, coarse["Cells"][-1] ** -0.5
+        order = math.log(vc / vf) / math.log(hc / hf)
+        print(f"||v||: {vc:.3g} -> {vf:.3g}, observed order {order:.3g} (required {a.min})")
+        ok = order >= a.min
+    else:
+        parser.error("unknown check " + a.check)
+    print("PASS" if ok else "FAIL")
+    sys.exit(0 if ok else 1)
+
+
+if __name__ == "__main__":
+    main()
