@@ -52,11 +52,13 @@ for r in rows:
     print("%s L%d %-14s  p %.2e  v %.2e  %7.2f s  %5d steps (%d rejected)  max|v| %.4f" % r)
 
 fig, axes = plt.subplots(1, 2, figsize=(10, 4))
-for ax, case, topospam in zip(axes, ("M1", "M2"), (54.0, 86.0)):
+# TopoSPAM (reference README): Gd = 54 wall time on one core, and its own resolution
+# error, the Gd 36-54 difference of v (an optimistic estimate of its error).
+for ax, case, topospam, topospam_error in zip(axes, ("M1", "M2"), (60.0, 86.0), (0.033, 0.042)):
     for integrator, marker in (("IMEX BDF2", "o-"), ("explicit ABM2", "s--")):
         sel = [r for r in rows if r[0] == case and r[2] == integrator]
         ax.loglog([r[5] for r in sel], [r[4] for r in sel], marker, label=f"TopoFEM Q2, {integrator}")
-    ax.axvline(topospam, color="gray", ls=":", label="TopoSPAM Gd=54 wall time")
+    ax.loglog([topospam], [topospam_error], "k*", markersize=12, label="TopoSPAM Gd=54 (Gd 36-54 difference)")
     ax.set_title(f"{case}: velocity error at t = 0.5")
     ax.set_xlabel("wall time (s, 1 core)")
     ax.set_ylabel("relative L2 error of v")

@@ -313,7 +313,6 @@ namespace topofem
     nodes = owned_nodes();
     assemble_constant_matrices();
     implicit_matrix_factor = -1;
-    history_length         = 0;
   }
 
 
@@ -994,13 +993,16 @@ namespace topofem
   void
   ActiveFluidModel<dim>::adapt_mesh()
   {
-    // Kelly indicator of p; p moves to the new mesh and the integrator restarts
-    // at first order (its history lives on the old mesh).
-    Vector ghosted(owned_dofs, relevant_dofs, communicator);
-    ghosted = state;
+    // Kelly indicator of p. The states of the integrator's history move to the
+    // new mesh with p, so the multistep scheme continues at second order.
+    const unsigned int n_states = std::min(history_length, 2u) + 1;
+    std::vector<Vector> ghosted(n_states, Vector(owned_dofs, relevant_dofs, communicator));
+    const Vector *states[] = {&state, &state_1, &state_2};
+    for (unsigned int k = 0; k < n_states; ++k)
+      ghosted[k] = *states[k];
     dealii::Vector<float> indicators(triangulation->n_active_cells());
     KellyErrorEstimator<dim>::estimate(*mapping, *dof_handler, QGauss<dim - 1>(prm.polarity_degree + 1), {},
-                                       ghosted, indicators);
+                                       ghosted[0], indicators);
     parallel::distributed::GridRefinement::refine_and_coarsen_fixed_number(
       *triangulation, indicators, prm.refinement.refine_fraction, prm.refinement.coarsen_fraction);
     for (const auto &cell : triangulation->active_cell_iterators())
@@ -1012,16 +1014,26 @@ namespace topofem
             cell->clear_coarsen_flag();
         }
     parallel::distributed::SolutionTransfer<dim, Vector> transfer(*dof_handler);
+    std::vector<const Vector *> old_states;
+    for (const Vector &v : ghosted)
+      old_states.push_back(&v);
     triangulation->prepare_coarsening_and_refinement();
-    transfer.prepare_for_coarsening_and_refinement(ghosted);
+    transfer.prepare_for_coarsening_and_refinement(old_states);
     triangulation->execute_coarsening_and_refinement();
     stokes->setup_dofs(time);
     stokes_matrix_current = false;
     setup_polarity_space();
-    transfer.interpolate(state);
-    apply_strong_anchoring(state);
-    field_constraints.distribute(state);
-    renormalise(state);
+    std::vector<Vector *> new_states;
+    Vector *targets[] = {&state, &state_1, &state_2};
+    for (unsigned int k = 0; k < n_states; ++k)
+      new_states.push_back(targets[k]);
+    transfer.interpolate(new_states);
+    for (Vector *v : new_states)
+      {
+        apply_strong_anchoring(*v);
+        field_constraints.distribute(*v);
+        renormalise(*v);
+      }
   }
 
 
@@ -1229,6 +1241,8 @@ namespace topofem
         double m = std::numeric_limits<double>::max();
         for (const auto &node : nodes)
           {
+            if (field_constraints.is_constrained(node[0]))
+              continue; // hanging nodes interpolate their parents
             double s = 0;
             for (unsigned int c = 0; c < dim; ++c)
               s += state[node[c]] * state[node[c]];
@@ -1316,6 +1330,9 @@ namespace topofem
         if (prm.refinement.every > 0 && step % prm.refinement.every == 0 && !last)
           {
             adapt_mesh();
+            // The previous evaluation is needed on the new mesh too.
+            if (history_length > 0)
+              evaluate(state_1, time - dt_1, prm.time.integrator == TimeIntegrator::imex_bdf2, previous);
             evaluate(state, time, prm.time.integrator == TimeIntegrator::imex_bdf2, current);
           }
       }

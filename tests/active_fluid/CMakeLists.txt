@@ -48,3 +48,22 @@ set_tests_properties(active_fluid_a8_aster_fine PROPERTIES DEPENDS active_fluid_
 topofem_add_scene_test(active_fluid_a6_zeta_mpi2 ${S}/a6_zeta.prm NPROC 2
   CHECK ${CHECK} same-as ${B}/active_fluid_a6_zeta --max 1e-6)
 set_tests_properties(active_fluid_a6_zeta_mpi2 PROPERTIES DEPENDS active_fluid_a6_zeta)
+
+# 3D: the delta p_y branch of A1 (bend, Kt != Kb) and the pure twist branch;
+# the slab threshold (A3, 1%) and its twist mode decaying at Kt q^2/gamma.
+topofem_add_scene_test(active_fluid_a1_3d_bend ${S}/a1_3d_bend.prm CHECK ${CHECK} growth-rate --tolerance 0.005)
+topofem_add_scene_test(active_fluid_a1_3d_twist ${S}/a1_3d_twist.prm
+  CHECK ${CHECK} growth-rate --theory twist --tolerance 0.005)
+topofem_add_scene_test(active_fluid_a3_3d_slab_below ${S}/a3_3d_slab_below.prm
+  CHECK ${CHECK} decays --source kinetic --skip 0.2)
+topofem_add_scene_test(active_fluid_a3_3d_slab_above ${S}/a3_3d_slab_above.prm
+  CHECK sh -c "${CHECK} grows --source kinetic --skip 0.2 && ${CHECK} threshold ${B}/active_fluid_a3_3d_slab_below --source kinetic --skip 0.2")
+set_tests_properties(active_fluid_a3_3d_slab_above PROPERTIES DEPENDS active_fluid_a3_3d_slab_below)
+topofem_add_scene_test(active_fluid_a3_3d_slab_twist ${S}/a3_3d_slab_twist.prm
+  CHECK ${CHECK} growth-rate --theory twist --skip 0.2 --tolerance 0.005)
+
+# Adaptive refinement on p: the pair keeps its two winding cells, cells gather
+# at the cores, |p| = 1 at every independent node.
+set(TABLE ${TOPOFEM_PYTHON} ${CMAKE_SOURCE_DIR}/tests/check_table.py statistics.csv)
+topofem_add_scene_test(active_fluid_adaptive_defect_pair ${S}/adaptive_defect_pair.prm
+  CHECK sh -c "${TABLE} Defects --min 2 --max 2 && ${TABLE} Cells --min 100 --rows 1 && ${TABLE} 'Min nodal |p|' --min 0.999999")

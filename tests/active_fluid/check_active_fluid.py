@@ -44,8 +44,10 @@ def parameters(run):
     # Perpendicular anchoring: the base state p = e_y (initial angle pi/2 + ...).
     physics["perpendicular"] = get("Active fluid/Initial polarity/Angle").replace(" ", "").startswith("pi/2")
     physics["free_slip"] = get("Boundary conditions/Free-slip boundaries").strip() != ""
-    physics["height"] = [float(v) for v in get("Mesh/Box/Upper corner").split(",")][1] - \
-        [float(v) for v in get("Mesh/Box/Lower corner").split(",")][1]
+    # Channel height: the box's extent along the last coordinate (y in 2D, z in 3D).
+    wall = int(raw["Dimension"]["value"]) - 1
+    physics["height"] = [float(v) for v in get("Mesh/Box/Upper corner").split(",")][wall] - \
+        [float(v) for v in get("Mesh/Box/Lower corner").split(",")][wall]
     return physics
 
 
@@ -94,7 +96,7 @@ def main():
     parser.add_argument("--run", default=".")
     parser.add_argument("--tolerance", type=float, default=0.005)
     parser.add_argument("--source", default="mode", choices=["mode", "kinetic"])
-    parser.add_argument("--theory", default="bulk", choices=["bulk", "channel"])
+    parser.add_argument("--theory", default="bulk", choices=["bulk", "channel", "twist"])
     parser.add_argument("--skip", type=float, default=0.0, help="fit only t >= skip * t_end")
     parser.add_argument("--max", type=float)
     parser.add_argument("--min", type=float)
@@ -103,7 +105,10 @@ def main():
     ok = True
     if a.check == "growth-rate":
         sigma = measured_rate(a.run, a.source, a.skip)
-        theory = bulk_rate(P) if a.theory == "bulk" else channel(P)[0]
+        if a.theory == "twist":  # 3D: delta p_z with k normal to p0
+            theory = -P["Kt"] * sum(k * k for k in P["k"]) / P["gamma"]
+        else:
+            theory = bulk_rate(P) if a.theory == "bulk" else channel(P)[0]
         error = abs(sigma / theory - 1)
         print(f"growth rate: measured {sigma:.6g}, theory {theory:.6g}, relative difference {error:.3g} "
               f"(allowed {a.tolerance})")
