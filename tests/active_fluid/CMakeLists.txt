@@ -67,3 +67,10 @@ topofem_add_scene_test(active_fluid_a3_3d_slab_twist ${S}/a3_3d_slab_twist.prm
 set(TABLE ${TOPOFEM_PYTHON} ${CMAKE_SOURCE_DIR}/tests/check_table.py statistics.csv)
 topofem_add_scene_test(active_fluid_adaptive_defect_pair ${S}/adaptive_defect_pair.prm
   CHECK sh -c "${TABLE} Defects --min 2 --max 2 && ${TABLE} Cells --min 100 --rows 1 && ${TABLE} 'Min nodal |p|' --min 0.999999")
+
+# Stiff and extreme cases (verification.md §E).
+topofem_add_scene_test(active_fluid_e1_ten_times_threshold ${S}/e1_ten_times_threshold.prm
+  CHECK ${CHECK} stable --max 0.01)
+foreach(case e2_anisotropic_viscosity_dominant e2_small_rotational_viscosity e3_kb_over_ks_100 e3_kb_over_ks_0.01)
+  topofem_add_scene_test(active_fluid_${case} ${S}/${case}.prm CHECK ${CHECK} growth-rate --tolerance 0.005)
+endforeach()

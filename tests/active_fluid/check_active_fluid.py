@@ -9,6 +9,7 @@ so a scene's parameters can change without touching the check.
   decays | grows            sign of the measured rate (A3 brackets, sign flips)
   threshold OTHER_RUN       the threshold interpolated from this and another run (A3, 1%)
   energy-balance --max r    the per-step energy residual (A5)
+  stable --max r            E1: finite, |p| = 1 at the nodes, dt adapted by > 10x, residual <= r
   monotone-energy           passive runs: F never increases (A2, A5)
   same-as OTHER_RUN         identical statistics (A6)
   velocity-error --max r    relative L2 velocity error against the exact velocity (A8)
@@ -135,6 +136,15 @@ def main():
         worst = s["Energy balance residual"][1:].max()
         print(f"largest energy-balance residual over {len(s['Time']) - 1} steps: {worst:.3g} (allowed {a.max})")
         ok = worst <= a.max
+    elif a.check == "stable":
+        s = read_statistics(os.path.join(a.run, "statistics"))
+        finite = all(np.all(np.isfinite(v)) for v in s.values())
+        unit = s["Min nodal |p|"].min()
+        dt = s["dt"][1:]
+        worst = s["Energy balance residual"][2:].max()
+        print(f"{len(dt)} steps, all finite: {finite}; min nodal |p| {unit:.12g}; dt from {dt.max():.3g} "
+              f"down to {dt.min():.3g}; largest energy-balance residual {worst:.3g} (allowed {a.max})")
+        ok = finite and unit >= 1 - 1e-9 and dt.min() < dt.max() / 10 and worst <= a.max
     elif a.check == "monotone-energy":
         F = read_statistics(os.path.join(a.run, "statistics"))["Frank energy"]
         rise = np.max(np.diff(F) / F[:-1])
