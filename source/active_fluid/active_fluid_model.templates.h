@@ -83,6 +83,16 @@ namespace topofem
       return unit_symmetric_tensor<dim>() - outer_product(p, p) / std::max(p * p, 1e-12);
     }
 
+    // Weight of the relaxational terms: 1 where |p| >= 1/2, |p|^2 / (1/2)^2
+    // inside a melted defect core, so that a core (p = 0) stays a core
+    // instead of being driven by the singular h there.
+    template <int dim>
+    inline double
+    core_weight(const Tensor<1, dim> &p)
+    {
+      return std::min(1.0, 4 * (p * p));
+    }
+
     template <int dim>
     inline SymmetricTensor<2, dim>
     order_tensor(const Tensor<1, dim> &p)
@@ -502,8 +512,8 @@ namespace topofem
         double norm2 = 0;
         for (unsigned int c = 0; c < dim; ++c)
           norm2 += p[node[c]] * p[node[c]];
-        if (norm2 < 1e-20)
-          continue; // an exact defect core stays at p = 0
+        if (norm2 < 0.25)
+          continue; // a melted defect core (|p| < 1/2) is left as it is
         const double scale = 1 / std::sqrt(norm2);
         for (unsigned int c = 0; c < dim; ++c)
           p[node[c]] *= scale;
@@ -670,7 +680,10 @@ namespace topofem
               c.order_tensor          = order;
             }
           // Antisymmetric and flow-alignment stresses.
-          const Tensor<2, dim> ph = outer_product(p, h_perp), hp = outer_product(h_perp, p);
+          // (weighted like the relaxation in the polarity equation, so that the
+          // energy balance stays exact)
+          const double         weight = internal::core_weight(p);
+          const Tensor<2, dim> ph = weight * outer_product(p, h_perp), hp = weight * outer_product(h_perp, p);
           c.extra_stress = 0.5 * (ph - hp);
           if (alignment)
             c.extra_stress += 0.5 * physics.nu * (ph + hp);
@@ -753,9 +766,10 @@ namespace topofem
               const Tensor<2, dim>  vorticity = 0.5 * (transpose(grad_v) - grad_v); // w_ab = (d_a v_b - d_b v_a)/2
               const Tensor<2, dim>  projector = internal::normal_projector(p);
               const Tensor<1, dim>  h_perp    = projector * h;
-              Tensor<1, dim>        rate      = -(p_gradients[q] * v) - vorticity * p + h_perp / physics.gamma;
+              const double          weight    = internal::core_weight(p);
+              Tensor<1, dim>        rate      = -(p_gradients[q] * v) - vorticity * p + weight * h_perp / physics.gamma;
               if (physics.nu != 0)
-                rate -= physics.nu * (projector * (strain * p));
+                rate -= weight * physics.nu * (projector * (strain * p));
               const double JxW = values.JxW(q);
               for (unsigned int i = 0; i < n; ++i)
                 cell_rate(i) += rate * values[components].value(i, q) * JxW;
@@ -769,7 +783,7 @@ namespace topofem
               // Energy balance terms (physics.md §1), with q : u as in the operator.
               const SymmetricTensor<2, dim> order = internal::order_tensor(p);
               const double q_strain = order * symmetrize(strain);
-              d.elastic_dissipation += (h_perp * h_perp) / physics.gamma * JxW;
+              d.elastic_dissipation += weight * (h_perp * h_perp) / physics.gamma * JxW;
               d.viscous_dissipation +=
                 (2 * physics.eta * scalar_product(strain, strain) + physics.anisotropic_viscosity() * q_strain * q_strain) * JxW;
               const Point<dim> &x = values.quadrature_point(q);

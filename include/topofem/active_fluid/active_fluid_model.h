@@ -14,9 +14,11 @@
 // balance exact on periodic domains. Then p advances by
 //   d_t p = -(v.grad)p - w.p + (I - p p/|p|^2)(h/gamma - nu u.p),
 // the unit-length form of the polarity equation (the Lagrange multiplier
-// h_par cancels), with |p| restored at the nodes after each step; nodes with
-// |p| < 1e-10 (exact defect cores) are left as they are, and the projector
-// uses max(|p|^2, 1e-12), so nothing divides by zero.
+// h_par cancels), with |p| restored at the nodes after each step. Defect
+// cores: an initial defect on a node sets p = 0 there; where |p| < 1/2 the
+// relaxational terms (and their stresses) are weighted by 4|p|^2, nodes with
+// |p| < 1/2 are not renormalised, and the projector uses max(|p|^2, 1e-12):
+// a core stays a core, and nothing divides by zero.
 #include <deal.II/base/parameter_handler.h>
 
 #include <topofem/core/model.h>
