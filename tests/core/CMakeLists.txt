@@ -1,2 +1,6 @@
 add_test(NAME core_bad_input COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bad_input.sh $<TARGET_FILE:topofem>
                                       ${CMAKE_CURRENT_BINARY_DIR}/bad_input)
+
+# Every scene users run from prm/ is a valid scene for this build.
+add_test(NAME core_scenes_validate
+         COMMAND sh -c "for f in ${CMAKE_SOURCE_DIR}/prm/*.prm; do $<TARGET_FILE:topofem> --validate \"$f\" > /dev/null || { echo \"invalid scene: $f\"; exit 1; }; done")
