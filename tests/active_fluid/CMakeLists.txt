@@ -74,3 +74,12 @@ topofem_add_scene_test(active_fluid_e1_ten_times_threshold ${S}/e1_ten_times_thr
 foreach(case e2_anisotropic_viscosity_dominant e2_small_rotational_viscosity e3_kb_over_ks_100 e3_kb_over_ks_0.01)
   topofem_add_scene_test(active_fluid_${case} ${S}/${case}.prm CHECK ${CHECK} growth-rate --tolerance 0.005)
 endforeach()
+
+# A10 (time part): IMEX BDF2 with fixed steps converges at second order.
+topofem_add_scene_test(active_fluid_a10_time_order_reference ${S}/a10_time_order_reference.prm)
+topofem_add_scene_test(active_fluid_a10_time_order_coarse ${S}/a10_time_order_coarse.prm)
+topofem_add_scene_test(active_fluid_a10_time_order_fine ${S}/a10_time_order_fine.prm
+  CHECK ${CHECK} time-order ${B}/active_fluid_a10_time_order_coarse
+        --reference ${B}/active_fluid_a10_time_order_reference --min 1.8)
+set_tests_properties(active_fluid_a10_time_order_fine PROPERTIES
+  DEPENDS "active_fluid_a10_time_order_coarse;active_fluid_a10_time_order_reference")

@@ -14,6 +14,9 @@ so a scene's parameters can change without touching the check.
   same-as OTHER_RUN         identical statistics (A6)
   velocity-error --max r    relative L2 velocity error against the exact velocity (A8)
   order OTHER_RUN --min q   ||v|| of this (finer) run against a coarser one (A8 aster)
+  time-order OTHER_RUN --reference REF --min q
+                            error of the final mode amplitude against REF (same mesh, smallest
+                            dt), this run (smaller dt) against OTHER_RUN (A10, time order)
 """
 import argparse
 import json
@@ -100,6 +103,7 @@ def main():
     parser.add_argument("--theory", default="bulk", choices=["bulk", "channel", "twist"])
     parser.add_argument("--skip", type=float, default=0.0, help="fit only t >= skip * t_end")
     parser.add_argument("--max", type=float)
+    parser.add_argument("--reference", help="time-order: the run with the smallest dt")
     parser.add_argument("--min", type=float)
     a = parser.parse_args()
     P = parameters(a.run)
@@ -168,6 +172,17 @@ def main():
         hf, hc = fine["Cells"][-1] ** -0.5, coarse["Cells"][-1] ** -0.5
         order = math.log(vc / vf) / math.log(hc / hf)
         print(f"||v||: {vc:.3g} -> {vf:.3g}, observed order {order:.3g} (required {a.min})")
+        ok = order >= a.min
+    elif a.check == "time-order":
+        def final(run):
+            s = read_statistics(os.path.join(run, "statistics"))
+            return s["Mode amplitude"][-1], s["dt"][1]
+        reference = final(a.reference)[0]
+        (fine, dt_fine), (coarse, dt_coarse) = final(a.run), final(a.other)
+        e_fine, e_coarse = abs(fine / reference - 1), abs(coarse / reference - 1)
+        order = math.log(e_coarse / e_fine) / math.log(dt_coarse / dt_fine)
+        print(f"relative amplitude error against dt = {final(a.reference)[1]:g}: {e_coarse:.3g} (dt {dt_coarse:g}) "
+              f"-> {e_fine:.3g} (dt {dt_fine:g}): order {order:.3g} (required {a.min})")
         ok = order >= a.min
     else:
         parser.error("unknown check " + a.check)
