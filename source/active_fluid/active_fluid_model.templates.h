@@ -157,7 +157,7 @@ namespace topofem
 
     // The pieces of one evaluation.
     void
-    compute_molecular_field(const Vector &p, double time, double &frank_energy);
+    compute_molecular_field(const Vector &p, double &frank_energy);
     void
     solve_flow(double time, Diagnostics &diagnostics);
     void
@@ -557,7 +557,7 @@ namespace topofem
 
   template <int dim>
   void
-  ActiveFluidModel<dim>::compute_molecular_field(const Vector &p, const double t, double &frank_energy)
+  ActiveFluidModel<dim>::compute_molecular_field(const Vector &p, double &frank_energy)
   {
     // (h, phi) = -int (df/dp . phi + P : grad phi) + oint_anchored (P n) . phi
     //            - W oint_weak (p - p0) . phi
@@ -575,7 +575,6 @@ namespace topofem
     std::vector<Tensor<2, dim>>      p_gradients(quadrature.size()), p_face_gradients(face_quadrature.size());
     Vector                           rhs(owned_dofs, communicator);
     double                           energy = 0;
-    (void)t;
     for (const auto &cell : dof_handler->active_cell_iterators())
       if (cell->is_locally_owned())
         {
@@ -848,7 +847,7 @@ namespace topofem
   ActiveFluidModel<dim>::evaluate(const Vector &p, const double t, const bool with_explicit_part, Evaluation &e)
   {
     polarity = p;
-    compute_molecular_field(polarity, t, e.diagnostics.frank_energy);
+    compute_molecular_field(polarity, e.diagnostics.frank_energy);
     solve_flow(t, e.diagnostics);
     assemble_rate(t, with_explicit_part, e);
     solve_mass(e.assembled, e.rate);

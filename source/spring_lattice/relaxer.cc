@@ -83,4 +83,16 @@ namespace topofem::spring_lattice
     result.converged = false;
     result.reason    = reason;
   }
+  double
+  move_and_evaluate(const Objective &f, std::vector<double> &x, const std::vector<double> &v, const double h,
+                    double &energy, std::vector<double> &gradient, unsigned int &evaluations)
+  {
+    double step2 = 0.;
+    for (std::size_t i = 0; i < x.size(); ++i)
+      x[i] += h * v[i], step2 += h * h * v[i] * v[i];
+    energy = f.value_and_gradient(x, gradient);
+    f.remove_rigid_motion(x, gradient);
+    ++evaluations;
+    return std::sqrt(step2);
+  }
 } // namespace topofem::spring_lattice

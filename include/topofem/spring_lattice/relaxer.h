@@ -101,6 +101,13 @@ namespace topofem::spring_lattice
     double               best_energy;
     unsigned int         iterations_without_gain = 0;
   };
+
+  // One explicit move of the dynamics relaxers: x += h v, then the energy and
+  // its gradient (rigid motion removed) at the new x; counts the evaluation
+  // and returns the length of the move.
+  double
+  move_and_evaluate(const Objective &f, std::vector<double> &x, const std::vector<double> &v, double h,
+                    double &energy, std::vector<double> &gradient, unsigned int &evaluations);
 } // namespace topofem::spring_lattice
 
 #define TOPOFEM_REGISTER_RELAXER(...) \

@@ -83,16 +83,12 @@ namespace topofem::spring_lattice
                 alpha         = alpha0;
                 since_restart = 0;
               }
-            double vmax = 0., step2 = 0.;
+            double vmax = 0.;
             for (std::size_t i = 0; i + 2 < n; i += 3)
               vmax = std::max(vmax, std::sqrt(v[i] * v[i] + v[i + 1] * v[i + 1] + v[i + 2] * v[i + 2]));
-            const double h = vmax * dt > max_dx ? max_dx / vmax : dt;
-            for (std::size_t i = 0; i < n; ++i)
-              x[i] += h * v[i], step2 += h * h * v[i] * v[i];
-            e = f.value_and_gradient(x, g);
-            f.remove_rigid_motion(x, g);
-            ++evals;
-            if (monitor.record(k, e, g, std::sqrt(step2), evals, x))
+            const double h    = vmax * dt > max_dx ? max_dx / vmax : dt;
+            const double step = move_and_evaluate(f, x, v, h, e, g, evals);
+            if (monitor.record(k, e, g, step, evals, x))
               return result;
           }
       }

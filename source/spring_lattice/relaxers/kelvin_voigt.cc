@@ -116,13 +116,8 @@ namespace topofem::spring_lattice
                   p[i] = r[i] + (rr_new / rr) * p[i];
                 rr = rr_new;
               }
-            double step2 = 0.;
-            for (std::size_t i = 0; i < n; ++i)
-              x[i] += dt * v[i], step2 += dt * dt * v[i] * v[i];
-            e = f.value_and_gradient(x, g);
-            f.remove_rigid_motion(x, g);
-            ++evals;
-            if (monitor.record(k, e, g, std::sqrt(step2), evals, x))
+            const double step = move_and_evaluate(f, x, v, dt, e, g, evals);
+            if (monitor.record(k, e, g, step, evals, x))
               return result;
           }
       }
