@@ -64,7 +64,10 @@ endforeach()
 
 add_executable(topofem source/app/main.cc)
 deal_ii_setup_target(topofem)
-target_link_libraries(topofem -Wl,--no-as-needed ${TOPOFEM_AREA_LIBRARIES} -Wl,--as-needed)
+# --no-as-needed for the whole link line: CMake reorders libraries after their
+# dependents, so a flag pair around the list would not cover all of them.
+target_link_options(topofem PRIVATE "LINKER:--no-as-needed")
+target_link_libraries(topofem ${TOPOFEM_AREA_LIBRARIES})
 set_target_properties(topofem PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
 enable_testing()

@@ -86,6 +86,12 @@ namespace topofem
                       "Approximate inverse of the velocity block inside the preconditioner: one "
                       "AMG V-cycle (cheap) or AMG-preconditioned CG to 1e-2 (fewer outer "
                       "iterations on hard problems).");
+    prm.declare_entry("AMG matrix", "component blocks", Patterns::Selection("component blocks|full velocity block"),
+                      "Matrix the velocity AMG is built from: the velocity block without its "
+                      "couplings between components (cheaper set-up and V-cycles; the usual "
+                      "choice for no-slip and prescribed velocities) or the full "
+                      "symmetric-gradient block (more robust with free-slip and traction "
+                      "boundaries or strong anisotropic viscosity).");
     prm.declare_entry("Verbose", "false", Patterns::Bool(), "Log every solve's iterations.");
     prm.leave_subsection();
   }
@@ -98,6 +104,7 @@ namespace topofem
     relative_tolerance      = prm.get_double("Relative tolerance");
     maximum_iterations      = prm.get_integer("Maximum iterations");
     inner_cg_velocity_block = prm.get("Velocity block") == "CG";
+    amg_on_component_blocks = prm.get("AMG matrix") == "component blocks";
     verbose                 = prm.get_bool("Verbose");
     prm.leave_subsection();
   }

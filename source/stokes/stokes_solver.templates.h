@@ -325,7 +325,10 @@ namespace topofem
         {
           // The symmetric gradient couples all velocity components.
           coupling[c][d]      = (c == dim && d == dim) ? DoFTools::none : DoFTools::always;
-          mass_coupling[c][d] = (c == dim && d == dim) ? DoFTools::always : DoFTools::none;
+          // Preconditioner matrix: the 1/eta pressure mass and, for AMG on
+          // component blocks, the velocity block without its inter-component couplings.
+          mass_coupling[c][d] = (c == d && (c == dim || parameters.amg_on_component_blocks)) ? DoFTools::always
+                                                                                             : DoFTools::none;
         }
 
     if (parameters.direct)
@@ -336,7 +339,7 @@ namespace topofem
         monolithic_matrix.reinit(owned_dofs, owned_dofs, dsp, communicator);
         monolithic_rhs.reinit(owned_dofs, communicator);
         system_matrix.clear();
-        schur_preconditioner_matrix.clear();
+        preconditioner_matrix.clear();
       }
     else
       {
@@ -348,7 +351,7 @@ namespace topofem
         BlockDynamicSparsityPattern mass_dsp(relevant);
         DoFTools::make_sparsity_pattern(dof_handler, mass_coupling, mass_dsp, constraints, false);
         SparsityTools::distribute_sparsity_pattern(mass_dsp, owned_dofs, communicator, relevant_dofs);
-        schur_preconditioner_matrix.reinit(owned, mass_dsp, communicator);
+        preconditioner_matrix.reinit(owned, mass_dsp, communicator);
       }
     system_rhs.reinit(owned, communicator);
     owned_solution.reinit(owned, communicator);
@@ -359,14 +362,13 @@ namespace topofem
   template <typename MatrixType, typename VectorType>
   void
   StokesSolver<dim>::assemble_into(const Data &data, MatrixType &matrix, VectorType &rhs,
-                                   const bool matrix_too, const bool with_mass_matrix)
+                                   const bool matrix_too, const bool with_preconditioner_matrix)
   {
-    const bool cell_matrices = matrix_too;
     if (matrix_too)
       matrix = 0;
     rhs = 0;
-    if (with_mass_matrix)
-      schur_preconditioner_matrix = 0;
+    if (with_preconditioner_matrix)
+      preconditioner_matrix = 0;
 
     const QGauss<dim>     quadrature = this->quadrature();
     const QGauss<dim - 1> face_quadrature(fe.degree + 1);
@@ -379,38 +381,45 @@ namespace topofem
 
     const unsigned int dofs_per_cell = fe.n_dofs_per_cell();
     const unsigned int n_q           = quadrature.size();
-    FullMatrix<double> cell_matrix(dofs_per_cell, dofs_per_cell), cell_mass(dofs_per_cell, dofs_per_cell);
+    FullMatrix<double> cell_matrix(dofs_per_cell, dofs_per_cell), cell_preconditioner(dofs_per_cell, dofs_per_cell);
     Vector<double>     cell_rhs(dofs_per_cell);
     std::vector<types::global_dof_index> dof_indices(dofs_per_cell);
 
-    std::vector<SymmetricTensor<2, dim>> eps_phi(dofs_per_cell);
-    std::vector<double>                  div_phi(dofs_per_cell), phi_p(dofs_per_cell);
-    std::vector<Tensor<1, dim>>          phi_u(dofs_per_cell);
-    std::vector<double>                  q_eps(dofs_per_cell);
-    std::vector<Tensor<2, dim>>          grad_phi(dofs_per_cell);
+    // Every shape function is primitive: phi_k = value_k e_{c_k} for a velocity
+    // function, so eps(phi_i) : eps(phi_j) and div phi_i reduce to products of
+    // the scalar gradients g_k, and the cell matrix is assembled from them
+    // without forming tensors (2 eps_i : eps_j = delta_{c_i c_j} g_i . g_j + g_i[c_j] g_j[c_i]).
+    std::vector<unsigned int> component(dofs_per_cell);
+    std::vector<unsigned int> velocity_dofs, pressure_dofs;
+    for (unsigned int k = 0; k < dofs_per_cell; ++k)
+      {
+        component[k] = fe.system_to_component_index(k).first;
+        (component[k] == dim ? pressure_dofs : velocity_dofs).push_back(k);
+      }
+    std::vector<Tensor<1, dim>> grad(dofs_per_cell);
+    std::vector<double>         value(dofs_per_cell), q_eps(dofs_per_cell);
+
     const bool anisotropic  = data.cell_coefficients ? data.cell_anisotropic_viscosity
                                                      : bool(data.anisotropic_viscosity) && bool(data.order_tensor);
     const bool extra_stress = data.cell_coefficients ? data.cell_extra_stress : bool(data.extra_stress);
-    std::vector<bool> is_pressure(dofs_per_cell);
-    for (unsigned int k = 0; k < dofs_per_cell; ++k)
-      is_pressure[k] = fe.system_to_component_index(k).first == dim;
-    const FEValuesExtractors::Vector velocities(0);
-    const FEValuesExtractors::Scalar pressure(dim);
+    const bool component_blocks = parameters.amg_on_component_blocks;
     std::vector<typename Data::PointCoefficients> coefficients(n_q);
 
     for (const auto &cell : dof_handler.active_cell_iterators())
       if (cell->is_locally_owned())
         {
           fe_values.reinit(cell);
-          cell_matrix = 0;
-          cell_mass   = 0;
-          cell_rhs    = 0;
+          cell_rhs = 0;
+          if (matrix_too)
+            cell_matrix = 0;
+          if (with_preconditioner_matrix)
+            cell_preconditioner = 0;
           if (data.cell_coefficients)
             data.cell_coefficients(cell, coefficients);
           else
             for (unsigned int q = 0; q < n_q; ++q)
               {
-                const Point<dim> &x      = fe_values.quadrature_point(q);
+                const Point<dim> &x        = fe_values.quadrature_point(q);
                 coefficients[q].viscosity  = data.viscosity(x);
                 coefficients[q].body_force = data.body_force(x);
                 if (anisotropic)
@@ -424,55 +433,76 @@ namespace topofem
           for (unsigned int q = 0; q < n_q; ++q)
             {
               const auto  &coefficient = coefficients[q];
-              const double eta         = coefficient.viscosity;
               const double JxW         = fe_values.JxW(q);
+              const double eta_JxW     = coefficient.viscosity * JxW;
+              const double c_JxW       = anisotropic ? coefficient.anisotropic_viscosity * JxW : 0.0;
               for (unsigned int k = 0; k < dofs_per_cell; ++k)
                 {
-                  phi_u[k] = fe_values[velocities].value(k, q);
-                  if (cell_matrices)
+                  value[k] = fe_values.shape_value(k, q);
+                  if (matrix_too || extra_stress)
+                    grad[k] = fe_values.shape_grad(k, q);
+                }
+              for (const unsigned int i : velocity_dofs)
+                {
+                  const unsigned int ci = component[i];
+                  cell_rhs(i) += value[i] * coefficient.body_force[ci] * JxW;
+                  if (extra_stress)
+                    cell_rhs(i) -= (coefficient.extra_stress[ci] * grad[i]) * JxW;
+                }
+              if (!matrix_too)
+                continue;
+              if (anisotropic) // q : eps(phi_k) = (Q g_k)[c_k] for symmetric Q
+                for (const unsigned int k : velocity_dofs)
+                  {
+                    double s = 0;
+                    for (unsigned int m = 0; m < dim; ++m)
+                      s += coefficient.order_tensor[component[k]][m] * grad[k][m];
+                    q_eps[k] = s;
+                  }
+              for (const unsigned int i : velocity_dofs)
+                {
+                  const unsigned int    ci = component[i];
+                  const Tensor<1, dim> &gi = grad[i];
+                  for (const unsigned int j : velocity_dofs)
                     {
-                      eps_phi[k] = fe_values[velocities].symmetric_gradient(k, q);
-                      div_phi[k] = fe_values[velocities].divergence(k, q);
-                      phi_p[k]   = fe_values[pressure].value(k, q);
+                      if (j > i)
+                        break;
+                      const unsigned int cj = component[j];
+                      double a = gi[cj] * grad[j][ci];
+                      if (ci == cj)
+                        a += gi * grad[j];
+                      a *= eta_JxW;
                       if (anisotropic)
-                        q_eps[k] = coefficient.order_tensor * eps_phi[k];
+                        a += c_JxW * q_eps[i] * q_eps[j];
+                      cell_matrix(i, j) += a;
+                      if (with_preconditioner_matrix && component_blocks && ci == cj)
+                        cell_preconditioner(i, j) += a;
                     }
-                  if (extra_stress)
-                    grad_phi[k] = fe_values[velocities].gradient(k, q);
-                }
-              for (unsigned int i = 0; i < dofs_per_cell; ++i)
-                {
-                  // Shape functions are primitive: each belongs to one component,
-                  // so only the nonzero couplings are computed.
-                  if (cell_matrices)
+                  const double div_JxW = gi[ci] * JxW;
+                  for (const unsigned int j : pressure_dofs)
                     {
-                    for (unsigned int j = 0; j <= i; ++j)
-                      if (!is_pressure[i] && !is_pressure[j])
-                        {
-                          cell_matrix(i, j) += 2 * eta * (eps_phi[i] * eps_phi[j]) * JxW;
-                          if (anisotropic)
-                            cell_matrix(i, j) += coefficient.anisotropic_viscosity * q_eps[i] * q_eps[j] * JxW;
-                        }
-                      else if (is_pressure[i] && is_pressure[j])
-                        {
-                          if (with_mass_matrix)
-                            cell_mass(i, j) += phi_p[i] * phi_p[j] / eta * JxW;
-                        }
-                      else
-                        cell_matrix(i, j) -= (div_phi[i] * phi_p[j] + phi_p[i] * div_phi[j]) * JxW;
+                      cell_matrix(i, j) -= div_JxW * value[j];
+                      cell_matrix(j, i) -= div_JxW * value[j];
                     }
-                  cell_rhs(i) += phi_u[i] * coefficient.body_force * JxW;
-                  if (extra_stress)
-                    cell_rhs(i) -= scalar_product(coefficient.extra_stress, grad_phi[i]) * JxW;
                 }
+              if (with_preconditioner_matrix)
+                for (const unsigned int i : pressure_dofs)
+                  for (const unsigned int j : pressure_dofs)
+                    if (j <= i)
+                      cell_preconditioner(i, j) += value[i] * value[j] / coefficient.viscosity * JxW;
             }
-          if (cell_matrices)
-            for (unsigned int i = 0; i < dofs_per_cell; ++i)
-              for (unsigned int j = i + 1; j < dofs_per_cell; ++j)
-                {
-                  cell_matrix(i, j) = cell_matrix(j, i);
-                  cell_mass(i, j)   = cell_mass(j, i);
-                }
+          // Mirror the lower triangles of the symmetric velocity-velocity and
+          // pressure-pressure parts.
+          if (matrix_too)
+            for (const auto *dofs : {&velocity_dofs, &pressure_dofs})
+              for (const unsigned int i : *dofs)
+                for (const unsigned int j : *dofs)
+                  if (j < i)
+                    {
+                      cell_matrix(j, i) = cell_matrix(i, j);
+                      if (with_preconditioner_matrix)
+                        cell_preconditioner(j, i) = cell_preconditioner(i, j);
+                    }
 
           if (!boundary_conditions.traction.empty())
             for (const unsigned int f : cell->face_indices())
@@ -484,8 +514,8 @@ namespace topofem
                     {
                       const Tensor<1, dim> t = boundary_conditions.traction_function(
                         fe_face_values.quadrature_point(q), fe_face_values.normal_vector(q));
-                      for (unsigned int i = 0; i < dofs_per_cell; ++i)
-                        cell_rhs(i) += fe_face_values[velocities].value(i, q) * t * fe_face_values.JxW(q);
+                      for (const unsigned int i : velocity_dofs)
+                        cell_rhs(i) += fe_face_values.shape_value(i, q) * t[component[i]] * fe_face_values.JxW(q);
                     }
                 }
 
@@ -494,14 +524,14 @@ namespace topofem
             constraints.distribute_local_to_global(cell_matrix, cell_rhs, dof_indices, matrix, rhs);
           else
             constraints.distribute_local_to_global(cell_rhs, dof_indices, rhs);
-          if (with_mass_matrix)
-            constraints.distribute_local_to_global(cell_mass, dof_indices, schur_preconditioner_matrix);
+          if (with_preconditioner_matrix)
+            constraints.distribute_local_to_global(cell_preconditioner, dof_indices, preconditioner_matrix);
         }
     if (matrix_too)
       matrix.compress(VectorOperation::add);
     rhs.compress(VectorOperation::add);
-    if (with_mass_matrix)
-      schur_preconditioner_matrix.compress(VectorOperation::add);
+    if (with_preconditioner_matrix)
+      preconditioner_matrix.compress(VectorOperation::add);
   }
 
   template <int dim>
@@ -577,15 +607,17 @@ namespace topofem
         amg.smoother_sweeps       = 2;
         amg.aggregation_threshold = 0.02;
         velocity_amg = std::make_unique<TrilinosWrappers::PreconditionAMG>();
-        velocity_amg->initialize(system_matrix.block(0, 0), amg);
+        velocity_amg->initialize(parameters.amg_on_component_blocks ? preconditioner_matrix.block(0, 0)
+                                                                    : system_matrix.block(0, 0),
+                                 amg);
         mass_jacobi = std::make_unique<TrilinosWrappers::PreconditionJacobi>();
-        mass_jacobi->initialize(schur_preconditioner_matrix.block(1, 1));
+        mass_jacobi->initialize(preconditioner_matrix.block(1, 1));
       }
 
     report.preconditioner_setup_time = timer.wall_time();
     timer.restart();
     const internal::BlockSchurPreconditioner preconditioner(system_matrix,
-                                                            schur_preconditioner_matrix.block(1, 1),
+                                                            preconditioner_matrix.block(1, 1),
                                                             *velocity_amg, *mass_jacobi,
                                                             parameters.inner_cg_velocity_block);
 

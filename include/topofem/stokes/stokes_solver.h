@@ -61,6 +61,10 @@ namespace topofem
     double       relative_tolerance      = 1e-10;
     unsigned int maximum_iterations      = 1000;
     bool         inner_cg_velocity_block = false;
+    // Build the velocity AMG from the velocity block without its couplings
+    // between components (cheaper hierarchy, spectrally equivalent by Korn's
+    // inequality) instead of the full symmetric-gradient block.
+    bool         amg_on_component_blocks = true;
     bool         verbose                 = false;
   };
 
@@ -194,7 +198,7 @@ namespace topofem
 
     template <typename MatrixType, typename VectorType>
     void
-    assemble_into(const Data &data, MatrixType &matrix, VectorType &rhs, bool matrix_too, bool with_mass_matrix);
+    assemble_into(const Data &data, MatrixType &matrix, VectorType &rhs, bool matrix_too, bool with_preconditioner_matrix);
 
     StokesSolveReport
     solve_iteratively();
@@ -232,7 +236,7 @@ namespace topofem
     dealii::types::global_dof_index   pinned_pressure_dof = dealii::numbers::invalid_dof_index;
 
     dealii::TrilinosWrappers::BlockSparseMatrix system_matrix;
-    dealii::TrilinosWrappers::BlockSparseMatrix schur_preconditioner_matrix; // 1/eta pressure mass
+    dealii::TrilinosWrappers::BlockSparseMatrix preconditioner_matrix; // 1/eta pressure mass (+ velocity component blocks)
     dealii::TrilinosWrappers::SparseMatrix      monolithic_matrix;           // direct solver only
     dealii::TrilinosWrappers::MPI::Vector       monolithic_rhs;
     BlockVector                                 system_rhs, owned_solution, ghosted_solution;
