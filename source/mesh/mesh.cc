@@ -48,8 +48,14 @@ namespace topofem
       for (const auto &face : cell->face_iterators())
         if (face->at_boundary() && !curved.count(face->boundary_id()))
           face->set_all_manifold_ids(numbers::flat_manifold_id);
-    for (const auto &[boundary, manifold] : curved)
-      triangulation.set_all_manifold_ids_on_boundary(boundary, manifold);
+    // Curved faces last, with their edges: an edge shared with a flat boundary
+    // face (the rim of a cylinder's cap) lies on the curved surface. (deal.II's
+    // set_all_manifold_ids_on_boundary marks 3D edges only when their own
+    // boundary id matches, which gmsh meshes leave at 0.)
+    for (const auto &cell : triangulation.active_cell_iterators())
+      for (const auto &face : cell->face_iterators())
+        if (face->at_boundary() && curved.count(face->boundary_id()))
+          face->set_all_manifold_ids(curved.at(face->boundary_id()));
   }
 
   template void set_curved_manifold_ids<2>(Triangulation<2> &, types::manifold_id,

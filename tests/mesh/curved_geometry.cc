@@ -70,10 +70,10 @@ main(int argc, char **argv)
                        "set Curved boundaries = 4: sphere 1 0.5\n subsection Gmsh\n set File name = " + meshes +
                          "channel_with_obstacle.geo\n end",
                        4 - M_PI * 0.04, 0);
-  // Not yet: the gmsh hex cylinder (meshes/cylinder.geo) with "1: cylinder 0 0 1 0 0 0"
-  // keeps a 1% volume error under refinement (its lateral faces report the
-  // cylindrical manifold, yet new points are not placed on the cylinder);
-  // the built-in 'cylinder' source above is exact to h^4.
+  failures += check<3>("gmsh hex cylinder", "gmsh",
+                       "set Curved boundaries = 1: cylinder 0 0 1 0 0 0\n subsection Gmsh\n set File name = " +
+                         meshes + "cylinder.geo\n end",
+                       2 * M_PI, 0);
   std::cout << (failures ? "FAILED" : "all curved domains keep their geometry") << std::endl;
   return failures ? 1 : 0;
 }

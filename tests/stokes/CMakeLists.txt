@@ -16,6 +16,12 @@ endforeach()
 topofem_add_scene_test(stokes_taylor_couette_q1_mapping ${S}/taylor_couette_q1_mapping.prm
   CHECK ${CHECK} "u L2 rate" --min 1.8 --max 2.2 --rows 2)
 
+# Poiseuille flow in the gmsh hex cylinder: u is quadratic, so the error is the
+# geometry's; the cylindrical manifold and a Q2 mapping keep the optimal rates
+# (straight-sided walls would cap the L2 rate at 2), p stays at round-off.
+topofem_add_scene_test(stokes_pipe_poiseuille_gmsh ${S}/pipe_poiseuille_gmsh.prm
+  CHECK sh -c "${CHECK} 'u L2 rate' --min 2.8 --rows 1 && ${CHECK} 'u H1 rate' --min 1.8 --rows 1 && ${CHECK} 'p L2 error' --max 1e-9")
+
 # Flows in the discrete space: exact to round-off on every level.
 foreach(case poiseuille poiseuille_traction couette_3d periodic_free_slip)
   topofem_add_scene_test(stokes_${case} ${S}/${case}.prm CHECK ${ROUND_OFF})
