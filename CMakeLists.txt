@@ -55,6 +55,14 @@ if("fem" IN_LIST TOPOFEM_LIBRARIES)
   topofem_area_library(active_fluid active_fluid)
   target_link_libraries(topofem_active_fluid topofem_fem)
 endif()
+if("fem" IN_LIST TOPOFEM_LIBRARIES)
+  # Comparison against meshfree (TopoSPAM/OpenFPM) results: readers, FEM point
+  # evaluation, scattered-data interpolation. Not linked to the active fluid
+  # (models are found through the registry), so that the active fluid may use
+  # it to start from a meshfree snapshot.
+  topofem_area_library(compare compare)
+  target_link_libraries(topofem_compare topofem_fem VTK::IOXML VTK::CommonCore VTK::CommonDataModel)
+endif()
 foreach(area vertex_model spring_lattice)
   if("${area}" IN_LIST TOPOFEM_LIBRARIES AND EXISTS ${CMAKE_SOURCE_DIR}/source/${area})
     topofem_area_library(${area} ${area})

@@ -1,0 +1,97 @@
+#pragma once
+// Helpers shared by the readers of this area (not installed).
+#include <vtkDataArray.h>
+#include <vtkFieldData.h>
+#include <vtkLogger.h>
+#include <vtkOutputWindow.h>
+#include <vtkPointData.h>
+#include <vtkSmartPointer.h>
+#include <vtkStringOutputWindow.h>
+
+#include <topofem/compare/particle_data.h>
+
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <optional>
+#include <sstream>
+#include <string>
+
+namespace topofem::compare::internal
+{
+  // VTK reports problems through its output window; collect them while a
+  // reader runs, so that they become one DataError instead of stray text.
+  class CapturedVtkMessages
+  {
+  public:
+    CapturedVtkMessages()
+      : previous(vtkOutputWindow::GetInstance())
+    {
+      previous->Register(nullptr);
+      vtkOutputWindow::SetInstance(window);
+      // VTK 9 also logs errors to stderr through vtkLogger: silenced meanwhile.
+      vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF);
+    }
+    ~CapturedVtkMessages()
+    {
+      vtkLogger::SetStderrVerbosity(stderr_verbosity);
+      vtkOutputWindow::SetInstance(previous);
+      previous->UnRegister(nullptr);
+    }
+    CapturedVtkMessages(const CapturedVtkMessages &) = delete;
+    CapturedVtkMessages &
+    operator=(const CapturedVtkMessages &) = delete;
+
+    std::string
+    text() const
+    {
+      return window->GetOutput();
+    }
+
+  private:
+    vtkSmartPointer<vtkStringOutputWindow> window = vtkSmartPointer<vtkStringOutputWindow>::New();
+    vtkOutputWindow                       *previous;
+    vtkLogger::Verbosity                   stderr_verbosity = vtkLogger::GetCurrentVerbosityCutoff();
+  };
+
+  // The model time of a data set: TopoSPAM's `TimeValue`, deal.II's `TIME`.
+  inline std::optional<double>
+  time_from_field_data(vtkFieldData *data)
+  {
+    if (data == nullptr)
+      return std::nullopt;
+    for (const char *name : {"TimeValue", "TIME"})
+      if (vtkDataArray *a = data->GetArray(name); a != nullptr && a->GetNumberOfTuples() > 0)
+        return a->GetComponent(0, 0);
+    return std::nullopt;
+  }
+
+  // The whole file as text (empty if it cannot be read).
+  inline std::string
+  read_text(const std::filesystem::path &file)
+  {
+    std::ifstream      in(file);
+    std::ostringstream text;
+    text << in.rdbuf();
+    return text.str();
+  }
+
+  // Every numeric point array of a VTK data set, by name.
+  inline std::map<std::string, PointField>
+  point_fields(vtkPointData *data, const std::size_t n_points)
+  {
+    std::map<std::string, PointField> fields;
+    for (int a = 0; a < data->GetNumberOfArrays(); ++a)
+      if (vtkDataArray *array = data->GetArray(a); array != nullptr && array->GetName() != nullptr)
+        {
+          PointField f;
+          f.n_components = array->GetNumberOfComponents();
+          f.values.resize(n_points * f.n_components);
+          for (std::size_t i = 0; i < n_points; ++i)
+            for (unsigned int c = 0; c < f.n_components; ++c)
+              f.values[i * f.n_components + c] = array->GetComponent(i, c);
+          fields[array->GetName()] = std::move(f);
+        }
+    return fields;
+  }
+} // namespace topofem::compare::internal
