@@ -153,6 +153,10 @@ namespace topofem::compare
                       "'particles': 'File' is a second meshfree frame (any meshfree format), compared at the "
                       "particles the two frames have in common ('Match particles').");
     prm.declare_entry("File", "", Anything(), "See 'Source'; relative paths as for 'Meshfree/File'.");
+    prm.declare_entry("Scene result", "solution.pvd", Anything(),
+                      "Source 'scene': the file of the scene's output directory to compare with: its "
+                      "field output solution.pvd, or a particle file (.csv, .vtp: e.g. the spring "
+                      "lattice's nodes_relaxed.csv), compared as for 'particles'.");
     prm.declare_entry("Time tolerance", "1e-6", Double(0),
                       "How far the FEM frame's time may be from the meshfree time.");
     prm.declare_entry("Periodic", "false", Bool(),
@@ -225,6 +229,8 @@ namespace topofem::compare
       double                 time = 0;
       std::string            source;
       std::filesystem::path  fem_file;
+      std::string            scene_result;
+      bool                   particle_source = false; // the FEM side is a particle set
       double                 time_tolerance = 1e-6;
       bool                   periodic       = false;
       bool                   match_by_index = false;
@@ -298,6 +304,12 @@ namespace topofem::compare
       periodic             = prm.get_bool("Periodic");
       match_by_index       = prm.get("Match particles") == "by index";
       fem_file             = existing_file(prm, "File", fe + "File");
+      scene_result         = prm.get("Scene result");
+      const std::string result_ext = std::filesystem::path(source == "scene" ? scene_result : fem_file.string())
+                                       .extension()
+                                       .string();
+      particle_source = source == "particles" ||
+                        (source == "scene" && result_ext != ".pvd" && result_ext != ".pvtu" && result_ext != ".vtu");
       prm.leave_subsection();
 
       const auto constant = split(prm.get("Up to a constant"), ','), sign = split(prm.get("Up to sign"), ',');
@@ -328,9 +340,10 @@ namespace topofem::compare
             throw InputError(section + (list == &constant ? "/Up to a constant" : "/Up to sign"),
                              "'" + name + "' is not one of the compared fields (the FEM names in 'Fields')");
       rigid_motion = prm.get_bool("Remove rigid motion");
-      if (rigid_motion && !(source == "particles" && match_by_index))
+      if (rigid_motion && !(particle_source && match_by_index))
         throw InputError(section + "/Remove rigid motion",
-                         "needs 'FEM/Source = particles' matched 'by index' (the same particles in both frames)");
+                         "needs particles on the FEM side ('FEM/Source = particles', or a scene whose result is a "
+                         "particle file) matched 'by index' (the same particles in both frames)");
       if (fields.empty() && !rigid_motion)
         throw InputError(section + "/Fields", "no field to compare");
       maps = prm.get_bool("Maps");
@@ -405,7 +418,7 @@ namespace topofem::compare
       }
       // Rank 0 completes the scene's solution.pvd; nobody reads it before.
       MPI_Barrier(context.communicator());
-      fem_file = scene_output / "solution.pvd";
+      fem_file = scene_output / scene_result;
     }
 
     template <int dim>
@@ -555,7 +568,7 @@ namespace topofem::compare
       Sampled sampled;
       try
         {
-          sampled = source == "particles" ? sample_particles(context) : sample_fem_output(fem_file, context);
+          sampled = particle_source ? sample_particles(context) : sample_fem_output(fem_file, context);
         }
       catch (const DataError &e)
         {

@@ -52,3 +52,12 @@ add_test(NAME compare_bad_input COMMAND ${S}/bad_input.sh $<TARGET_FILE:topofem>
 
 # Scattered-data interpolation of a meshfree frame (the start of a FEM run from a snapshot).
 topofem_add_unit_test(compare_meshfree_function meshfree_function.cc LIBRARIES ${LIBS})
+
+# Rigid-motion removal in a scene: TopoSPAM's dome nodes against a copy moved by
+# a known rotation and translation compare to round-off.
+configure_file(${S}/rigid_motion.prm.in ${B}/rigid_motion.prm @ONLY)
+add_test(NAME compare_rigid_motion_copy
+         COMMAND ${TOPOFEM_PYTHON} ${S}/rigid_copy.py
+                 ${CMAKE_SOURCE_DIR}/../shared/reference/topospam/spring_lattice_dome/nodes_final_topospam.csv ${B}/moved.csv)
+topofem_add_scene_test(compare_rigid_motion ${B}/rigid_motion.prm CHECK ${CHECK} max positions 1e-12)
+set_tests_properties(compare_rigid_motion PROPERTIES DEPENDS compare_rigid_motion_copy)
