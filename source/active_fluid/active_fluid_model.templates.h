@@ -34,6 +34,7 @@
 
 #include <cmath>
 #include <complex>
+#include <tuple>
 #include <iomanip>
 #include <set>
 #include <sstream>
@@ -93,6 +94,45 @@ namespace topofem
       return std::min(1.0, 4 * (p * p));
     }
 
+    // Relative L2 and H1-seminorm errors of a vector field against an exact
+    // expression (null: nothing is summed), accumulated over quadrature points.
+    template <int dim>
+    struct ErrorSums
+    {
+      FunctionParser<dim> *exact;
+      double               sums[4] = {0, 0, 0, 0}; // |e|^2, |u|^2, |grad e|^2, |grad u|^2
+      ErrorSums(FunctionParser<dim> *exact, const double t)
+        : exact(exact)
+      {
+        if (exact)
+          exact->set_time(t);
+      }
+      void
+      add(const Point<dim> &x, const Tensor<1, dim> &value, const Tensor<2, dim> &gradient, const double JxW)
+      {
+        if (!exact)
+          return;
+        for (unsigned int c = 0; c < dim; ++c)
+          {
+            const double         u      = exact->value(x, c);
+            const Tensor<1, dim> grad_u = exact->gradient(x, c);
+            sums[0] += (value[c] - u) * (value[c] - u) * JxW;
+            sums[1] += u * u * JxW;
+            sums[2] += (gradient[c] - grad_u) * (gradient[c] - grad_u) * JxW;
+            sums[3] += (grad_u * grad_u) * JxW;
+          }
+      }
+      // (L2, H1) errors, relative where the exact field is not zero.
+      std::pair<double, double>
+      relative(const MPI_Comm communicator) const
+      {
+        double total[4];
+        Utilities::MPI::sum(ArrayView<const double>(sums, 4), communicator, ArrayView<double>(total, 4));
+        auto ratio = [](const double e, const double u) { return std::sqrt(u > 0 ? e / u : e); };
+        return {ratio(total[0], total[1]), ratio(total[2], total[3])};
+      }
+    };
+
     template <int dim>
     inline SymmetricTensor<2, dim>
     order_tensor(const Tensor<1, dim> &p)
@@ -118,13 +158,15 @@ namespace topofem
     {
       double frank_energy = 0, kinetic_energy = 0, max_velocity = 0;
       double elastic_dissipation = 0, viscous_dissipation = 0, active_power = 0, external_power = 0;
-      double mode_amplitude = 0, velocity_error = 0;
+      double source_power = 0; // -(h, (I - pp) s) of a polarity source
+      double mode_amplitude = 0, velocity_error = 0, velocity_h1_error = 0;
+      double polarity_error = 0, polarity_h1_error = 0;
       unsigned int stokes_iterations = 0;
       // dF/dt predicted by the energy balance.
       double
       energy_rate() const
       {
-        return -elastic_dissipation - viscous_dissipation + active_power + external_power;
+        return -elastic_dissipation - viscous_dissipation + active_power + external_power + source_power;
       }
     };
 
@@ -734,14 +776,17 @@ namespace topofem
     if (with_explicit_part)
       e.explicit_part.reinit(owned_dofs, communicator);
     Diagnostics &d = e.diagnostics;
-    d.elastic_dissipation = d.viscous_dissipation = d.active_power = d.external_power = 0;
+    d.elastic_dissipation = d.viscous_dissipation = d.active_power = d.external_power = d.source_power = 0;
     d.kinetic_energy = d.max_velocity = 0;
     std::complex<double> mode = 0;
-    double               volume = 0, error2 = 0, exact2 = 0;
+    double               volume = 0;
+    // Squared errors and norms of the exact fields: velocity L2, H1; polarity L2, H1.
+    internal::ErrorSums<dim> velocity_errors(prm.postprocessors.exact_velocity.get(), t),
+      polarity_errors(prm.postprocessors.exact_polarity.get(), t);
     const double         zeta_eff = physics.zeta_eff();
     const auto          &flow     = stokes->solution();
-    if (prm.postprocessors.exact_velocity)
-      prm.postprocessors.exact_velocity->set_time(t);
+    if (physics.polarity_source)
+      physics.polarity_source->set_time(t);
 
     for (const auto &cell : dof_handler->active_cell_iterators())
       if (cell->is_locally_owned())
@@ -770,6 +815,15 @@ namespace topofem
               if (physics.nu != 0)
                 rate -= weight * physics.nu * (projector * (strain * p));
               const double JxW = values.JxW(q);
+              const Point<dim> &x = values.quadrature_point(q);
+              if (physics.polarity_source)
+                {
+                  Tensor<1, dim> source;
+                  for (unsigned int c = 0; c < dim; ++c)
+                    source[c] = physics.polarity_source->value(x, c);
+                  rate += projector * source;
+                  d.source_power -= (h_perp * source) * JxW;
+                }
               for (unsigned int i = 0; i < n; ++i)
                 cell_rate(i) += rate * values[components].value(i, q) * JxW;
               if (with_explicit_part)
@@ -785,7 +839,6 @@ namespace topofem
               d.elastic_dissipation += weight * (h_perp * h_perp) / physics.gamma * JxW;
               d.viscous_dissipation +=
                 (2 * physics.eta * scalar_product(strain, strain) + physics.anisotropic_viscosity() * q_strain * q_strain) * JxW;
-              const Point<dim> &x = values.quadrature_point(q);
               if (physics.active())
                 d.active_power += zeta_eff * physics.dmu->value(x) * q_strain * JxW;
               if (physics.external_force)
@@ -797,13 +850,8 @@ namespace topofem
               if (prm.postprocessors.mode)
                 mode += p[prm.postprocessors.mode_component] *
                         std::exp(std::complex<double>(0, -(prm.postprocessors.mode_wave_vector * x))) * JxW;
-              if (prm.postprocessors.exact_velocity)
-                for (unsigned int c = 0; c < dim; ++c)
-                  {
-                    const double exact = prm.postprocessors.exact_velocity->value(x, c);
-                    error2 += (v[c] - exact) * (v[c] - exact) * JxW;
-                    exact2 += exact * exact * JxW;
-                  }
+              velocity_errors.add(x, v, grad_v, JxW);
+              polarity_errors.add(x, p, p_gradients[q], JxW);
             }
           if (with_explicit_part && !prm.polarity_bc.weak.empty())
             for (const unsigned int f : cell->face_indices())
@@ -829,16 +877,18 @@ namespace topofem
       e.explicit_part.compress(VectorOperation::add);
     double sums[] = {d.elastic_dissipation, d.viscous_dissipation, d.active_power, d.external_power,
                      d.kinetic_energy,      volume,                mode.real(),    mode.imag(),
-                     error2,                exact2};
-    Utilities::MPI::sum(ArrayView<const double>(sums, 10), communicator, ArrayView<double>(sums, 10));
+                     d.source_power};
+    Utilities::MPI::sum(ArrayView<const double>(sums, 9), communicator, ArrayView<double>(sums, 9));
     d.elastic_dissipation = sums[0];
     d.viscous_dissipation = sums[1];
     d.active_power        = sums[2];
     d.external_power      = sums[3];
     d.kinetic_energy      = sums[4];
+    d.source_power        = sums[8];
     d.max_velocity        = Utilities::MPI::max(d.max_velocity, communicator);
     d.mode_amplitude      = 2 * std::abs(std::complex<double>(sums[6], sums[7])) / sums[5];
-    d.velocity_error      = sums[9] > 0 ? std::sqrt(sums[8] / sums[9]) : std::sqrt(sums[8]);
+    std::tie(d.velocity_error, d.velocity_h1_error) = velocity_errors.relative(communicator);
+    std::tie(d.polarity_error, d.polarity_h1_error) = polarity_errors.relative(communicator);
   }
 
 
@@ -1156,6 +1206,8 @@ namespace topofem
       log << "; passive";
     if (physics.external_force)
       log << ", external force";
+    if (physics.polarity_source)
+      log << ", polarity source";
     log << "\n  polarity boundaries:";
     if (prm.polarity_bc.strong.empty() && prm.polarity_bc.weak.empty())
       log << " none anchored";
@@ -1266,7 +1318,15 @@ namespace topofem
       if (prm.postprocessors.mode)
         stats.add("Mode amplitude", d.mode_amplitude);
       if (prm.postprocessors.exact_velocity)
-        stats.add("Velocity error", d.velocity_error);
+        {
+          stats.add("Velocity error", d.velocity_error);
+          stats.add("Velocity H1 error", d.velocity_h1_error);
+        }
+      if (prm.postprocessors.exact_polarity)
+        {
+          stats.add("Polarity error", d.polarity_error);
+          stats.add("Polarity H1 error", d.polarity_h1_error);
+        }
       if (prm.postprocessors.defects)
         stats.add("Defects", count_defects(state));
       stats.add("Cells", double(triangulation->n_global_active_cells()));

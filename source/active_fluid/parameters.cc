@@ -48,6 +48,10 @@ namespace topofem
     prm.declare_entry("Kb", "1", Patterns::Double(0), "Bend elastic constant.");
     prm.declare_entry("External force", "0; 0; 0", Patterns::Anything(),
                       "External force density f_ext: 'Dimension' expressions in x, y, (z,) t.");
+    prm.declare_entry("Polarity source", "", Patterns::Anything(),
+                      "If not empty: a source s(x, t) of the polarity equation ('Dimension' "
+                      "expressions in x, y, (z,) t; the model constants may be used), added to d_t p "
+                      "as (I - p p) s, for manufactured solutions.");
     prm.leave_subsection();
 
     prm.enter_subsection("Initial polarity");
@@ -132,7 +136,12 @@ namespace topofem
     prm.declare_entry("Exact velocity", "", Patterns::Anything(),
                       "If not empty: a velocity field ('Dimension' expressions; the model "
                       "constants may be used) against which the relative L2 velocity error is "
-                      "reported each step.");
+                      "reported each step, and the relative H1-seminorm error (gradients of the "
+                      "expression by fourth-order differences).");
+    prm.declare_entry("Exact polarity", "", Patterns::Anything(),
+                      "If not empty: a polarity field ('Dimension' expressions in x, y, (z,) t; the "
+                      "model constants may be used) against which the relative L2 and H1-seminorm "
+                      "errors of p are reported each step.");
     prm.declare_entry("Count defects", "false", Patterns::Bool(),
                       "2D: count the cells around which p winds (point defects) each step.");
     prm.leave_subsection();
@@ -274,6 +283,10 @@ namespace topofem
       zero = zero && c == "0";
     if (!zero)
       physics.external_force = parse_expression<dim>(section + "Physics/External force", force, dim, constants);
+    if (!prm.get("Polarity source").empty())
+      physics.polarity_source = parse_expression<dim>(section + "Physics/Polarity source",
+                                                      first_components(prm.get("Polarity source"), dim), dim,
+                                                      constants);
     prm.leave_subsection();
 
     prm.enter_subsection("Initial polarity");
@@ -358,10 +371,14 @@ namespace topofem
     postprocessors.mode_component = prm.get_integer("Mode component");
     if (postprocessors.mode_component >= dim)
       throw InputError(section + "Postprocessors/Mode component", "must be below the dimension");
-    if (!prm.get("Exact velocity").empty())
-      postprocessors.exact_velocity =
-        parse_expression<dim>(section + "Postprocessors/Exact velocity",
-                              first_components(prm.get("Exact velocity"), dim), dim, constants);
+    for (const auto &[name, target] : {std::pair{"Exact velocity", &postprocessors.exact_velocity},
+                                       std::pair{"Exact polarity", &postprocessors.exact_polarity}})
+      if (!prm.get(name).empty())
+        {
+          *target = parse_expression<dim>(section + "Postprocessors/" + name, first_components(prm.get(name), dim),
+                                          dim, constants);
+          (*target)->set_formula(AutoDerivativeFunction<dim>::FourthOrder);
+        }
     postprocessors.defects = prm.get_bool("Count defects");
     prm.leave_subsection();
     prm.leave_subsection();

@@ -4,6 +4,22 @@ set(S ${CMAKE_CURRENT_SOURCE_DIR})
 set(CHECK ${TOPOFEM_PYTHON} ${S}/check_active_fluid.py)
 set(B ${CMAKE_CURRENT_BINARY_DIR})
 
+# Scenes <base>_level<n>.prm for the given levels, coarse to fine; the finest
+# runs CHECK with the output directories of the coarser ones appended.
+function(active_fluid_levels base)
+  cmake_parse_arguments(L "" "" "CHECK" ${ARGN})
+  set(levels ${L_UNPARSED_ARGUMENTS})
+  list(POP_BACK levels finest)
+  set(coarser)
+  foreach(level ${levels})
+    topofem_add_scene_test(active_fluid_${base}_level${level} ${S}/${base}_level${level}.prm)
+    list(APPEND coarser active_fluid_${base}_level${level})
+  endforeach()
+  list(TRANSFORM coarser PREPEND ${B}/ OUTPUT_VARIABLE runs)
+  topofem_add_scene_test(active_fluid_${base}_level${finest} ${S}/${base}_level${finest}.prm CHECK ${L_CHECK} ${runs})
+  set_tests_properties(active_fluid_${base}_level${finest} PROPERTIES DEPENDS "${coarser}")
+endfunction()
+
 # A1 (and A2 at dmu = 0): growth rates of single modes in a periodic box, 0.5%.
 foreach(case a1_bend a1_splay a1_oblique a1_lambda a1_unequal_constants a1_flow_aligning a2_passive)
   topofem_add_scene_test(active_fluid_${case} ${S}/${case}.prm CHECK ${CHECK} growth-rate --tolerance 0.005)
@@ -39,6 +55,9 @@ set_tests_properties(active_fluid_a6_lambda PROPERTIES DEPENDS active_fluid_a6_z
 
 # A8: spiral in an annulus (0.5%), aster flow-free at order >= 2.
 topofem_add_scene_test(active_fluid_a8_spiral_annulus ${S}/a8_spiral_annulus.prm CHECK ${CHECK} velocity-error --max 0.005)
+# The spiral in 3D: a hollow cylinder with periodic ends (0.5%).
+topofem_add_scene_test(active_fluid_a8_spiral_hollow_cylinder ${S}/a8_spiral_hollow_cylinder.prm
+  CHECK ${CHECK} velocity-error --max 0.005)
 topofem_add_scene_test(active_fluid_a8_aster_coarse ${S}/a8_aster_coarse.prm)
 topofem_add_scene_test(active_fluid_a8_aster_fine ${S}/a8_aster_fine.prm
   CHECK ${CHECK} order ${B}/active_fluid_a8_aster_coarse --min 2)
@@ -83,3 +102,24 @@ topofem_add_scene_test(active_fluid_a10_time_order_fine ${S}/a10_time_order_fine
         --reference ${B}/active_fluid_a10_time_order_reference --min 1.8)
 set_tests_properties(active_fluid_a10_time_order_fine PROPERTIES
   DEPENDS "active_fluid_a10_time_order_coarse;active_fluid_a10_time_order_reference")
+
+# A10 (space part): a steady manufactured solution of the full coupled system
+# (activity with varying dmu, flow alignment, anisotropic viscosity, Ericksen
+# and antisymmetric stresses, backflow, Ks != Kb; sources from
+# a10_manufactured_sources.py) on 8^2, 16^2, 32^2 Q2 cells: the orders of the
+# p errors (L2 >= 2.8, H1 >= 1.8) and of the velocity H1 error (>= 1.8) on the
+# finest pair; the velocity L2 order is printed (see doc/active_fluid.md).
+active_fluid_levels(a10_space 3 4 5 CHECK ${CHECK} space-rates
+  --expect "Polarity error=2.8" --expect "Polarity H1 error=1.8" --expect "Velocity H1 error=1.8"
+  --report "Velocity error")
+
+# E4: full-disk aster with one Frank constant; each halving of h adds
+# pi K ln 2 to F (1%, and closer than at the coarser pair), no NaN at r = 0.
+active_fluid_levels(e4_aster_disk 2 3 4 CHECK ${CHECK} core-energy --tolerance 0.01)
+
+# E5: a mesh h/4 at the coarse dt: IMEX stays finite and gives the A1 rate;
+# the explicit integrator rejects steps and cuts dt by >= 16 (h^2), same rate.
+topofem_add_scene_test(active_fluid_e5_fine_mesh_coarse_dt_imex ${S}/e5_fine_mesh_coarse_dt_imex.prm
+  CHECK sh -c "${CHECK} rejects-or-fixed && ${CHECK} growth-rate --tolerance 0.005")
+topofem_add_scene_test(active_fluid_e5_fine_mesh_coarse_dt_explicit ${S}/e5_fine_mesh_coarse_dt_explicit.prm
+  CHECK sh -c "${CHECK} rejects-or-fixed --min 16 && ${CHECK} growth-rate --tolerance 0.005")

@@ -17,6 +17,17 @@ so a scene's parameters can change without touching the check.
   time-order OTHER_RUN --reference REF --min q
                             error of the final mode amplitude against REF (same mesh, smallest
                             dt), this run (smaller dt) against OTHER_RUN (A10, time order)
+  space-rates COARSER... --expect COLUMN=q ... [--report COLUMN]
+                            observed orders of final error columns from the coarser runs to this
+                            one (h from the cell count); the finest pair must reach q (A10, space);
+                            --report columns are printed only
+  core-energy COARSER... --tolerance r
+                            E4: successive differences of the final Frank energy (per unit height
+                            in 3D) against pi K ln(h_coarse/h_fine); the finest within r, and
+                            closer than the one before; every statistic finite
+  rejects-or-fixed          E5: finite, |p| = 1 at the nodes; an adaptive run must have rejected
+                            steps and shrunk dt below its first step / --min (explicit stability
+                            dt ~ h^2)
 """
 import argparse
 import json
@@ -41,7 +52,10 @@ def parameters(run):
 
     physics = {k: float(get("Active fluid/Physics/" + k))
                for k in ("eta", "gamma", "nu", "zeta", "lambda", "Ks", "Kb", "Kt")}
-    physics["dmu"] = float(get("Active fluid/Physics/dmu"))  # constant in these scenes
+    try:
+        physics["dmu"] = float(get("Active fluid/Physics/dmu"))  # constant where linear theory is used
+    except ValueError:
+        physics["dmu"] = math.nan
     physics["zeta_eff_dmu"] = (physics["zeta"] + physics["nu"] * physics["gamma"] * physics["lambda"]) * physics["dmu"]
     wave = get("Active fluid/Postprocessors/Mode wave vector")
     physics["k"] = [float(v) for v in wave.split(",")] if wave.strip() else None
@@ -52,7 +66,26 @@ def parameters(run):
     wall = int(raw["Dimension"]["value"]) - 1
     physics["height"] = [float(v) for v in get("Mesh/Box/Upper corner").split(",")][wall] - \
         [float(v) for v in get("Mesh/Box/Lower corner").split(",")][wall]
+    physics["dim"] = wall + 1
+    physics["cylinder height"] = float(get("Mesh/Cylinder/Height"))
+    physics["fixed step"] = get("Active fluid/Time stepping/Fixed time step") == "true"
+    physics["initial step"] = float(get("Active fluid/Time stepping/Initial time step"))
     return physics
+
+
+def finite_and_unit(s):
+    """Every statistic finite; |p| = 1 at the independent nodes away from defect cores."""
+    finite = all(np.all(np.isfinite(v)) for v in s.values())
+    return finite, s["Min nodal |p|"].min()
+
+
+def final_per_mesh(runs, column):
+    """(cells, final value of column) of each run."""
+    out = []
+    for run in runs:
+        s = read_statistics(os.path.join(run, "statistics"))
+        out.append((s["Cells"][-1], s[column][-1]))
+    return out
 
 
 def bulk_rate(P):
@@ -105,7 +138,12 @@ def main():
     parser.add_argument("--max", type=float)
     parser.add_argument("--reference", help="time-order: the run with the smallest dt")
     parser.add_argument("--min", type=float)
-    a = parser.parse_args()
+    parser.add_argument("--expect", action="append", default=[], help="space-rates: COLUMN=order")
+    parser.add_argument("--report", action="append", default=[], help="space-rates: COLUMN, printed only")
+    a, extra = parser.parse_known_args()
+    if extra and a.check not in ("space-rates", "core-energy"):
+        parser.error("unexpected arguments " + " ".join(extra))
+    coarser = ([a.other] if a.other else []) + extra
     P = parameters(a.run)
     ok = True
     if a.check == "growth-rate":
@@ -142,8 +180,7 @@ def main():
         ok = worst <= a.max
     elif a.check == "stable":
         s = read_statistics(os.path.join(a.run, "statistics"))
-        finite = all(np.all(np.isfinite(v)) for v in s.values())
-        unit = s["Min nodal |p|"].min()
+        finite, unit = finite_and_unit(s)
         dt = s["dt"][1:]
         worst = s["Energy balance residual"][2:].max()
         print(f"{len(dt)} steps, all finite: {finite}; min nodal |p| {unit:.12g}; dt from {dt.max():.3g} "
@@ -184,6 +221,48 @@ def main():
         print(f"relative amplitude error against dt = {final(a.reference)[1]:g}: {e_coarse:.3g} (dt {dt_coarse:g}) "
               f"-> {e_fine:.3g} (dt {dt_fine:g}): order {order:.3g} (required {a.min})")
         ok = order >= a.min
+    elif a.check == "space-rates":
+        runs = coarser + [a.run]
+        d = P["dim"]
+        for item in a.expect + [c + "=" for c in a.report]:
+            column, required = item.rsplit("=", 1)
+            values = final_per_mesh(runs, column)
+            orders = [math.log(e0 / e1) / math.log((n1 / n0) ** (1 / d))
+                      for (n0, e0), (n1, e1) in zip(values, values[1:])]
+            print(f"{column}: " + ", ".join(f"{e:.3e} ({int(n)} cells)" for n, e in values) +
+                  "; orders " + ", ".join(f"{q:.3f}" for q in orders) +
+                  (f" (finest required >= {required})" if required else " (not asserted)"))
+            ok = ok and (not required or orders[-1] >= float(required))
+    elif a.check == "core-energy":
+        runs = coarser + [a.run]
+        d = P["dim"]
+        K = P["Ks"]
+        if not (P["Kb"] == K and (d == 2 or P["Kt"] == K)):
+            parser.error("core-energy needs one Frank constant")
+        length = P["cylinder height"] if d == 3 else 1
+        values = final_per_mesh(runs, "Frank energy")
+        deviations = []
+        for (n0, F0), (n1, F1) in zip(values, values[1:]):
+            theory = math.pi * K * math.log((n1 / n0) ** (1 / d))
+            measured = (F1 - F0) / length
+            deviations.append(abs(measured / theory - 1))
+            print(f"F{' per unit height' if d == 3 else ''}: {F0 / length:.6g} ({int(n0)} cells) -> "
+                  f"{F1 / length:.6g} ({int(n1)} cells): difference {measured:.6g}, "
+                  f"pi K ln(h/h') = {theory:.6g}, relative deviation {deviations[-1]:.3g}")
+        for run in runs:
+            finite, unit = finite_and_unit(read_statistics(os.path.join(run, "statistics")))
+            ok = ok and finite
+        print(f"all statistics finite: {ok}; allowed deviation {a.tolerance}, decreasing under refinement")
+        ok = ok and deviations[-1] <= a.tolerance and all(b < c for b, c in zip(deviations[1:], deviations))
+    elif a.check == "rejects-or-fixed":
+        s = read_statistics(os.path.join(a.run, "statistics"))
+        finite, unit = finite_and_unit(s)
+        dt = s["dt"][1:]
+        print(f"{len(dt)} steps, all finite: {finite}; min nodal |p| {unit:.12g}; dt {P['initial step']:.3g} "
+              f"initially, {dt.min():.3g} smallest; {int(s['Rejected steps'][-1])} rejected")
+        ok = finite and unit >= 1 - 1e-9
+        if not P["fixed step"]:
+            ok = ok and s["Rejected steps"][-1] > 0 and dt.min() <= P["initial step"] / a.min
     else:
         parser.error("unknown check " + a.check)
     print("PASS" if ok else "FAIL")

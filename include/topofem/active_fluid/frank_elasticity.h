@@ -1,7 +1,8 @@
 #pragma once
 // Frank elastic energy density of a polarity field p, pointwise (physics.md §1):
 //   2D: f = Ks/2 |grad p|^2 + (Kb - Ks)/2 (d_x p_y - d_y p_x)^2
-//   3D: f = Ks/2 (div p)^2 + Kt/2 (p . curl p)^2 + Kb/2 |p x curl p|^2
+//   3D: f = Ks/2 (div p)^2 + Kt/2 (p . curl p)^2 + Kb/2 |p x curl p|^2, evaluated as
+//       Ks/2 (div p)^2 + Kb/2 |curl p|^2 + (Kt - Kb)/2 (p . curl p)^2 (equal at |p| = 1)
 // with its partial derivatives df/dp and P = df/d(grad p), P[a][b] = df/d(d_b p_a)
 // (deal.II's gradient layout, grad p[a][b] = d_b p_a). The molecular field is
 // h = -df/dp + div P; the Ericksen stress is sigma_e[a][b] = -P[g][b] d_a p_g.
@@ -42,15 +43,19 @@ namespace topofem
         }
       else
         {
+          // Ks/2 (div p)^2 + Kb/2 |curl p|^2 + (Kt - Kb)/2 (p . curl p)^2: equal to
+          // physics.md's form at |p| = 1 (|p x c|^2 = |p|^2 |c|^2 - (p.c)^2) and
+          // quadratic in grad p when Kt = Kb (then exactly the implicit operator);
+          // physics.md's form has Kb |p|^2 |curl p|^2, whose derivative Kb |curl p|^2 p
+          // is extrapolated in the IMEX step and makes it stiff wherever p bends.
           const double                 divergence = trace(grad_p);
           const dealii::Tensor<1, dim> curl       = curl_of(grad_p);
           const double                 twist_rate = p * curl;
-          const dealii::Tensor<1, dim> bend_vector = cross_product_3d(p, curl);
-          d.energy_density = 0.5 * splay * divergence * divergence + 0.5 * twist * twist_rate * twist_rate +
-                             0.5 * bend * (bend_vector * bend_vector);
-          d.d_p = twist * twist_rate * curl + bend * cross_product_3d(curl, bend_vector);
+          d.energy_density = 0.5 * splay * divergence * divergence + 0.5 * bend * (curl * curl) +
+                             0.5 * (twist - bend) * twist_rate * twist_rate;
+          d.d_p = (twist - bend) * twist_rate * curl;
           // df/d(curl p), then through curl_i = eps_ijk d_j p_k.
-          const dealii::Tensor<1, dim> d_curl = twist * twist_rate * p + bend * cross_product_3d(bend_vector, p);
+          const dealii::Tensor<1, dim> d_curl = bend * curl + (twist - bend) * twist_rate * p;
           for (unsigned int k = 0; k < dim; ++k)
             d.d_grad_p[k][k] = splay * divergence;
           add_curl_transpose(d_curl, d.d_grad_p);

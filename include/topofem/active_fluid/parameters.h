@@ -24,6 +24,9 @@ namespace topofem
     std::shared_ptr<dealii::FunctionParser<dim>> dmu;
     // External force density; null when absent.
     std::shared_ptr<dealii::FunctionParser<dim>> external_force;
+    // Source s(x, t) of the polarity equation, added as (I - p p) s (for
+    // manufactured solutions); null when absent.
+    std::shared_ptr<dealii::FunctionParser<dim>> polarity_source;
 
     double
     zeta_eff() const
@@ -119,7 +122,8 @@ namespace topofem
     bool                  mode = false; // Fourier mode of one polarity component
     dealii::Tensor<1, dim> mode_wave_vector;
     unsigned int          mode_component = 1;
-    std::shared_ptr<dealii::FunctionParser<dim>> exact_velocity; // relative velocity error
+    std::shared_ptr<dealii::FunctionParser<dim>> exact_velocity; // relative L2 and H1 velocity errors
+    std::shared_ptr<dealii::FunctionParser<dim>> exact_polarity; // relative L2 and H1 polarity errors
     bool                  defects = false; // count winding-number defects (2D)
   };
 
