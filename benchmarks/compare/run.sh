@@ -33,7 +33,8 @@ subsection Compare
     set Periodic = true
   end
   set Fields = $5
-  set Up to a constant =
+  # A uniform velocity is a null mode on the periodic domain (TopoSPAM drifts).
+  set Up to a constant = velocity
   set Maps = false
 end
 PRM

@@ -14,23 +14,28 @@ add_test(NAME compare_fem_evaluation_mpi2
          COMMAND mpirun --allow-run-as-root --oversubscribe -np 2 $<TARGET_FILE:test_compare_fem_evaluation>)
 
 # TopoSPAM's own resolution change (M1, Gd 36 -> 54 at their 18^2 common
-# particles): the reference README's 1.3% (p) and 3.3% (v).
-topofem_add_scene_test(compare_topospam_resolution ${CMAKE_SOURCE_DIR}/prm/compare_topospam_resolution.prm
+# particles): the reference README's 1.3% (p) and 3.3% (v, as is); and, with
+# the velocity up to its uniform part (a null mode on the periodic domain), the
+# change the comparison below uses.
+topofem_add_scene_test(compare_topospam_resolution_as_is ${S}/resolution_as_is.prm
   CHECK ${CHECK} particles 324 -- near polarity 0.013 0.0005 -- near velocity 0.033 0.0005)
+topofem_add_scene_test(compare_topospam_resolution ${CMAKE_SOURCE_DIR}/prm/compare_topospam_resolution.prm
+  CHECK ${CHECK} particles 324)
 
 # TopoFEM (16^2 Q2 cells) against TopoSPAM for M1 at t = 0.5. TopoFEM's level 4
-# is within 0.2% (v) of its level 6 (doc/performance.md), about 20x closer than
+# is within 0.2% (v) of its level 6 (doc/performance.md), about 15x closer than
 # TopoSPAM's own Gd 36 -> 54 change, so the difference is TopoSPAM's error. Its
 # Gd = 54 frame must differ less than its Gd = 36 frame (it converges towards
-# TopoFEM) and by at most twice its own Gd 36 -> 54 change (the bound for a
-# method of order >= 1); p, v, and the pressure (TopoFEM's Pi + f against
-# TopoSPAM's 04-Pressure + 21-FrankEnergy), each up to a constant only for the pressure.
+# TopoFEM) and by no more than its own Gd 36 -> 54 change (the level that change
+# suggests; the bound on the Gd = 54 error for an order >= 1.71): p, v (up to its
+# uniform part), and the pressure (TopoFEM's Pi + f against TopoSPAM's
+# 04-Pressure + 21-FrankEnergy, up to a constant).
 topofem_add_scene_test(compare_m1_topospam_gd54 ${CMAKE_SOURCE_DIR}/prm/compare_m1_topospam.prm
   CHECK ${CHECK} particles 2916 -- files difference.vtp maps/polarity.png maps/velocity.png maps/pressure.png)
 configure_file(${S}/m1_gd36.prm.in ${B}/m1_gd36.prm @ONLY)
 topofem_add_scene_test(compare_m1_topospam_gd36 ${B}/m1_gd36.prm
   CHECK ${CHECK} particles 1296
-        -- converging ${B}/compare_m1_topospam_gd54 ${B}/compare_topospam_resolution polarity velocity pressure)
+        -- converging ${B}/compare_m1_topospam_gd54 ${B}/compare_topospam_resolution 1 polarity velocity pressure)
 set_tests_properties(compare_m1_topospam_gd36 PROPERTIES
   DEPENDS "compare_m1_topospam_gd54;compare_topospam_resolution")
 

@@ -6,12 +6,12 @@
   check_compare.py within OTHER FIELD...      each FIELD's difference <= the same field's in run OTHER
   check_compare.py same-as OTHER TOL          every field's difference equal to OTHER's within TOL (relative)
   check_compare.py particles N                every field compared at N particles
-  check_compare.py converging E54 DELTA FIELD...
+  check_compare.py converging E54 DELTA FACTOR FIELD...
       run here: a meshfree frame at Gd = 36 against FEM; E54: the Gd = 54 frame against the same
       FEM; DELTA: Gd 36 against Gd 54. For each FIELD: the Gd = 54 difference is smaller (the
-      meshfree result converges towards the FEM one) and at most 2 DELTA, the bound on the Gd = 54
-      error of any method of order >= 1 (e54 = DELTA / ((54/36)^q - 1) <= 2 DELTA for q >= 1);
-      prints the observed order q = log(e36/e54)/log(1.5).
+      meshfree result converges towards the FEM one) and at most FACTOR x DELTA. The Gd = 54 error
+      of a method of order q is DELTA / (1.5^q - 1): at most DELTA for q >= 1.71, 2 DELTA for
+      q >= 1. Prints the observed order q = log(e36/e54)/log(1.5).
   check_compare.py files NAME...              the files exist and are not empty
 Several checks may be chained with '--'."""
 import csv
@@ -58,14 +58,14 @@ def run(args):
             ok = ok and good
             print(f"{'ok' if good else 'FAIL'}: {field} {here:.10g} vs {there:.10g} (relative tolerance {tol})")
     elif kind == "converging":
-        e54, delta = read(args[1]), read(args[2])
-        for field in args[3:]:
+        e54, delta, factor = read(args[1]), read(args[2]), float(args[3])
+        for field in args[4:]:
             a, b, d = l2(rows, field), l2(e54, field), l2(delta, field)
             q = math.log(a / b) / math.log(1.5) if b < a else float("nan")
-            good = b < a and b <= 2 * d
+            good = b < a and b <= factor * d
             ok = ok and good
             print(f"{'ok' if good else 'FAIL'}: {field}: Gd 36 {a:.4g}, Gd 54 {b:.4g} against FEM (observed order "
-                  f"{q:.2f}); Gd 54 / (Gd 36 -> 54 change {d:.4g}) = {b / d:.3f} <= 2")
+                  f"{q:.2f}); Gd 54 / (Gd 36 -> 54 change {d:.4g}) = {b / d:.3f} <= {factor:g}")
     elif kind == "particles":
         for field, row in rows.items():
             good = int(float(row["Particles"])) == int(args[1])
