@@ -53,7 +53,9 @@ topofem_add_scene_test(compare_m1_topospam_gd54_mpi2 ${S}/m1_no_maps.prm NPROC 2
 set_tests_properties(compare_m1_topospam_gd54_mpi2 PROPERTIES DEPENDS compare_m1_topospam_gd54)
 
 # Bad input: file, line, entry; non-zero exit; nothing written.
-add_test(NAME compare_bad_input COMMAND ${S}/bad_input.sh $<TARGET_FILE:topofem> ${B}/bad_input)
+foreach(part 1 2)
+  add_test(NAME compare_bad_input_${part} COMMAND ${S}/bad_input.sh $<TARGET_FILE:topofem> ${B}/bad_input_${part} ${part})
+endforeach()
 
 # Scattered-data interpolation of a meshfree frame (the start of a FEM run from a snapshot).
 topofem_add_unit_test(compare_meshfree_function meshfree_function.cc LIBRARIES ${LIBS})

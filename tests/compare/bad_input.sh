@@ -1,9 +1,12 @@
 #!/bin/bash
 # Bad comparison input: each case must exit non-zero with a message naming the
 # scene file, line and entry (and the data file where the problem is in it),
-# and write nothing. Usage: bad_input.sh TOPOFEM WORK_DIRECTORY
+# and write nothing. Usage: bad_input.sh TOPOFEM WORK_DIRECTORY [PART]
+# PART 1 runs the first four cases, 2 the others (two tests of a few seconds each).
 topofem=$1
 work=$2
+part=${3:-all}
+n=0
 rm -rf "$work" && mkdir -p "$work" && cd "$work" || exit 1
 failures=0
 ref=$(cd "$(dirname "$0")/../../../shared/reference/topospam/active_fluid_2d" && pwd)
@@ -13,6 +16,11 @@ here=$(cd "$(dirname "$0")" && pwd)
 expect() {
   local name=$1 text=$2
   shift 2
+  n=$((n + 1))
+  case $part in
+    1) [ $n -le 4 ] || return 0 ;;
+    2) [ $n -gt 4 ] || return 0 ;;
+  esac
   printf 'set Model = compare\nset Output directory = out_%s\nsubsection Compare\n%b\nend\n' "$name" "$text" > "$name.prm"
   "$topofem" "$name.prm" > "$name.out" 2>&1
   local rc=$?
