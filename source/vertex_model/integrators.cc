@@ -1,4 +1,10 @@
+#include <topofem/vertex_model/hessian.h>
 #include <topofem/vertex_model/integrators.h>
+
+// Eigen is header-only; included by path so that no target needs its directory.
+#include <eigen3/Eigen/LU>
+#include <eigen3/Eigen/SVD>
+#include <eigen3/Eigen/SparseCholesky>
 
 #include <algorithm>
 #include <cmath>
@@ -24,6 +30,20 @@ namespace topofem::vertex_model
           for (std::size_t a = 0; a < out.p.size(); ++a)
             out.p[a] += s * k[j].p[a];
         }
+    }
+
+    // The error norm of the adaptive integrators: RMS over junctions of
+    // |e_x| / (tol l0) and over cells of |e_p| / tol.
+    double
+    error_norm(const State &e, const double tolerance, const double length_scale)
+    {
+      double       sum = 0;
+      const double sx = 1.0 / (tolerance * length_scale), sp = 1.0 / tolerance;
+      for (const Vec3 &v : e.x)
+        sum += dot(v, v) * sx * sx;
+      for (const Vec3 &v : e.p)
+        sum += dot(v, v) * sp * sp;
+      return std::sqrt(sum / std::max<std::size_t>(1, e.x.size() + e.p.size()));
     }
   } // namespace
 
@@ -74,23 +94,16 @@ namespace topofem::vertex_model
             dynamics.evaluate(stage, k[s]);
           }
         // stage holds the fifth-order solution (a[6] = b5). Error estimate:
-        double       sum = 0;
-        const double sx = 1.0 / (tolerance * length_scale), sp = 1.0 / tolerance;
-        for (std::size_t m = 0; m < state.x.size(); ++m)
+        error.x.assign(state.x.size(), Vec3{});
+        error.p.assign(state.p.size(), Vec3{});
+        for (unsigned int j = 0; j < 7; ++j)
           {
-            Vec3 err;
-            for (unsigned int j = 0; j < 7; ++j)
-              err += (dt * e[j]) * k[j].x[m];
-            sum += dot(err, err) * sx * sx;
+            for (std::size_t m = 0; m < state.x.size(); ++m)
+              error.x[m] += (dt * e[j]) * k[j].x[m];
+            for (std::size_t c = 0; c < state.p.size(); ++c)
+              error.p[c] += (dt * e[j]) * k[j].p[c];
           }
-        for (std::size_t c = 0; c < state.p.size(); ++c)
-          {
-            Vec3 err;
-            for (unsigned int j = 0; j < 7; ++j)
-              err += (dt * e[j]) * k[j].p[c];
-            sum += dot(err, err) * sp * sp;
-          }
-        const double err    = std::sqrt(sum / std::max<std::size_t>(1, state.x.size() + state.p.size()));
+        const double err = error_norm(error, tolerance, length_scale);
         const double factor = err > 0 ? std::clamp(0.9 * std::pow(err, -0.2), 0.2, 5.0) : 5.0;
         // A step that folds a cell is rejected whatever its error estimate.
         const bool upright = dynamics.cells_upright(stage.x);
@@ -108,6 +121,203 @@ namespace topofem::vertex_model
         dt = std::max(upright ? dt * factor : 0.25 * dt, dt_min);
         if (!std::isfinite(err))
           dt = std::max(0.2 * dt, dt_min);
+      }
+  }
+
+  struct Rosenbrock::Factorisation
+  {
+    using Matrix = Eigen::SparseMatrix<double>;
+    Matrix                                   matrix;
+    Eigen::SimplicialLDLT<Matrix>            ldlt;
+    std::vector<HessianEntry>                entries;
+    std::vector<Eigen::Triplet<double>>      triplets;
+    std::vector<unsigned int>                corner_vertex; // the network factorised (pattern)
+    std::vector<Vec3>                        x;             // positions at the factorisation
+    double                                   h     = 0;     // step at the factorisation
+    bool                                     valid = false;
+    Eigen::VectorXd                          rhs, solution;
+    std::vector<JunctionBasis>               bases; // at the factorised positions
+    std::vector<Vec3>                        normal_part;
+
+    Eigen::Matrix3d                          Q = Eigen::Matrix3d::Identity(); // rotation since
+
+    // The rigid motion that best maps the factorised positions onto y
+    // (Kabsch: Q = polar factor of sum (y - cy)(x - cx)^T; about the origin
+    // on the sphere, about the centroids otherwise). Returns the largest
+    // remaining deformation max |y - cy - Q (x - cx)|.
+    double
+    fit_rotation(const std::vector<Vec3> &y, const bool about_origin)
+    {
+      Vec3 cx, cy;
+      if (!about_origin)
+        {
+          for (std::size_t m = 0; m < y.size(); ++m)
+            cx += x[m], cy += y[m];
+          cx *= 1.0 / y.size();
+          cy *= 1.0 / y.size();
+        }
+      Eigen::Matrix3d S = Eigen::Matrix3d::Zero();
+      for (std::size_t m = 0; m < y.size(); ++m)
+        {
+          const Vec3 a = y[m] - cy, b = x[m] - cx;
+          S += Eigen::Vector3d(a.x, a.y, a.z) * Eigen::Vector3d(b.x, b.y, b.z).transpose();
+        }
+      Eigen::JacobiSVD<Eigen::Matrix3d> svd(S, Eigen::ComputeFullU | Eigen::ComputeFullV);
+      Eigen::Matrix3d                   D = Eigen::Matrix3d::Identity();
+      D(2, 2) = (svd.matrixU() * svd.matrixV().transpose()).determinant() < 0 ? -1 : 1;
+      Q       = svd.matrixU() * D * svd.matrixV().transpose();
+      double worst = 0;
+      for (std::size_t m = 0; m < y.size(); ++m)
+        {
+          const Vec3            b = x[m] - cx;
+          const Eigen::Vector3d r = Q * Eigen::Vector3d(b.x, b.y, b.z);
+          worst = std::max(worst, norm(y[m] - cy - Vec3{r[0], r[1], r[2]}));
+        }
+      return worst;
+    }
+
+    // out = Q M^{-1} Q^T in per junction: the factorised matrix carried by the
+    // rigid motion since (W is invariant under it, so H~ transforms so). M is
+    // the identity along the normals (on the sphere), I + c H~ in the bases.
+    void
+    solve(const std::vector<Vec3> &in, std::vector<Vec3> &out)
+    {
+      const unsigned int d = bases.empty() ? 3 : bases[0].dimension;
+      rhs.resize(d * in.size());
+      normal_part.resize(in.size());
+      for (std::size_t m = 0; m < in.size(); ++m)
+        {
+          const Eigen::Vector3d b = Q.transpose() * Eigen::Vector3d(in[m].x, in[m].y, in[m].z);
+          const Vec3            v{b[0], b[1], b[2]};
+          for (unsigned int a = 0; a < d; ++a)
+            rhs[d * m + a] = dot(bases[m].axis[a], v);
+          normal_part[m] = d == 2 ? dot(bases[m].axis[2], v) * bases[m].axis[2] : Vec3{};
+        }
+      solution = ldlt.solve(rhs);
+      out.resize(in.size());
+      for (std::size_t m = 0; m < in.size(); ++m)
+        {
+          Vec3 v = normal_part[m];
+          for (unsigned int a = 0; a < d; ++a)
+            v += solution[d * m + a] * bases[m].axis[a];
+          const Eigen::Vector3d r = Q * Eigen::Vector3d(v.x, v.y, v.z);
+          out[m]                  = {r[0], r[1], r[2]};
+        }
+    }
+  };
+
+  namespace
+  {
+    constexpr double ros2_gamma = 1.0 + 0.70710678118654752440;
+  }
+
+  Rosenbrock::Rosenbrock(const double tolerance, const double length_scale, const double dt_min,
+                         const double dt_max)
+    : tolerance(tolerance)
+    , length_scale(length_scale)
+    , dt_min(dt_min)
+    , dt_max(dt_max)
+    , factor(std::make_unique<Factorisation>())
+  {}
+
+  Rosenbrock::~Rosenbrock() = default;
+
+  void
+  Rosenbrock::factorise(Dynamics &dynamics, const State &state, const double h)
+  {
+    Factorisation &F   = *factor;
+    const Network &net = dynamics.network();
+    F.entries.clear();
+    tangent_bases(state.x, dynamics.active().sphere_constraint, F.bases);
+    gauss_newton_hessian(net, state.x, dynamics.mechanics(), F.bases,
+                         ros2_gamma * h / dynamics.active().friction, F.entries);
+    const unsigned int n = (dynamics.active().sphere_constraint ? 2 : 3) * net.n_vertices;
+    F.triplets.clear();
+    F.triplets.reserve(F.entries.size() + n);
+    for (unsigned int i = 0; i < n; ++i)
+      F.triplets.emplace_back(i, i, 1.0);
+    for (const HessianEntry &e : F.entries)
+      if (e.row >= e.column) // SimplicialLDLT reads the lower triangle
+        F.triplets.emplace_back(e.row, e.column, e.value);
+    F.matrix.resize(n, n);
+    F.matrix.setFromTriplets(F.triplets.begin(), F.triplets.end());
+    const bool same_pattern = F.valid && F.corner_vertex == net.corner_vertex;
+    if (!same_pattern)
+      F.ldlt.analyzePattern(F.matrix);
+    F.ldlt.factorize(F.matrix);
+    if (F.ldlt.info() != Eigen::Success)
+      throw std::runtime_error("Rosenbrock: the factorisation of I + gamma h H/xi failed");
+    F.corner_vertex = net.corner_vertex;
+    F.x             = state.x;
+    F.h             = h;
+    F.Q             = Eigen::Matrix3d::Identity();
+    F.valid         = true;
+    ++factorisations;
+  }
+
+  StepResult
+  Rosenbrock::step(Dynamics &dynamics, State &state, double dt)
+  {
+    Factorisation &F = *factor;
+    dt               = std::clamp(dt, dt_min, dt_max);
+    StepResult result;
+    dynamics.evaluate(state, f0);
+    bool stale = false;
+    while (true)
+      {
+        bool refactor = stale || !F.valid || dt > F.h * (1 + 1e-9) || dt < 0.25 * F.h ||
+                        F.corner_vertex != dynamics.network().corner_vertex ||
+                        F.x.size() != state.x.size();
+        if (!refactor)
+          refactor = F.fit_rotation(state.x, dynamics.active().sphere_constraint) > 0.1 * length_scale;
+        if (refactor)
+          factorise(dynamics, state, dt);
+        stale = false;
+
+        F.solve(f0.x, k1.x);
+        k1.p = f0.p;
+        stage.x.resize(state.x.size());
+        stage.p.resize(state.p.size());
+        for (std::size_t m = 0; m < state.x.size(); ++m)
+          stage.x[m] = state.x[m] + dt * k1.x[m];
+        for (std::size_t a = 0; a < state.p.size(); ++a)
+          stage.p[a] = state.p[a] + dt * k1.p[a];
+        dynamics.project(stage);
+        dynamics.evaluate(stage, f1);
+        for (std::size_t m = 0; m < f1.x.size(); ++m)
+          f1.x[m] -= 2.0 * k1.x[m];
+        F.solve(f1.x, k2.x);
+        k2.p.resize(state.p.size());
+        for (std::size_t a = 0; a < state.p.size(); ++a)
+          k2.p[a] = f1.p[a] - 2.0 * k1.p[a];
+
+        // Solution and error estimate h (k1 + k2)/2 (against y_n + h k1).
+        for (std::size_t m = 0; m < state.x.size(); ++m)
+          {
+            stage.x[m] = state.x[m] + (1.5 * dt) * k1.x[m] + (0.5 * dt) * k2.x[m];
+            k2.x[m]    = (0.5 * dt) * (k1.x[m] + k2.x[m]);
+          }
+        for (std::size_t a = 0; a < state.p.size(); ++a)
+          {
+            stage.p[a] = state.p[a] + (1.5 * dt) * k1.p[a] + (0.5 * dt) * k2.p[a];
+            k2.p[a]    = (0.5 * dt) * (k1.p[a] + k2.p[a]);
+          }
+        const double err    = error_norm(k2, tolerance, length_scale);
+        const double factor = err > 0 ? std::clamp(0.9 / std::sqrt(err), 0.2, 5.0) : 5.0;
+        const bool   upright = std::isfinite(err) && dynamics.cells_upright(stage.x);
+        if ((err <= 1.0 && upright) || dt <= dt_min)
+          {
+            state.x.swap(stage.x);
+            state.p.swap(stage.p);
+            dynamics.project(state);
+            result.dt_taken = dt;
+            // Small increases are not taken: they would cost a factorisation.
+            result.dt_next = std::clamp(factor < 1.25 && factor >= 1 ? dt : dt * factor, dt_min, dt_max);
+            return result;
+          }
+        ++result.rejected;
+        stale = true;
+        dt    = std::max(upright ? dt * std::min(factor, 0.9) : 0.25 * dt, dt_min);
       }
   }
 } // namespace topofem::vertex_model

@@ -95,6 +95,8 @@ namespace topofem::vertex_model
           for (const auto &b : network.bonds)
             if (norm(x[b.v1] - x[b.v0]) < parameters.bond_cutoff)
               result.short_bond = true;
+        if (parameters.t2_area > 0 && needs_t2(network, x, T2Parameters{parameters.t2_area}))
+          result.short_bond = true;
         if (result.short_bond)
           break;
       }
@@ -117,6 +119,7 @@ namespace topofem::vertex_model
   {
     RelaxationParameters rp = parameters;
     rp.bond_cutoff          = t1 ? t1->cutoff : 0.;
+    rp.t2_area              = parameters.t2_area;
     RelaxationResult  total;
     unsigned int      done = 0;
     std::vector<Vec3> x    = tissue.positions();
@@ -139,10 +142,17 @@ namespace topofem::vertex_model
         tissue.set_positions(x);
         if (!round.short_bond || done >= parameters.max_iterations)
           break;
-        const unsigned int n = perform_t1_transitions(tissue, *t1, parameters.sphere_radius);
-        if (n == 0)
-          rp.bond_cutoff = 0; // the short bonds cannot be exchanged: relax without stopping
+        const unsigned int n = t1 ? perform_t1_transitions(tissue, *t1, parameters.sphere_radius) : 0;
+        const unsigned int n2 =
+          rp.t2_area > 0 ? perform_t2_transitions(tissue, T2Parameters{rp.t2_area}, parameters.sphere_radius) : 0;
+        if (n + n2 == 0)
+          {
+            // The short bonds (small triangles) cannot be exchanged (removed): relax without stopping.
+            rp.bond_cutoff = 0;
+            rp.t2_area     = 0;
+          }
         total.t1_transitions += n;
+        total.t2_transitions += n2;
         x   = tissue.positions();
         net = tissue.network();
       }

@@ -11,6 +11,7 @@
 #include <topofem/vertex_model/vtp_output.h>
 
 #include <chrono>
+#include <ctime>
 #include <cmath>
 #include <iomanip>
 #include <sstream>
@@ -60,7 +61,7 @@ namespace topofem::vertex_model
         const RelaxationResult r = relax_tissue(tissue, params.mechanics, params.relaxation,
                                                 params.t1_enabled ? &params.t1 : nullptr);
         context.log() << "Vertex model: initial passive relaxation, " << r.iterations << " iterations, "
-                      << r.t1_transitions << " T1 transitions, W " << r.initial_energy << " -> " << r.energy
+                      << r.t1_transitions << " T1 and " << r.t2_transitions << " T2 transitions, W " << r.initial_energy << " -> " << r.energy
                       << ", max |grad W| = " << r.gradient_norm << std::endl;
       }
     const auto wall_start = std::chrono::steady_clock::now();
@@ -73,10 +74,12 @@ namespace topofem::vertex_model
       dynamics.project(s);
 
     std::unique_ptr<Integrator> integrator;
+    const double                l0       = std::sqrt(params.mechanics.preferred_area);
+    const bool                  adaptive = params.integrator != IntegratorKind::explicit_euler;
     if (params.integrator == IntegratorKind::dormand_prince)
-      integrator = std::make_unique<DormandPrince>(params.tolerance,
-                                                   std::sqrt(params.mechanics.preferred_area),
-                                                   params.dt_min, params.dt_max);
+      integrator = std::make_unique<DormandPrince>(params.tolerance, l0, params.dt_min, params.dt_max);
+    else if (params.integrator == IntegratorKind::rosenbrock)
+      integrator = std::make_unique<Rosenbrock>(params.tolerance, l0, params.dt_min, params.dt_max);
     else
       integrator = std::make_unique<ExplicitEuler>();
 
@@ -88,13 +91,14 @@ namespace topofem::vertex_model
 
     double        t = 0, dt = params.time_step, last_dt = 0;
     unsigned long step = 0;
+    unsigned int  t2_total = 0; // not in the checkpoint: counted from the restart
     unsigned int  t1_total = 0, t1_since = 0, frame = 0, rejected = 0, steps_at_minimum = 0;
     if (restart)
       {
         t        = restart->time;
         step     = restart->step;
         t1_total = restart->t1_total;
-        if (params.integrator == IntegratorKind::dormand_prince && restart->dt > 0)
+        if (adaptive && restart->dt > 0)
           dt = restart->dt;
         std::istringstream state(restart->rng_state);
         state >> rng;
@@ -102,6 +106,8 @@ namespace topofem::vertex_model
                       << std::endl;
       }
     double        max_torque_residual = 0, last_frame_time = 0;
+    double        integration_seconds = 0; // wall time of the steps, noise and T1s (no analysis, no output)
+    double        integration_cpu     = 0; // the same, process CPU time
     State         rate;
     const double  eps = 1e-9 * std::max(1.0, params.end_time);
 
@@ -142,10 +148,13 @@ namespace topofem::vertex_model
       st.add("rms area deviation", area_dev);
       st.add("T1 total", t1_total);
       st.add("T1 rate", t > last_frame_time ? t1_since / (t - last_frame_time) : 0.);
+      st.add("T2 total", t2_total);
       st.add("max torque residual", max_torque_residual);
       st.add("rejected steps", rejected);
       st.add("force evaluations", static_cast<double>(dynamics.n_evaluations()));
       st.add("wall seconds", wall_seconds(wall_start));
+      st.add("integration seconds", integration_seconds);
+      st.add("integration CPU seconds", integration_cpu);
       st.end_row();
       t1_since            = 0;
       max_torque_residual = 0;
@@ -181,16 +190,18 @@ namespace topofem::vertex_model
         double dt_try = std::min(dt, params.end_time - t);
         if (params.frame_interval > 0)
           dt_try = std::min(dt_try, next_frame - t);
-        const StepResult r = integrator->step(dynamics, s, dt_try);
+        const auto       step_start = std::chrono::steady_clock::now();
+        const std::clock_t cpu_start = std::clock();
+        const StepResult r          = integrator->step(dynamics, s, dt_try);
         max_torque_residual = std::max(max_torque_residual, dynamics.torque_residual());
         t += r.dt_taken;
         last_dt = r.dt_taken;
         rejected += r.rejected;
-        if (params.integrator == IntegratorKind::dormand_prince && r.dt_taken >= dt_try * (1 - 1e-12))
+        if (adaptive && r.dt_taken >= dt_try * (1 - 1e-12))
           dt = r.dt_next;
         // The adaptive step collapses to its minimum when a cell collapses
-        // (a shrinking triangle would need a T2 extrusion, not implemented).
-        steps_at_minimum = (params.integrator == IntegratorKind::dormand_prince &&
+        // (a bond whose T1 is refused, a triangle that T2 cannot remove).
+        steps_at_minimum = (adaptive &&
                             r.dt_taken <= params.dt_min * (1 + 1e-9)) ?
                              steps_at_minimum + 1 :
                              0;
@@ -211,19 +222,23 @@ namespace topofem::vertex_model
               std::to_string(g.area[smallest]) +
               "): most likely a bond shrinks to zero but cannot be exchanged (its T1 is refused: a "
               "three-sided cell, cells already neighbours, or the exchange would fold a cell), or a "
-              "cell collapses (T2 extrusion is not implemented)");
+              "cell collapses that a T2 cannot remove (a triangle next to a triangle, or T2 disabled)");
           }
         ++step;
         if (params.noise_off_time < 0 || t < params.noise_off_time)
           dynamics.apply_noise(s, r.dt_taken, rng);
 
-        if (params.t1_enabled && needs_t1(dynamics.network(), s.x, params.t1))
+        const bool t1 = params.t1_enabled && needs_t1(dynamics.network(), s.x, params.t1);
+        const bool t2 = params.t2_enabled && needs_t2(dynamics.network(), s.x, params.t2);
+        if (t1 || t2)
           {
             tissue.set_positions(s.x);
             tissue.set_polarities(s.p);
-            const unsigned int n = perform_t1_transitions(
-              tissue, params.t1, params.active.sphere_constraint ? params.active.sphere_radius : 0.);
-            if (n > 0)
+            const double       radius = params.active.sphere_constraint ? params.active.sphere_radius : 0.;
+            const unsigned int n      = t1 ? perform_t1_transitions(tissue, params.t1, radius) : 0;
+            const unsigned int n2     = t2 ? perform_t2_transitions(tissue, params.t2, radius) : 0;
+            t2_total += n2;
+            if (n + n2 > 0)
               {
                 t1_total += n;
                 t1_since += n;
@@ -237,6 +252,8 @@ namespace topofem::vertex_model
           if (!std::isfinite(x.x + x.y + x.z))
             throw std::runtime_error("the vertex model diverged at t = " + std::to_string(t) +
                                      " (non-finite positions); reduce the time step");
+        integration_seconds += wall_seconds(step_start);
+        integration_cpu += double(std::clock() - cpu_start) / CLOCKS_PER_SEC;
         progress.report(step, t, r.dt_taken);
       }
     tissue.set_positions(s.x);
@@ -246,8 +263,11 @@ namespace topofem::vertex_model
     const double wall = wall_seconds(wall_start);
     context.log() << "Vertex model: " << step << " steps (" << rejected << " rejected), "
                   << dynamics.n_evaluations() << " force evaluations, " << t1_total
-                  << " T1 transitions, " << std::setprecision(3) << 1e3 * wall / std::max(1ul, step)
-                  << " ms per step (output included)" << std::endl;
+                  << " T1 and " << t2_total << " T2 transitions, " << std::setprecision(3) << 1e3 * wall / std::max(1ul, step)
+                  << " ms per step (output included)";
+    if (const auto *ros = dynamic_cast<const Rosenbrock *>(integrator.get()))
+      context.log() << ", " << ros->n_factorisations() << " factorisations";
+    context.log() << std::endl;
   }
 
   void
@@ -313,7 +333,8 @@ namespace topofem::vertex_model
     s.p = tissue.polarities();
     if (r.iterations % every != 0 || r.iterations == 0)
       row(r.iterations, r.energy, r.gradient_norm);
-    context.log() << "Vertex model: " << t1_total << " T1 transitions during the relaxation" << std::endl;
+    context.log() << "Vertex model: " << t1_total << " T1 and " << r.t2_transitions
+                  << " T2 transitions during the relaxation" << std::endl;
     write_frame(r.iterations);
     tissue.set_positions(x);
     context.log() << "Vertex model: relaxation " << (r.converged ? "converged" : "stopped") << " after "

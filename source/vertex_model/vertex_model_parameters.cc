@@ -139,11 +139,21 @@ namespace topofem::vertex_model
                       "Length of the new bond; must exceed the cutoff.");
     prm.leave_subsection();
 
+    prm.enter_subsection("T2 transitions");
+    prm.declare_entry("Enable", "true", Bool(),
+                      "Remove three-sided cells smaller than the area threshold, merging their "
+                      "junctions into one (extrusion; the neighbours lose a side).");
+    prm.declare_entry("Area threshold", "0.01", Double(0), "Triangles with a smaller area are removed.");
+    prm.leave_subsection();
+
     prm.enter_subsection("Time stepping");
-    prm.declare_entry("Integrator", "explicit Euler", Selection("explicit Euler|Dormand-Prince"),
+    prm.declare_entry("Integrator", "explicit Euler", Selection("explicit Euler|Dormand-Prince|Rosenbrock"),
                       "'explicit Euler': fixed 'Time step' (TopoSPAM's scheme). 'Dormand-Prince': "
                       "adaptive 5(4) Runge–Kutta with error control ('Tolerance'), starting "
-                      "from 'Time step'.");
+                      "from 'Time step'. 'Rosenbrock': adaptive linearly implicit ROS2 (second "
+                      "order, error control by 'Tolerance'): the stiff passive forces are implicit "
+                      "(Gauss-Newton Hessian of W, sparse Cholesky), traction and polarity explicit; "
+                      "steps far beyond the explicit stability limit.");
     prm.declare_entry("Time step", "0.2", Double(0), "Fixed (Euler) or initial (adaptive) step (> 0).");
     prm.declare_entry("End time", "200", Double(0), "The run stops at this time.");
     prm.declare_entry("Tolerance", "1e-6", Double(0),
@@ -256,8 +266,14 @@ namespace topofem::vertex_model
                          "), or the new bond would be exchanged again at once");
     prm.leave_subsection();
 
+    prm.enter_subsection("T2 transitions");
+    p.t2_enabled       = prm.get_bool("Enable");
+    p.t2.area_threshold = prm.get_double("Area threshold");
+    prm.leave_subsection();
+
     prm.enter_subsection("Time stepping");
     p.integrator = prm.get("Integrator") == "Dormand-Prince" ? IntegratorKind::dormand_prince :
+                   prm.get("Integrator") == "Rosenbrock"     ? IntegratorKind::rosenbrock :
                                                                IntegratorKind::explicit_euler;
     p.time_step  = prm.get_double("Time step");
     p.end_time   = prm.get_double("End time");
@@ -383,6 +399,7 @@ namespace topofem::vertex_model
     if (!problem.empty())
       throw InputError(where + "Source", "the initial tissue is not valid: " + problem);
     p.relaxation.sphere_radius = p.active.sphere_constraint ? p.active.sphere_radius : 0.;
+    p.relaxation.t2_area       = p.t2_enabled ? p.t2.area_threshold : 0.;
     prm.leave_subsection();
   }
 

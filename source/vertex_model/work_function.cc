@@ -32,10 +32,7 @@ namespace topofem::vertex_model
         {
           const unsigned int  begin = network.cell_start[a], m = network.n_sides(a);
           const unsigned int *corner = &network.corner_vertex[begin];
-          Vec3                c;
-          for (unsigned int i = 0; i < m; ++i)
-            c += x[corner[i]];
-          c *= 1.0 / m;
+          const Vec3          c      = cell_centre(network, x, a);
           double area = 0, perimeter = 0, volume = 0;
           Vec3   vector_area;
           for (unsigned int i = 0; i < m; ++i)

@@ -7,6 +7,7 @@ set(VM_LIBS topofem_vertex_model topofem_core)
 topofem_add_unit_test(vertex_geometry_and_forces geometry_and_forces.cc LIBRARIES ${VM_LIBS})
 topofem_add_unit_test(vertex_rotation rotation.cc LIBRARIES ${VM_LIBS})
 topofem_add_unit_test(vertex_t1_transitions t1_transitions.cc LIBRARIES ${VM_LIBS})
+topofem_add_unit_test(vertex_t2_transitions t2_transitions.cc LIBRARIES ${VM_LIBS})
 topofem_add_unit_test(vertex_readers readers.cc LIBRARIES ${VM_LIBS})
 
 set(CHECK ${TOPOFEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_statistics.py)
@@ -14,6 +15,9 @@ set(CHECK ${TOPOFEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_statistics.py)
 topofem_add_scene_test(vertex_hexagon_relaxation ${CMAKE_SOURCE_DIR}/prm/hexagon_relaxation.prm
   CHECK ${CHECK} decay-rate "rms area deviation" 2.0784610 0.005)
 topofem_add_unit_test(vertex_model_runs model_runs.cc LIBRARIES ${VM_LIBS})
+# Linearly implicit Rosenbrock: hexagon decay rate, organoid Omega_z(t) within
+# 1 % of a tight reference, torque identity.
+topofem_add_unit_test(vertex_implicit_integrator implicit_integrator.cc LIBRARIES ${VM_LIBS})
 # The organoid scene (TopoSPAM's runcard): Omega_z follows the torque balance
 # (3/2)(Nc/Nv) F Phi/(xi R) within 4% (|c_a| < R by ~(l/2R)^2 ~ 2% and the
 # moment of inertia sum (R^2 I - X X^T) is (2/3) Nv R^2 I only on average), and

@@ -53,6 +53,49 @@ namespace topofem::vertex_model
 
   private:
     double tolerance, length_scale, dt_min, dt_max;
-    State  k[7], stage;
+    State  k[7], stage, error;
+  };
+
+  // Linearly implicit Rosenbrock (W-)method ROS2 (Verwer, Spee, Blom,
+  // Hundsdorfer 1999), gamma = 1 + 1/sqrt(2):
+  //   (I - gamma h J) k1 = f(y_n)
+  //   (I - gamma h J) k2 = f(y_n + h k1) - 2 k1
+  //   y_{n+1} = P(y_n + 3/2 h k1 + 1/2 h k2),  error estimate h (k1 + k2)/2
+  // It is second order for ANY matrix J and L-stable for the exact Jacobian.
+  // Here J is the stiff part only: -(1/xi) H~ for the junctions (hessian.h,
+  // projected on the sphere; the traction and the polarity are explicit, J = 0
+  // on the polarity, where the scheme is Heun's). Because any J keeps the
+  // order, the factorisation of M = I + (gamma h_f/xi) H~ (sparse Cholesky) is
+  // kept over many steps (a step h uses J_eff = (h_f/h) J), carried along by
+  // the rigid motion of the tissue since the factorisation (Kabsch fit Q;
+  // H~(Q X) = Q H~(X) Q^T, so M^{-1} is applied as Q M_f^{-1} Q^T): it is
+  // redone when the network changes (T1, T2), when h exceeds h_f or falls
+  // below h_f/4, when a junction has moved by more than 0.1 sqrt(A0) from the
+  // rigidly moved factorised positions, or after a rejected step. Step control as Dormand–Prince (same error norm), exponent 1/2; a
+  // step that folds a cell is rejected.
+  class Rosenbrock : public Integrator
+  {
+  public:
+    Rosenbrock(double tolerance, double length_scale, double dt_min, double dt_max);
+    ~Rosenbrock() override;
+    StepResult
+    step(Dynamics &dynamics, State &state, double dt) override;
+
+    // Number of matrix factorisations so far.
+    unsigned long
+    n_factorisations() const
+    {
+      return factorisations;
+    }
+
+  private:
+    struct Factorisation;
+    void
+    factorise(Dynamics &dynamics, const State &state, double dt);
+
+    double                         tolerance, length_scale, dt_min, dt_max;
+    std::unique_ptr<Factorisation> factor;
+    State                          f0, f1, k1, k2, stage;
+    unsigned long                  factorisations = 0;
   };
 } // namespace topofem::vertex_model

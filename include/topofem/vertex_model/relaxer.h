@@ -10,6 +10,7 @@
 // caller exchanges it and continues.
 
 #include <topofem/vertex_model/t1.h>
+#include <topofem/vertex_model/t2.h>
 #include <topofem/vertex_model/work_function.h>
 
 #include <functional>
@@ -23,6 +24,7 @@ namespace topofem::vertex_model
     double       initial_step       = 0.1;
     double       sphere_radius      = 0;    // > 0: junctions constrained to this sphere
     double       bond_cutoff        = 0;    // > 0: stop as soon as a bond is shorter (for a T1)
+    double       t2_area            = 0;    // > 0: stop when a triangle is smaller (relax_tissue: T2)
   };
 
   struct RelaxationResult
@@ -32,6 +34,7 @@ namespace topofem::vertex_model
     bool         converged      = false;
     bool         short_bond     = false; // stopped because a bond fell below bond_cutoff
     unsigned int t1_transitions = 0;     // relax_tissue only
+    unsigned int t2_transitions = 0;     // relax_tissue only
   };
 
   // Relaxes x in place; `monitor(iteration, energy, gradient_norm)` is called
@@ -44,8 +47,10 @@ namespace topofem::vertex_model
         const std::function<void(unsigned int, double, double)> &monitor = {});
 
   // Relaxes a whole tissue (its mesh positions), with T1 transitions on bonds
-  // shorter than t1->cutoff if t1 is given: rounds of relax() separated by
-  // perform_t1_transitions(). parameters.max_iterations bounds the total.
+  // shorter than t1->cutoff if t1 is given and T2 transitions of triangles
+  // smaller than parameters.t2_area if > 0: rounds of relax() separated by
+  // perform_t1_transitions() and perform_t2_transitions().
+  // parameters.max_iterations bounds the total.
   RelaxationResult
   relax_tissue(Tissue                                                 &tissue,
                const MechanicalParameters                             &mechanics,

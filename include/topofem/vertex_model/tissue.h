@@ -60,6 +60,16 @@ namespace topofem::vertex_model
     }
   };
 
+  // Mean of the junctions of cell a (the cell centre of work_function.h).
+  inline Vec3
+  cell_centre(const Network &network, const std::vector<Vec3> &x, const unsigned int a)
+  {
+    Vec3 c;
+    for (unsigned int k = network.cell_start[a]; k < network.cell_start[a + 1]; ++k)
+      c += x[network.corner_vertex[k]];
+    return (1.0 / network.n_sides(a)) * c;
+  }
+
   class Tissue
   {
   public:

@@ -4,7 +4,7 @@
 // `topofem --print-parameters "Vertex model"` for the full list.
 //
 // run(): builds the Dynamics for the initial tissue, then either integrates
-// (explicit Euler or Dormand–Prince 5(4); noise and T1 transitions after each
+// (explicit Euler, Dormand–Prince 5(4) or the linearly implicit Rosenbrock ROS2; noise and T1 transitions after each
 // accepted step) writing a frame and a statistics row every frame interval, or
 // relaxes the passive tissue by gradient descent (Run mode = relaxation).
 
@@ -14,6 +14,7 @@
 #include <topofem/vertex_model/checkpoint.h>
 #include <topofem/vertex_model/dynamics.h>
 #include <topofem/vertex_model/t1.h>
+#include <topofem/vertex_model/t2.h>
 #include <topofem/vertex_model/relaxer.h>
 
 #include <memory>
@@ -40,7 +41,8 @@ namespace topofem::vertex_model
     enum class IntegratorKind
     {
       explicit_euler,
-      dormand_prince
+      dormand_prince,
+      rosenbrock
     };
     enum class InitialPolarity
     {
@@ -56,6 +58,8 @@ namespace topofem::vertex_model
       ActiveParameters     active;
       bool                 t1_enabled = true;
       T1Parameters         t1;
+      bool                 t2_enabled = true;
+      T2Parameters         t2;
       InitialPolarity      initial_polarity = InitialPolarity::random;
       Vec3                 axis{0, 0, 1};
       double               a0 = 0; // radians

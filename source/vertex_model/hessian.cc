@@ -1,0 +1,115 @@
+#include <topofem/vertex_model/hessian.h>
+
+namespace topofem::vertex_model
+{
+  void
+  tangent_bases(const std::vector<Vec3> &x, const bool on_sphere, std::vector<JunctionBasis> &bases)
+  {
+    bases.resize(x.size());
+    for (std::size_t m = 0; m < x.size(); ++m)
+      {
+        JunctionBasis &b = bases[m];
+        if (!on_sphere)
+          {
+            b.dimension = 3;
+            b.axis[0] = {1, 0, 0}, b.axis[1] = {0, 1, 0}, b.axis[2] = {0, 0, 1};
+            continue;
+          }
+        const Vec3 n      = normalized(x[m]);
+        const Vec3 helper = std::abs(n.x) < 0.6 ? Vec3{1, 0, 0} : (std::abs(n.y) < 0.6 ? Vec3{0, 1, 0} : Vec3{0, 0, 1});
+        b.dimension       = 2;
+        b.axis[0]         = normalized(cross(n, helper));
+        b.axis[1]         = cross(n, b.axis[0]);
+        b.axis[2]         = n;
+      }
+  }
+
+  namespace
+  {
+    // Appends scale * (B_m^T a)(B_n^T b)^T at block (m, n).
+    void
+    add_outer(std::vector<HessianEntry> &entries, const std::vector<JunctionBasis> &B, unsigned int m,
+              unsigned int n, const Vec3 &a, const Vec3 &b, double scale)
+    {
+      const unsigned int d = B[m].dimension;
+      for (unsigned int i = 0; i < d; ++i)
+        {
+          const double ai = scale * dot(B[m].axis[i], a);
+          for (unsigned int j = 0; j < d; ++j)
+            entries.push_back({d * m + i, d * n + j, ai * dot(B[n].axis[j], b)});
+        }
+    }
+  } // namespace
+
+  void
+  gauss_newton_hessian(const Network                    &network,
+                       const std::vector<Vec3>          &x,
+                       const MechanicalParameters       &parameters,
+                       const std::vector<JunctionBasis> &B,
+                       const double                      scale,
+                       std::vector<HessianEntry>        &entries)
+  {
+    const double K = parameters.area_stiffness, Gamma = parameters.perimeter_stiffness,
+                 Lambda = parameters.bond_tension;
+    std::vector<Vec3>   gA, gL, e;
+    std::vector<double> l;
+    for (unsigned int a = 0; a < network.n_cells; ++a)
+      {
+        const unsigned int  begin = network.cell_start[a], M = network.n_sides(a);
+        const unsigned int *corner = &network.corner_vertex[begin];
+        const Vec3          c      = cell_centre(network, x, a);
+        gA.assign(M, Vec3{});
+        gL.assign(M, Vec3{});
+        e.resize(M);
+        l.resize(M);
+        Vec3   d_centre;
+        double perimeter = 0;
+        for (unsigned int i = 0; i < M; ++i)
+          {
+            const unsigned int j  = (i + 1 == M) ? 0 : i + 1;
+            const Vec3        &xi = x[corner[i]], &xj = x[corner[j]];
+            const Vec3         u  = normalized(cross(xi - c, xj - c));
+            gA[i] += 0.5 * cross(xj - c, u);
+            gA[j] += 0.5 * cross(u, xi - c);
+            d_centre += 0.5 * cross(u, xj - xi);
+            l[i] = norm(xj - xi);
+            e[i] = normalized(xj - xi);
+            gL[j] += e[i];
+            gL[i] -= e[i];
+            perimeter += l[i];
+          }
+        d_centre *= 1.0 / M;
+        for (unsigned int i = 0; i < M; ++i)
+          gA[i] += d_centre;
+        for (unsigned int i = 0; i < M; ++i)
+          for (unsigned int j = 0; j < M; ++j)
+            {
+              if (K != 0)
+                add_outer(entries, B, corner[i], corner[j], gA[i], gA[j], scale * K);
+              if (Gamma != 0)
+                add_outer(entries, B, corner[i], corner[j], gL[i], gL[j], scale * Gamma);
+            }
+        // Bond curvature t/l (I - e e^T): + on (i, i), (j, j), - on (i, j), (j, i);
+        // in the bases, B_r^T B_s - (B_r^T e)(B_s^T e)^T.
+        for (unsigned int i = 0; i < M; ++i)
+          {
+            const unsigned int k = begin + i, j = (i + 1 == M) ? 0 : i + 1;
+            const double t = Gamma * perimeter + (network.corner_neighbour[k] >= 0 ? 0.5 : 1.0) * Lambda;
+            if (t == 0 || l[i] <= 0)
+              continue;
+            const unsigned int ends[2] = {corner[i], corner[j]};
+            for (unsigned int r = 0; r < 2; ++r)
+              for (unsigned int s = 0; s < 2; ++s)
+                {
+                  const JunctionBasis &Br = B[ends[r]], &Bs = B[ends[s]];
+                  const double         f  = scale * (r == s ? 1.0 : -1.0) * t / l[i];
+                  for (unsigned int p = 0; p < Br.dimension; ++p)
+                    for (unsigned int q = 0; q < Bs.dimension; ++q)
+                      entries.push_back({Br.dimension * ends[r] + p, Bs.dimension * ends[s] + q,
+                                         f * (dot(Br.axis[p], Bs.axis[q]) -
+                                              dot(Br.axis[p], e[i]) * dot(Bs.axis[q], e[i]))});
+                }
+          }
+      }
+  }
+} // namespace topofem::vertex_model

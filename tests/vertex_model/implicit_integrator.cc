@@ -1,0 +1,67 @@
+// The linearly implicit Rosenbrock integrator (integrators.h):
+// 1. a single hexagon relaxing (the stiff area mode alone): the area
+//    deviation decays at sqrt(3) K A0 / xi (verification.md §C), 0.5 %;
+// 2. the organoid case (random200v1, noise off): Omega_z(t) every 10 time
+//    units to t = 200 within 1 % of a tight reference (Dormand–Prince,
+//    tolerance 1e-9), with the torque identity xi sum X x v = sum X x f at
+//    every step (residual < 1e-12) and fewer force evaluations than steps of
+//    explicit Euler at the TopoSPAM step 0.2 would take.
+
+#include "check.h"
+#include "organoid_run.h"
+
+#include <algorithm>
+#include <iomanip>
+
+using namespace vm_test;
+
+int
+main(int argc, char **argv)
+{
+  dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
+  std::cout << std::setprecision(6);
+
+  std::cout << "Single hexagon, Rosenbrock (tolerance 1e-10):\n";
+  {
+    const Columns c = run_scene("subsection Vertex model\n"
+                                " subsection Initial tissue\n  set Source = regular polygon\n"
+                                "  set Polygon sides = 6\n  set Area ratio = 1.001\n end\n"
+                                " subsection Mechanics\n  set Area stiffness = 2\n  set Preferred area = 1.5\n"
+                                "  set Bond tension = 0\n  set Friction = 2.5\n  set Sphere constraint = false\n end\n"
+                                " subsection Polarity\n  set Dynamic = false\n end\n"
+                                " subsection T1 transitions\n  set Enable = false\n end\n"
+                                " subsection Time stepping\n  set Integrator = Rosenbrock\n  set Time step = 0.01\n"
+                                "  set Tolerance = 1e-10\n  set Maximum time step = 0.1\n  set End time = 4\n end\n"
+                                " subsection Output\n  set Frame interval = 0.1\n  set Write frames = false\n"
+                                "  set Plots = false\n end\nend\n",
+                                "topofem_vm_rosenbrock_hexagon");
+    // Least-squares slope of ln(deviation) over t.
+    const std::vector<double> &t = c.at("time"), &d = c.at("rms area deviation");
+    double st = 0, sy = 0, stt = 0, sty = 0, n = 0;
+    for (std::size_t i = 0; i < t.size(); ++i)
+      if (d[i] > 0)
+        {
+          const double y = std::log(d[i]);
+          st += t[i], sy += y, stt += t[i] * t[i], sty += t[i] * y, n += 1;
+        }
+    const double slope = (n * sty - st * sy) / (n * stt - st * st);
+    check_relative("decay rate of the area deviation", -slope, std::sqrt(3.0) * 2 * 1.5 / 2.5, 0.005);
+  }
+
+  std::cout << "Organoid (random200v1, noise off) to t = 200, Omega_z every 10:\n";
+  const OrganoidRun ref = run_organoid("  set Integrator = Dormand-Prince\n  set Tolerance = 1e-9\n  set Time step = 0.01\n",
+                                       200, 10, "topofem_vm_rosenbrock_reference");
+  const OrganoidRun ros = run_organoid("  set Integrator = Rosenbrock\n  set Tolerance = 1e-2\n  set Time step = 0.1\n"
+                                       "  set Maximum time step = 1000\n",
+                                       200, 10, "topofem_vm_rosenbrock");
+  std::cout << "    reference: " << ref.steps << " steps; Rosenbrock: " << ros.steps << " steps, "
+            << ros.evaluations << " force evaluations\n";
+  check("same frames", ref.omega.size() == 21 && ros.omega.size() == 21,
+        std::to_string(ref.omega.size()) + " and " + std::to_string(ros.omega.size()) + " frames");
+  check_close("max |Omega_z / Omega_z,ref - 1|", omega_deviation(ros, ref), 0, 0.01);
+  check_close("largest torque-identity residual", *std::max_element(ros.torque_residual.begin(), ros.torque_residual.end()),
+              0, 1e-12);
+  check("fewer force evaluations than explicit Euler steps at dt = 0.2 (1000)", ros.evaluations < 1000,
+        std::to_string(ros.evaluations));
+  return result();
+}
