@@ -25,6 +25,10 @@ topofem_add_unit_test(vertex_implicit_integrator implicit_integrator.cc LIBRARIE
 topofem_add_scene_test(vertex_organoid_rotation ${CMAKE_SOURCE_DIR}/prm/organoid_rotation.prm
   CHECK ${CHECK} rotation-rate 0.04 200 396 0.02 1 3.9894228 -- max "max torque residual" 1e-12)
 
+# The same scene with the Rosenbrock integrator (steps capped by the frame interval 2).
+topofem_add_scene_test(vertex_organoid_rotation_rosenbrock ${CMAKE_SOURCE_DIR}/prm/organoid_rotation_rosenbrock.prm
+  CHECK ${CHECK} rotation-rate 0.04 200 396 0.02 1 3.9894228 -- max "max torque residual" 1e-12)
+
 # Benchmarks (not in CI): sources in benchmarks/vertex_model/.
 topofem_add_unit_test(vertex_bench_step_cost ${CMAKE_SOURCE_DIR}/benchmarks/vertex_model/step_cost.cc
   LIBRARIES ${VM_LIBS} LABELS benchmark)
