@@ -3,20 +3,160 @@
 #include <topofem/vertex_model/initial_tissue.h>
 
 #include <cmath>
+#include <fstream>
+#include <sstream>
 #include <map>
 #include <stdexcept>
 
 namespace topofem::vertex_model
 {
+  namespace
+  {
+    // gmsh .msh, ASCII, format 2.2 or 4.1: the surface elements (3-node
+    // triangles, type 2, and 4-node quadrangles, type 3) as polygons, in the
+    // file's orientation; nodes used by no surface element are dropped.
+    Mesh
+    read_gmsh(const std::filesystem::path &file)
+    {
+      std::ifstream in(file);
+      const std::string where = "gmsh file '" + file.string() + "': ";
+      std::string   section;
+      double        version = 0;
+      std::map<long, Vec3>             nodes;
+      std::vector<std::vector<long>>   elements;
+      auto element = [&](int type, std::istream &line) {
+        const int n = type == 2 ? 3 : (type == 3 ? 4 : 0);
+        std::vector<long> e(n);
+        for (long &v : e)
+          line >> v;
+        if (n > 0)
+          elements.push_back(e);
+      };
+      // Format 4: "numEntityBlocks numItems minTag maxTag"; returns the blocks.
+      auto block_count = [&]() {
+        long blocks = 0, n = 0, lo = 0, hi = 0;
+        in >> blocks >> n >> lo >> hi;
+        return blocks;
+      };
+      while (in >> section)
+        {
+          if (section == "$MeshFormat")
+            {
+              int binary = 0, size = 0;
+              in >> version >> binary >> size;
+              if (binary != 0)
+                throw std::runtime_error(where + "binary .msh is not supported (save as ASCII)");
+              if (version < 2 || version >= 5)
+                throw std::runtime_error(where + "format version " + std::to_string(version) +
+                                         " (2.2 and 4.1 are read)");
+            }
+          else if (section == "$Nodes" && version >= 4)
+            {
+              const long blocks = block_count();
+              for (long b = 0; b < blocks; ++b)
+                {
+                  long dim, tag, parametric, count, lo;
+                  in >> dim >> tag >> parametric >> count;
+                  std::vector<long> tags(count);
+                  for (long &t : tags)
+                    in >> t;
+                  for (long i = 0; i < count; ++i)
+                    {
+                      Vec3 x;
+                      in >> x.x >> x.y >> x.z;
+                      for (long k = 0; k < (parametric ? dim : 0); ++k)
+                        in >> lo; // parametric coordinates, not used
+                      nodes[tags[i]] = x;
+                    }
+                }
+            }
+          else if (section == "$Nodes")
+            {
+              long n = 0;
+              in >> n;
+              for (long i = 0; i < n; ++i)
+                {
+                  long id;
+                  Vec3 x;
+                  in >> id >> x.x >> x.y >> x.z;
+                  nodes[id] = x;
+                }
+            }
+          else if (section == "$Elements" && version >= 4)
+            {
+              const long blocks = block_count();
+              for (long b = 0; b < blocks; ++b)
+                {
+                  long dim, tag, type, count;
+                  in >> dim >> tag >> type >> count;
+                  std::string line;
+                  std::getline(in, line);
+                  for (long i = 0; i < count && std::getline(in, line); ++i)
+                    {
+                      std::istringstream l(line);
+                      long               id;
+                      l >> id;
+                      element(static_cast<int>(type), l);
+                    }
+                }
+            }
+          else if (section == "$Elements")
+            {
+              long n = 0;
+              in >> n;
+              std::string line;
+              std::getline(in, line);
+              for (long i = 0; i < n && std::getline(in, line); ++i)
+                {
+                  std::istringstream l(line);
+                  long               id, tags;
+                  int                type;
+                  l >> id >> type >> tags;
+                  for (long k = 0, t; k < tags; ++k)
+                    l >> t;
+                  element(type, l);
+                }
+            }
+          if (!in)
+            throw std::runtime_error(where + "malformed section " + section);
+        }
+      if (version == 0)
+        throw std::runtime_error(where + "no $MeshFormat section");
+      if (elements.empty())
+        throw std::runtime_error(where + "no triangles or quadrangles");
+      Mesh                                mesh;
+      std::map<long, Mesh::Vertex_index>  vertex;
+      for (const auto &e : elements)
+        {
+          std::vector<Mesh::Vertex_index> corners;
+          for (const long id : e)
+            {
+              const auto node = nodes.find(id);
+              if (node == nodes.end())
+                throw std::runtime_error(where + "an element uses the undefined node " + std::to_string(id));
+              auto v = vertex.find(id);
+              if (v == vertex.end())
+                v = vertex.emplace(id, mesh.add_vertex(Point(node->second.x, node->second.y, node->second.z))).first;
+              corners.push_back(v->second);
+            }
+          if (mesh.add_face(corners) == Mesh::null_face())
+            throw std::runtime_error(where + "the elements do not form an oriented manifold surface");
+        }
+      return mesh;
+    }
+  } // namespace
+
   Tissue
   read_mesh_tissue(const std::filesystem::path &file, const bool dual)
   {
     if (!std::filesystem::exists(file))
       throw std::runtime_error("the mesh file '" + file.string() + "' does not exist");
     Mesh mesh;
-    if (!CGAL::IO::read_polygon_mesh(file.string(), mesh) || mesh.is_empty())
+    if (file.extension() == ".msh")
+      mesh = read_gmsh(file);
+    else if (!CGAL::IO::read_polygon_mesh(file.string(), mesh) || mesh.is_empty())
       throw std::runtime_error("cannot read '" + file.string() +
-                               "' as a polygon mesh (formats: OFF, OBJ, PLY, STL, VTP, GOCAD)");
+                               "' as a polygon mesh (formats: OFF, OBJ, PLY, STL, VTP, GOCAD; gmsh .msh)");
     if (dual)
       return dual_of_triangulation(mesh, false);
     // Copy into a fresh tissue so that indices are contiguous and the property maps exist.

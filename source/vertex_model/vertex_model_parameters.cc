@@ -49,7 +49,7 @@ namespace topofem::vertex_model
                       "Where the initial cell network comes from. 'TopoSPAM file': TopoSPAM's "
                       "text format (number of cells; per cell its vertex count and one 'x y z' "
                       "line per vertex). 'mesh file': a polygon surface mesh read by CGAL (OFF, "
-                      "OBJ, PLY, STL, VTP); its faces are the cells, or with 'Dual of mesh' its "
+                      "OBJ, PLY, STL, VTP) or a gmsh .msh (ASCII 2.2/4.1, triangles and quadrangles); its faces are the cells, or with 'Dual of mesh' its "
                       "dual. 'generated': the spherical Voronoi tissue of 'Number of cells' "
                       "points. 'regular polygon': a single flat regular cell (open tissue; use "
                       "with 'Sphere constraint = false'). 'checkpoint': continue a run from the "

@@ -111,6 +111,44 @@ main()
           dual.check_invariants());
   }
 
+  // The same as gmsh .msh (ASCII): the cube's quadrangles in format 4.1 (node
+  // tags from 11, plus a point and a line element and an unused node, which
+  // are ignored), the octahedron's triangles in format 2.2 and its dual.
+  {
+    const fs::path cube41 = fs::temp_directory_path() / "topofem_vm_cube.msh";
+    std::ofstream(cube41) << "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n"
+                             "$Nodes\n2 9 11 19\n0 1 0 1\n19\n5 5 5\n2 1 0 8\n11\n12\n13\n14\n15\n16\n17\n18\n"
+                             "-1 -1 -1\n1 -1 -1\n1 1 -1\n-1 1 -1\n-1 -1 1\n1 -1 1\n1 1 1\n-1 1 1\n$EndNodes\n"
+                             "$Elements\n3 8 1 8\n0 1 15 1\n1 11\n1 1 1 1\n2 11 12\n2 1 3 6\n"
+                             "3 11 14 13 12\n4 15 16 17 18\n5 11 12 16 15\n6 12 13 17 16\n7 13 14 18 17\n8 14 11 15 18\n"
+                             "$EndElements\n";
+    const Tissue cube = read_mesh_tissue(cube41, false);
+    check("cube gmsh 4.1: 6 cells, 8 junctions, valid",
+          cube.n_cells() == 6 && cube.n_vertices() == 8 && cube.check_invariants().empty(), cube.check_invariants());
+    const fs::path oct22 = fs::temp_directory_path() / "topofem_vm_octahedron.msh";
+    std::ofstream(oct22) << "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Nodes\n6\n1 1 0 0\n2 -1 0 0\n3 0 1 0\n"
+                            "4 0 -1 0\n5 0 0 1\n6 0 0 -1\n$EndNodes\n$Elements\n8\n"
+                            "1 2 2 0 1 1 3 5\n2 2 2 0 1 3 2 5\n3 2 2 0 1 2 4 5\n4 2 2 0 1 4 1 5\n"
+                            "5 2 2 0 1 3 1 6\n6 2 2 0 1 2 3 6\n7 2 2 0 1 4 2 6\n8 2 2 0 1 1 4 6\n$EndElements\n";
+    const Tissue oct = read_mesh_tissue(oct22, false), dual = read_mesh_tissue(oct22, true);
+    check("octahedron gmsh 2.2: 8 triangles, 6 junctions, valid",
+          oct.n_cells() == 8 && oct.n_vertices() == 6 && oct.check_invariants().empty(), oct.check_invariants());
+    check("dual of the gmsh octahedron: 6 cells, 8 junctions, valid",
+          dual.n_cells() == 6 && dual.n_vertices() == 8 && dual.check_invariants().empty(), dual.check_invariants());
+    const fs::path binary = fs::temp_directory_path() / "topofem_vm_binary.msh";
+    std::ofstream(binary) << "$MeshFormat\n4.1 1 8\n$EndMeshFormat\n";
+    bool rejected = false;
+    try
+      {
+        read_mesh_tissue(binary, false);
+      }
+    catch (const std::runtime_error &e)
+      {
+        rejected = std::string(e.what()).find("binary") != std::string::npos;
+      }
+    check("binary .msh rejected with a message", rejected);
+  }
+
   // The generator: spherical Voronoi tissues.
   for (const auto dist : {PointDistribution::random, PointDistribution::fibonacci, PointDistribution::repulsion})
     {
