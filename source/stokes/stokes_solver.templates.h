@@ -605,7 +605,10 @@ namespace topofem
         amg.elliptic              = true;
         amg.higher_order_elements = true;
         amg.smoother_sweeps       = 2;
-        amg.aggregation_threshold = 0.02;
+        // ML's default threshold: cheaper hierarchies; measured from a zero
+        // initial guess, solve 13.2 -> 8.8 s (2D, 592k DoFs) and 41 -> 34 s (3D,
+        // 860k DoFs) against 0.02, for more but cheaper iterations.
+        amg.aggregation_threshold = 1e-4;
         velocity_amg = std::make_unique<TrilinosWrappers::PreconditionAMG>();
         velocity_amg->initialize(parameters.amg_on_component_blocks ? preconditioner_matrix.block(0, 0)
                                                                     : system_matrix.block(0, 0),
