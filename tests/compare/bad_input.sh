@@ -7,6 +7,7 @@ topofem=$1
 work=$2
 part=${3:-all}
 n=0
+. "$(cd "$(dirname "$0")" && pwd)/../refused_scene.sh"
 rm -rf "$work" && mkdir -p "$work" && cd "$work" || exit 1
 failures=0
 ref=$(cd "$(dirname "$0")/../../../shared/reference/topospam/active_fluid_2d" && pwd)
@@ -22,15 +23,7 @@ expect() {
     2) [ $n -gt 4 ] || return 0 ;;
   esac
   printf 'set Model = compare\nset Output directory = out_%s\nsubsection Compare\n%b\nend\n' "$name" "$text" > "$name.prm"
-  "$topofem" "$name.prm" > "$name.out" 2>&1
-  local rc=$?
-  local ok=1
-  [ $rc -ne 0 ] || { echo "FAIL $name: exit code 0"; ok=0; }
-  for pattern in "$@"; do
-    grep -qF -- "$pattern" "$name.out" || { echo "FAIL $name: message lacks '$pattern'"; ok=0; }
-  done
-  [ ! -e "out_$name" ] || { echo "FAIL $name: wrote into its output directory"; ok=0; }
-  if [ $ok = 1 ]; then echo "ok   $name: $(head -c 400 "$name.out")"; else cat "$name.out"; failures=$((failures + 1)); fi
+  refused "$name" "$@"
 }
 
 frame="  subsection Meshfree\n    set File = $ref/M1_Gd36/Polar_3.pvtp\n  end"

@@ -4,6 +4,7 @@
 # Usage: bad_input.sh TOPOFEM WORK_DIRECTORY
 topofem=$1
 work=$2
+. "$(cd "$(dirname "$0")" && pwd)/../refused_scene.sh"
 rm -rf "$work" && mkdir -p "$work" && cd "$work" || exit 1
 failures=0
 
@@ -12,15 +13,7 @@ expect() {
   local name=$1 text=$2
   shift 2
   printf '%b' "$text" > "$name.prm"
-  "$topofem" "$name.prm" > "$name.out" 2>&1
-  local rc=$?
-  local ok=1
-  [ $rc -ne 0 ] || { echo "FAIL $name: exit code 0"; ok=0; }
-  for pattern in "$@"; do
-    grep -qF -- "$pattern" "$name.out" || { echo "FAIL $name: message lacks '$pattern'"; ok=0; }
-  done
-  [ ! -e "out_$name" ] || { echo "FAIL $name: wrote into its output directory"; ok=0; }
-  if [ $ok = 1 ]; then echo "ok   $name: $(head -c 300 "$name.out")"; else cat "$name.out"; failures=$((failures + 1)); fi
+  refused "$name" "$@"
 }
 
 expect unknown_entry "set Output directory = out_unknown_entry\nset Modle = Stokes\n" \
