@@ -16,6 +16,17 @@ function(topofem_add_unit_test name source)
   endif()
 endfunction()
 
+# topofem_shell_words(out word...): the words joined into one quoted string for a
+# `sh -c "..."` check (a CMake list inside a quoted string would keep its ';').
+function(topofem_shell_words out)
+  set(words "")
+  foreach(word ${ARGN})
+    string(APPEND words " '${word}'")
+  endforeach()
+  string(STRIP "${words}" words)
+  set(${out} "${words}" PARENT_SCOPE)
+endfunction()
+
 # topofem_add_scene_test(name scene.prm [NPROC n] [CHECK command...] [LABELS ...]):
 # runs `topofem scene.prm` with its output in the test's own directory, then the
 # check command (run in that directory; "@OUT@" is replaced by the output directory).

@@ -1315,6 +1315,26 @@ namespace topofem
           }
         return Utilities::MPI::min(m, communicator);
       }());
+      // Renormalisation leaves melted defect cores (|p| < 1/2) as they are;
+      // every other independent node is unit.
+      {
+        unsigned int core_nodes = 0;
+        double       off_unit   = 0;
+        for (const auto &node : nodes)
+          {
+            if (field_constraints.is_constrained(node[0]))
+              continue;
+            double s = 0;
+            for (unsigned int c = 0; c < dim; ++c)
+              s += state[node[c]] * state[node[c]];
+            if (s < 0.25)
+              ++core_nodes;
+            else
+              off_unit = std::max(off_unit, std::abs(std::sqrt(s) - 1));
+          }
+        stats.add("Core nodes", double(Utilities::MPI::sum(core_nodes, communicator)));
+        stats.add("Max nodal ||p| - 1| outside cores", Utilities::MPI::max(off_unit, communicator));
+      }
       if (prm.postprocessors.mode)
         stats.add("Mode amplitude", d.mode_amplitude);
       if (prm.postprocessors.exact_velocity)

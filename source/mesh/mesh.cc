@@ -12,8 +12,40 @@ namespace topofem
 
   namespace
   {
-    // Manifold ids: curved boundary b gets 100 + b, the interior 99.
-    constexpr types::manifold_id interior_manifold = 99;
+    // Manifold ids: curved boundary b gets 100 + b, the interior 99, flat
+    // boundary faces in 3D 98.
+    constexpr types::manifold_id interior_manifold        = 99;
+    constexpr types::manifold_id planar_boundary_manifold = 98;
+
+    // A flat manifold whose normal on a quadrilateral face is the normal of the
+    // plane through its vertices. deal.II 9.4's FlatManifold<3> looks for the
+    // point in the bilinear face by a Newton iteration without an iteration
+    // limit; on a planar cap whose rim follows a curved wall the mapped point
+    // lies off that bilinear face, and compute_no_normal_flux_constraints
+    // (free slip on the cap) never returns.
+    template <int dim>
+    class PlanarFaceManifold : public FlatManifold<dim>
+    {
+    public:
+      std::unique_ptr<Manifold<dim>>
+      clone() const override
+      {
+        return std::make_unique<PlanarFaceManifold<dim>>();
+      }
+
+      Tensor<1, dim>
+      normal_vector(const typename Triangulation<dim>::face_iterator &face, const Point<dim> &p) const override
+      {
+        if constexpr (dim == 3)
+          if (face->n_vertices() == 4)
+            {
+              const Tensor<1, 3> n =
+                cross_product_3d(face->vertex(3) - face->vertex(0), face->vertex(2) - face->vertex(1));
+              return n / n.norm();
+            }
+        return FlatManifold<dim>::normal_vector(face, p);
+      }
+    };
 
     std::vector<double>
     parse_numbers(const std::string &entry, const std::string &text)
@@ -211,6 +243,14 @@ namespace topofem
   {
     source->create_coarse_mesh(triangulation);
     attach_curved_boundaries(triangulation);
+    if (dim == 3)
+      {
+        for (const auto &cell : triangulation.active_cell_iterators())
+          for (const auto &face : cell->face_iterators())
+            if (face->at_boundary() && face->manifold_id() == numbers::flat_manifold_id)
+              face->set_manifold_id(planar_boundary_manifold);
+        triangulation.set_manifold(planar_boundary_manifold, PlanarFaceManifold<dim>());
+      }
     for (const PeriodicPair &pair : periodic)
       {
         std::vector<GridTools::PeriodicFacePair<typename Triangulation<dim>::cell_iterator>> faces;

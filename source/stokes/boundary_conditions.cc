@@ -92,6 +92,20 @@ namespace topofem
                       "choice for no-slip and prescribed velocities) or the full "
                       "symmetric-gradient block (more robust with free-slip and traction "
                       "boundaries or strong anisotropic viscosity).");
+    prm.declare_entry("AMG smoother", "Chebyshev",
+                      Patterns::Selection("Chebyshev|symmetric Gauss-Seidel|Jacobi"),
+                      "Smoother of the velocity AMG (ML). Chebyshev is the parallel default; "
+                      "symmetric Gauss-Seidel is stronger per sweep and sequential within a process.");
+    prm.declare_entry("AMG smoother sweeps", "2", Patterns::Integer(1, 10),
+                      "Smoother sweeps (Chebyshev: polynomial degree) per level of the velocity AMG.");
+    prm.declare_entry("AMG aggregation threshold", "1e-4", Patterns::Double(0, 1),
+                      "ML drops couplings weaker than this (relative to the diagonal) when it "
+                      "forms aggregates: larger values give more levels and dearer V-cycles.");
+    prm.declare_entry("Schur complement", "CG on pressure mass",
+                      Patterns::Selection("CG on pressure mass|diagonal of pressure mass"),
+                      "Inverse of the Schur complement approximation M_p(1/eta) inside the "
+                      "preconditioner: Jacobi-preconditioned CG to 1e-3, or one application of its "
+                      "inverse diagonal (spectrally equivalent for Q(k) pressures, cheaper).");
     prm.declare_entry("Verbose", "false", Patterns::Bool(), "Log every solve's iterations.");
     prm.leave_subsection();
   }
@@ -105,6 +119,10 @@ namespace topofem
     maximum_iterations      = prm.get_integer("Maximum iterations");
     inner_cg_velocity_block = prm.get("Velocity block") == "CG";
     amg_on_component_blocks = prm.get("AMG matrix") == "component blocks";
+    amg_smoother            = prm.get("AMG smoother");
+    amg_smoother_sweeps       = prm.get_integer("AMG smoother sweeps");
+    amg_aggregation_threshold = prm.get_double("AMG aggregation threshold");
+    diagonal_schur            = prm.get("Schur complement") == "diagonal of pressure mass";
     verbose                 = prm.get_bool("Verbose");
     prm.leave_subsection();
   }

@@ -172,7 +172,11 @@ namespace topofem
           text += s + "; ";
         exact_expression = parse_expression<dim>("Stokes/Convergence study/Exact velocity",
                                                  text + prm.get("Exact pressure"), dim + 1);
+        // Exact gradients by fourth-order differences: step 1e-3 leaves a
+        // truncation error of order 1e-12 and a round-off error of 1e-13 (the
+        // default step 1e-8 gives 1e-8, above the H1 errors at round-off).
         exact_expression->set_formula(FunctionParser<dim>::FourthOrder);
+        exact_expression->set_h(1e-3);
         exact = std::make_unique<ExpressionSolution<dim>>(exact_expression);
       }
     else if (name != "none")

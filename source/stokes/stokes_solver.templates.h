@@ -40,17 +40,26 @@ namespace topofem
                                const TrilinosWrappers::SparseMatrix      &pressure_mass,
                                const TrilinosWrappers::PreconditionAMG   &velocity_amg,
                                const TrilinosWrappers::PreconditionJacobi &mass_jacobi,
-                               const bool                                 cg_velocity_block)
+                               const bool                                 cg_velocity_block,
+                               const bool                                 diagonal_schur)
         : system(system)
         , pressure_mass(pressure_mass)
         , velocity_amg(velocity_amg)
         , mass_jacobi(mass_jacobi)
         , cg_velocity_block(cg_velocity_block)
+        , diagonal_schur(diagonal_schur)
       {}
 
       void
       vmult(TrilinosWrappers::MPI::BlockVector &dst, const TrilinosWrappers::MPI::BlockVector &src) const
       {
+        if (diagonal_schur)
+          {
+            mass_jacobi.vmult(dst.block(1), src.block(1));
+            dst.block(1) *= -1.0;
+            schur_iterations += 1;
+          }
+        else
         {
           SolverControl control(1000, 1e-3 * src.block(1).l2_norm());
           SolverCG<TrilinosWrappers::MPI::Vector> cg(control);
@@ -60,7 +69,8 @@ namespace topofem
           schur_iterations += control.last_step();
           dst.block(1) *= -1.0;
         }
-        TrilinosWrappers::MPI::Vector rhs(src.block(0));
+        TrilinosWrappers::MPI::Vector &rhs = rhs_u_init(src);
+        rhs = src.block(0);
         system.block(0, 1).vmult(tmp_u_init(src), dst.block(1));
         rhs.add(-1.0, tmp_u);
         if (cg_velocity_block)
@@ -88,13 +98,21 @@ namespace topofem
           tmp_u.reinit(src.block(0));
         return tmp_u;
       }
+      TrilinosWrappers::MPI::Vector &
+      rhs_u_init(const TrilinosWrappers::MPI::BlockVector &src) const
+      {
+        if (rhs_u.size() != src.block(0).size())
+          rhs_u.reinit(src.block(0));
+        return rhs_u;
+      }
 
       const TrilinosWrappers::BlockSparseMatrix  &system;
       const TrilinosWrappers::SparseMatrix       &pressure_mass;
       const TrilinosWrappers::PreconditionAMG    &velocity_amg;
       const TrilinosWrappers::PreconditionJacobi &mass_jacobi;
       const bool                                  cg_velocity_block;
-      mutable TrilinosWrappers::MPI::Vector       tmp_u;
+      const bool                                  diagonal_schur;
+      mutable TrilinosWrappers::MPI::Vector       tmp_u, rhs_u;
     };
   } // namespace internal
 
@@ -604,11 +622,12 @@ namespace topofem
                                          amg.constant_modes);
         amg.elliptic              = true;
         amg.higher_order_elements = true;
-        amg.smoother_sweeps       = 2;
-        // ML's default threshold: cheaper hierarchies; measured from a zero
-        // initial guess, solve 13.2 -> 8.8 s (2D, 592k DoFs) and 41 -> 34 s (3D,
-        // 860k DoFs) against 0.02, for more but cheaper iterations.
-        amg.aggregation_threshold = 1e-4;
+        amg.smoother_sweeps       = parameters.amg_smoother_sweeps;
+        amg.smoother_type         = parameters.amg_smoother.c_str();
+        // Default 1e-4: cheaper hierarchies; measured from a zero initial guess,
+        // solve 13.2 -> 8.8 s (2D, 592k DoFs) and 41 -> 34 s (3D, 860k DoFs)
+        // against 0.02, for more but cheaper iterations.
+        amg.aggregation_threshold = parameters.amg_aggregation_threshold;
         velocity_amg = std::make_unique<TrilinosWrappers::PreconditionAMG>();
         velocity_amg->initialize(parameters.amg_on_component_blocks ? preconditioner_matrix.block(0, 0)
                                                                     : system_matrix.block(0, 0),
@@ -622,7 +641,8 @@ namespace topofem
     const internal::BlockSchurPreconditioner preconditioner(system_matrix,
                                                             preconditioner_matrix.block(1, 1),
                                                             *velocity_amg, *mass_jacobi,
-                                                            parameters.inner_cg_velocity_block);
+                                                            parameters.inner_cg_velocity_block,
+                                                            parameters.diagonal_schur);
 
     remove_net_force(system_rhs.block(0));
     // Start from the current solution, made consistent with the constraints.

@@ -1,11 +1,15 @@
 // Curved boundaries keep their geometry under refinement: the measured volume
 // of each curved domain (built-in sources and the gmsh meshes of meshes/, with
 // manifolds set from the scene syntax) converges to the exact value with a Q2
-// mapping, at least like h^3, and is within 1e-5 relative at the finest level.
+// mapping, at least like h^3, and is within 1e-5 relative at the finest level;
+// the mapped cells stay valid (Jacobian determinant > 0 at every quadrature
+// point) on every level.
 #include <deal.II/base/mpi.h>
 #include <deal.II/distributed/tria.h>
+#include <deal.II/base/quadrature_lib.h>
+#include <deal.II/fe/fe_nothing.h>
+#include <deal.II/fe/fe_values.h>
 #include <deal.II/fe/mapping_q.h>
-#include <deal.II/grid/grid_tools.h>
 
 #include <topofem/mesh/mesh.h>
 
@@ -15,10 +19,11 @@
 using namespace dealii;
 using namespace topofem;
 
+// Relative volume error; `valid` is cleared if a mapped cell folds.
 template <int dim>
 double
 volume_error(const std::string &source, const std::string &settings, const double exact,
-             const unsigned int refinement)
+             const unsigned int refinement, bool &valid)
 {
   ParameterHandler prm;
   Mesh<dim>::declare_parameters(prm);
@@ -29,8 +34,22 @@ volume_error(const std::string &source, const std::string &settings, const doubl
   mesh.parse_parameters(prm);
   parallel::distributed::Triangulation<dim> tria(MPI_COMM_WORLD);
   mesh.create(tria);
-  const MappingQ<dim> mapping(2);
-  return std::abs(GridTools::volume(tria, mapping) - exact) / exact;
+  const MappingQ<dim>  mapping(2);
+  const FE_Nothing<dim> fe;
+  const QGauss<dim>    quadrature(3);
+  FEValues<dim>        values(mapping, fe, quadrature, update_JxW_values);
+  double               volume = 0;
+  for (const auto &cell : tria.active_cell_iterators())
+    {
+      values.reinit(cell);
+      for (unsigned int q = 0; q < quadrature.size(); ++q)
+        {
+          volume += values.JxW(q);
+          if (!(values.JxW(q) > 0))
+            valid = false;
+        }
+    }
+  return std::abs(volume - exact) / exact;
 }
 
 template <int dim>
@@ -38,13 +57,14 @@ int
 check(const std::string &name, const std::string &source, const std::string &settings, const double exact,
       const unsigned int coarse)
 {
-  const double e0 = volume_error<dim>(source, settings, exact, coarse);
-  const double e1 = volume_error<dim>(source, settings, exact, coarse + 1);
-  const double e2 = volume_error<dim>(source, settings, exact, coarse + 2);
-  const double rate = std::log2(e1 / e2);
-  const bool   ok   = e2 < 1e-5 && (e2 < 1e-12 || rate > 3);
+  bool         valid = true;
+  const double e0    = volume_error<dim>(source, settings, exact, coarse, valid);
+  const double e1    = volume_error<dim>(source, settings, exact, coarse + 1, valid);
+  const double e2    = volume_error<dim>(source, settings, exact, coarse + 2, valid);
+  const double rate  = std::log2(e1 / e2);
+  const bool   ok    = valid && e2 < 1e-5 && (e2 < 1e-12 || rate > 3);
   std::cout << name << ": relative volume errors " << e0 << ", " << e1 << ", " << e2 << " (rate " << rate
-            << ")" << (ok ? "" : "  FAILED") << std::endl;
+            << ")" << (valid ? "" : ", folded cells") << (ok ? "" : "  FAILED") << std::endl;
   return ok ? 0 : 1;
 }
 

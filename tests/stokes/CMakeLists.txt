@@ -3,10 +3,11 @@
 # |u-u_h|_1 ~ h^2, ||p-p_h||_0 ~ h^2.
 set(S ${CMAKE_CURRENT_SOURCE_DIR})
 set(CHECK ${TOPOFEM_PYTHON} ${CMAKE_SOURCE_DIR}/tests/check_table.py convergence.csv)
+topofem_shell_words(CHECK_SH ${CHECK})
 set(COMPARE ${TOPOFEM_PYTHON} ${CMAKE_SOURCE_DIR}/tests/compare_tables.py)
 
-set(OPTIMAL_RATES sh -c "${CHECK} 'u L2 rate' --min 2.8 --rows 2 && ${CHECK} 'u H1 rate' --min 1.8 --rows 2 && ${CHECK} 'p L2 rate' --min 1.8 --rows 2")
-set(ROUND_OFF sh -c "${CHECK} 'u L2 error' --max 1e-10 && ${CHECK} 'u H1 error' --max 1e-9 && ${CHECK} 'p L2 error' --max 1e-9")
+set(OPTIMAL_RATES sh -c "${CHECK_SH} 'u L2 rate' --min 2.8 --rows 2 && ${CHECK_SH} 'u H1 rate' --min 1.8 --rows 2 && ${CHECK_SH} 'p L2 rate' --min 1.8 --rows 2")
+set(ROUND_OFF sh -c "${CHECK_SH} 'u L2 error' --max 1e-10 && ${CHECK_SH} 'u H1 error' --max 1e-9 && ${CHECK_SH} 'p L2 error' --max 1e-9")
 
 foreach(case step56_2d step56_3d taylor_couette_gmsh anisotropic_viscosity)
   topofem_add_scene_test(stokes_${case} ${S}/${case}.prm CHECK ${OPTIMAL_RATES})
@@ -20,10 +21,10 @@ topofem_add_scene_test(stokes_taylor_couette_q1_mapping ${S}/taylor_couette_q1_m
 # geometry's; the cylindrical manifold and a Q2 mapping keep the optimal rates
 # (straight-sided walls would cap the L2 rate at 2), p stays at round-off.
 topofem_add_scene_test(stokes_pipe_poiseuille_gmsh ${S}/pipe_poiseuille_gmsh.prm
-  CHECK sh -c "${CHECK} 'u L2 rate' --min 2.8 --rows 1 && ${CHECK} 'u H1 rate' --min 1.8 --rows 1 && ${CHECK} 'p L2 error' --max 1e-9")
+  CHECK sh -c "${CHECK_SH} 'u L2 rate' --min 2.8 --rows 1 && ${CHECK_SH} 'u H1 rate' --min 1.8 --rows 1 && ${CHECK_SH} 'p L2 error' --max 1e-9")
 
 # Flows in the discrete space: exact to round-off on every level.
-foreach(case poiseuille poiseuille_traction couette_3d periodic_free_slip)
+foreach(case poiseuille poiseuille_traction couette_3d periodic_free_slip cylinder_rotation_free_slip)
   topofem_add_scene_test(stokes_${case} ${S}/${case}.prm CHECK ${ROUND_OFF})
 endforeach()
 

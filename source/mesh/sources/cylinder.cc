@@ -57,10 +57,13 @@ namespace topofem
                   const double z = face->center()[2];
                   face->set_boundary_id(z < 1e-8 * height ? 1 : z > (1 - 1e-8) * height ? 2 : 0);
                 }
-          // Only the lateral surface is curved. A transfinite interior manifold
-          // fails here (deal.II 9.4 cannot invert it for the extruded disk), so
-          // interior cells stay flat; the mapping still follows the wall.
-          triangulation.set_all_manifold_ids_on_boundary(0, 0);
+          // Only the lateral surface (with the rims of the caps) is curved. A
+          // transfinite interior manifold fails here (deal.II 9.4 cannot invert
+          // it for the extruded disk), so interior cells stay flat; the mapping
+          // still follows the wall. (set_all_manifold_ids_on_boundary(0, 0)
+          // would also curve every edge of the caps, whose edges keep boundary
+          // id 0, and fold the cells at the axis under refinement.)
+          set_curved_manifold_ids(triangulation, numbers::flat_manifold_id, {{0, 0}});
           triangulation.set_manifold(0, CylindricalManifold<3>(Tensor<1, 3>({0., 0., 1.}),
                                                                Point<3>(axis[0], axis[1], 0.)));
         }
