@@ -52,6 +52,10 @@ main(int argc, char **argv)
     row("Rosenbrock", "tol = " + std::to_string(tol).substr(0, 6),
         "  set Integrator = Rosenbrock\n  set Time step = 1\n  set Maximum time step = 1000\n  set Tolerance = " +
           std::to_string(tol) + "\n");
+  for (const double tol : {3e-1, 1e-1, 3e-2, 1e-2})
+    row("Rosenbrock, frames interpolated", "tol = " + std::to_string(tol).substr(0, 6),
+        "  set Integrator = Rosenbrock\n  set Time step = 1\n  set Maximum time step = 1000\n"
+        "  set Interpolate frames = true\n  set Tolerance = " + std::to_string(tol) + "\n");
   std::cout << '\n' << table.str();
   return 0;
 }

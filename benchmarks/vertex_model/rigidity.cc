@@ -1,68 +1,75 @@
-// Benchmark (label "benchmark"), verification.md §C rigidity transition:
-// relaxed disordered tissue with energy per cell K/2 (A - A0)^2 + Gamma/2 P^2 + c P
-// has mean shape index ~3.81 for p0 = -c/(Gamma sqrt(A0)) below 3.81 and ~p0
-// above. In TopoFEM's W, sum_cells c P = 2 c sum_bonds l, i.e. Lambda = 2 c.
-// Tissues: Voronoi tissues of Nc = 400 points on the sphere, uniformly random
-// (seeded; bonds down to ~1e-4 and small triangles: T1 and T2 transitions
-// during the relaxation) and repulsion-relaxed (more ordered), several seeds.
-// Coarse: |q - 3.81| < 0.06 for p0 = 3.5, 3.7; |q - p0| < 0.06 for p0 = 3.95, 4.1.
-// Argument: the number of seeds (default 2).
-
-#include <topofem/vertex_model/initial_tissue.h>
-#include <topofem/vertex_model/relaxer.h>
+// Benchmark (label "benchmark"), verification.md §C rigidity transition: a
+// relaxed disordered tissue has mean shape index ~3.81 for p0 below 3.81 and
+// ~p0 above. p0 scan on random spherical Voronoi tissues of Nc cells
+// (tests/vertex_model/rigidity_relaxation.h: polygon area, L-BFGS, T1 and T2
+// on), several seeds. Per p0: mean shape index q, mean P/P0 - 1, the excess
+// energy e / (Gamma P0^2) (zero exactly in the floppy ground state), T1s, and
+// the sphere's area deficit delta = 1 - mean A/A0 (times Nc). The onset is
+// the smallest p0 with e / (Gamma P0^2) < 1e-5.
+// Curvature: the cells are flat polygons inscribed in the sphere of area
+// Nc A0, so mean A = A0 (1 - delta), delta ~ c/Nc (c = pi/sqrt 3 = 1.81 for
+// regular hexagons). With the total area fixed, K/2 sum (A_a - A0)^2 =
+// K/2 sum (A_a - mean A)^2 + const: the tissue behaves as a flat one of
+// preferred area mean A, i.e. of target shape index p0 / sqrt(1 - delta).
+// Hence above the transition q = p0 mean(A^-1/2) ~ p0 (1 + delta/2), and the
+// onset is at p0* sqrt(1 - delta) for a flat p0*.
+// Coarse checks: |q - 3.81| < 0.06 for p0 <= 3.7; |q - p0 mean(A^-1/2)| < 0.01
+// for p0 >= 3.95. Arguments: seeds (default 2), then the cell counts
+// (default 400 1600).
 
 #include "../../tests/vertex_model/check.h"
+#include "../../tests/vertex_model/rigidity_relaxation.h"
 
 #include <cstdlib>
 #include <iomanip>
+#include <iostream>
+#include <vector>
 
-using namespace topofem::vertex_model;
 using namespace vm_test;
 
 int
 main(int argc, char **argv)
 {
-  std::cout << std::setprecision(5);
-  const unsigned int Nc    = 400;
-  const unsigned int seeds = argc > 1 ? std::atoi(argv[1]) : 2;
-  for (const PointDistribution d : {PointDistribution::random, PointDistribution::repulsion})
-    for (const double p0 : {3.5, 3.7, 3.95, 4.1})
-      {
-        double q_mean = 0;
-        for (unsigned int seed = 1; seed <= seeds; ++seed)
-          {
-            Tissue       tissue = voronoi_tissue(sphere_points(Nc, d, seed));
-            const double R      = std::sqrt(Nc / (4 * M_PI));
-            tissue.place_on_sphere(R);
-            MechanicalParameters mech;
-            mech.area_stiffness      = 1;
-            mech.preferred_area      = 1;
-            mech.perimeter_stiffness = 0.5;
-            mech.bond_tension        = 2 * (-p0 * mech.perimeter_stiffness); // Lambda = 2 c
-            RelaxationParameters rp;
-            rp.max_iterations     = 40000;
-            rp.gradient_tolerance = 1e-7;
-            rp.sphere_radius      = R;
-            rp.t2_area            = 0.01;
-            T1Parameters           t1{0.02, 0.025};
-            const RelaxationResult r = relax_tissue(tissue, mech, rp, &t1);
-            CellGeometry           g;
-            compute_geometry(tissue.network(), tissue.positions(), g);
-            double q = 0;
-            for (unsigned int a = 0; a < tissue.n_cells(); ++a)
-              q += g.perimeter[a] / std::sqrt(g.area[a]);
-            q /= tissue.n_cells();
-            q_mean += q / seeds;
-            std::cout << (d == PointDistribution::random ? "random   " : "repulsion") << " p0 = " << p0
-                      << " seed " << seed << ": " << r.iterations << " iterations, " << r.t1_transitions << " T1, "
-                      << r.t2_transitions << " T2, " << tissue.n_cells() << " cells, max |grad W| = " << r.gradient_norm
-                      << (r.converged ? "" : " (not converged)") << ", mean shape index " << q
-                      << ", invariants: " << (tissue.check_invariants().empty() ? "hold" : tissue.check_invariants())
-                      << '\n';
-          }
-        check_close(std::string(d == PointDistribution::random ? "random" : "repulsion") +
-                      " tissues, mean shape index, p0 = " + std::to_string(p0),
-                    q_mean, p0 < 3.81 ? 3.81 : p0, 0.06);
-      }
+  const unsigned int        seeds = argc > 1 ? std::atoi(argv[1]) : 2;
+  std::vector<unsigned int> sizes;
+  for (int i = 2; i < argc; ++i)
+    sizes.push_back(std::atoi(argv[i]));
+  if (sizes.empty())
+    sizes = {400, 1600};
+  std::cout << std::setprecision(4)
+            << "| Nc | p0 | q | mean P/P0 - 1 | e/(Gamma P0^2) | T1 | iterations | delta Nc | p0 mean(A^-1/2) |\n"
+               "|---|---|---|---|---|---|---|---|---|\n";
+  for (const unsigned int Nc : sizes)
+    {
+      double onset = 0;
+      for (const double p0 : {3.5, 3.7, 3.8, 3.85, 3.88, 3.9, 3.92, 3.95, 4.0, 4.1})
+        {
+          RelaxedTissue mean;
+          for (unsigned int seed = 1; seed <= seeds; ++seed)
+            {
+              const RelaxedTissue r = relax_random_tissue(Nc, p0, seed, 3000);
+              mean.shape_index += r.shape_index / seeds;
+              mean.fluid_shape_index += r.fluid_shape_index / seeds;
+              mean.mean_perimeter += r.mean_perimeter / seeds;
+              mean.mean_area += r.mean_area / seeds;
+              mean.excess += r.excess / seeds;
+              mean.t1 += r.t1;
+              mean.iterations += r.iterations;
+            }
+          const double relative_excess = mean.excess / (0.5 * p0 * p0);
+          if (onset == 0 && relative_excess < 1e-5)
+            onset = p0;
+          std::cout << "| " << Nc << " | " << p0 << " | " << mean.shape_index << " | " << mean.mean_perimeter / p0 - 1
+                    << " | " << relative_excess << " | " << mean.t1 / seeds << " | " << mean.iterations / seeds << " | "
+                    << (1 - mean.mean_area) * Nc << " | " << mean.fluid_shape_index << " |" << std::endl;
+          if (p0 <= 3.7)
+            check_close("Nc = " + std::to_string(Nc) + ", p0 = " + std::to_string(p0) + ": q near 3.81",
+                        mean.shape_index, 3.81, 0.06);
+          if (p0 >= 3.95)
+            check_close("Nc = " + std::to_string(Nc) + ", p0 = " + std::to_string(p0) + ": q = p0 mean(A^-1/2)",
+                        mean.shape_index, mean.fluid_shape_index, 0.01);
+        }
+      std::cout << "Nc = " << Nc << ": floppy (e/(Gamma P0^2) < 1e-5) from p0 = " << onset << " on\n";
+    }
   return result();
 }

@@ -64,11 +64,19 @@ namespace topofem::vertex_model
         l.resize(M);
         Vec3   d_centre;
         double perimeter = 0;
+        Vec3 cell_normal; // the unit vector area (polygon area: every u is it)
+        if (parameters.cell_area == CellArea::polygon)
+          {
+            for (unsigned int i = 0; i < M; ++i)
+              cell_normal += cross(x[corner[i]] - c, x[corner[(i + 1 == M) ? 0 : i + 1]] - c);
+            cell_normal = normalized(cell_normal);
+          }
         for (unsigned int i = 0; i < M; ++i)
           {
             const unsigned int j  = (i + 1 == M) ? 0 : i + 1;
             const Vec3        &xi = x[corner[i]], &xj = x[corner[j]];
-            const Vec3         u  = normalized(cross(xi - c, xj - c));
+            const Vec3         u  = parameters.cell_area == CellArea::polygon ? cell_normal :
+                                                                             normalized(cross(xi - c, xj - c));
             gA[i] += 0.5 * cross(xj - c, u);
             gA[j] += 0.5 * cross(u, xi - c);
             d_centre += 0.5 * cross(u, xj - xi);

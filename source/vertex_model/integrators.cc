@@ -47,6 +47,35 @@ namespace topofem::vertex_model
     }
   } // namespace
 
+  void
+  Integrator::keep_dense_output(const State &start, const State &start_rate, const State &end, const double h)
+  {
+    dense_start      = start;
+    dense_rate.x     = start_rate.x;
+    dense_rate.p     = start_rate.p;
+    dense_end        = end;
+    dense_h          = h;
+    has_dense_output = true;
+  }
+
+  bool
+  Integrator::interpolate(const Dynamics &dynamics, const double theta, State &out) const
+  {
+    if (!has_dense_output)
+      return false;
+    const double a = theta * dense_h, b = theta * theta;
+    auto blend = [&](const std::vector<Vec3> &y0, const std::vector<Vec3> &k, const std::vector<Vec3> &y1,
+                     std::vector<Vec3> &y) {
+      y.resize(y0.size());
+      for (std::size_t i = 0; i < y0.size(); ++i)
+        y[i] = y0[i] + a * k[i] + b * (y1[i] - y0[i] - dense_h * k[i]);
+    };
+    blend(dense_start.x, dense_rate.x, dense_end.x, out.x);
+    blend(dense_start.p, dense_rate.p, dense_end.p, out.p);
+    dynamics.project(out);
+    return true;
+  }
+
   StepResult
   ExplicitEuler::step(Dynamics &dynamics, State &state, const double dt)
   {
@@ -113,6 +142,7 @@ namespace topofem::vertex_model
             state.x.swap(stage.x);
             state.p.swap(stage.p);
             dynamics.project(state);
+            keep_dense_output(stage, k[0], state, dt); // stage holds y_n now
             result.dt_taken = dt;
             result.dt_next  = std::clamp(dt * factor, dt_min, dt_max);
             return result;
@@ -310,6 +340,7 @@ namespace topofem::vertex_model
             state.x.swap(stage.x);
             state.p.swap(stage.p);
             dynamics.project(state);
+            keep_dense_output(stage, k1, state, dt); // stage holds y_n now
             result.dt_taken = dt;
             // Small increases are not taken: they would cost a factorisation.
             result.dt_next = std::clamp(factor < 1.25 && factor >= 1 ? dt : dt * factor, dt_min, dt_max);

@@ -86,10 +86,12 @@ namespace topofem::vertex_model
       return CGAL::Euler::split_vertex(into_ca, into_cb, mesh);
     }
 
-    // True if every fan triangle of cell f turns counter-clockwise about `outward`
-    // (or, if outward is zero, about the cell's centre direction).
+    // True if cell f is upright about `outward` (or, if outward is zero, the
+    // cell's centre direction): every fan triangle counter-clockwise (fan
+    // area), or the vector area outward (polygon area; non-convex cells pass,
+    // as they do in W and Tissue::check_invariants).
     bool
-    is_upright(const Mesh &mesh, const Face f, const Vec3 &outward)
+    is_upright(const Mesh &mesh, const Face f, const Vec3 &outward, const CellArea cell_area)
     {
       std::vector<Vec3> x;
       Vec3              c;
@@ -100,10 +102,15 @@ namespace topofem::vertex_model
         }
       c *= 1.0 / x.size();
       const Vec3 up = norm(outward) > 0 ? outward : c;
+      Vec3       vector_area;
       for (std::size_t i = 0; i < x.size(); ++i)
-        if (dot(cross(x[i] - c, x[(i + 1) % x.size()] - c), up) <= 0)
-          return false;
-      return true;
+        {
+          const Vec3 t = cross(x[i] - c, x[(i + 1) % x.size()] - c);
+          if (cell_area == CellArea::fan && dot(t, up) <= 0)
+            return false;
+          vector_area += t;
+        }
+      return dot(vector_area, up) > 0;
     }
 
     // Tries the T1 on the edge of h; returns false if it is not allowed or if
@@ -153,8 +160,9 @@ namespace topofem::vertex_model
       set_point(mesh, v_new, old_at_c1 ? to_c2 : to_c1);
 
       const Vec3 up = radius > 0 ? Vec3{} : normal;
-      if (is_upright(mesh, c1, up) && is_upright(mesh, c2, up) && is_upright(mesh, ca, up) &&
-          is_upright(mesh, cb, up))
+      const CellArea area = parameters.cell_area;
+      if (is_upright(mesh, c1, up, area) && is_upright(mesh, c2, up, area) && is_upright(mesh, ca, up, area) &&
+          is_upright(mesh, cb, up, area))
         return true;
 
       // Undo: exchange the new bond back (its own third cells are c1 and c2)

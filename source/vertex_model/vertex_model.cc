@@ -111,16 +111,17 @@ namespace topofem::vertex_model
     State         rate;
     const double  eps = 1e-9 * std::max(1.0, params.end_time);
 
-    auto record = [&]() {
-      dynamics.evaluate(s, rate);
+    // A statistics row (and frame) of state `y` at time `time`.
+    auto record = [&](const State &y, const double time) {
+      dynamics.evaluate(y, rate);
       max_torque_residual = std::max(max_torque_residual, dynamics.torque_residual());
       const CellGeometry &g = dynamics.geometry();
-      if (!dynamics.cells_upright(s.x))
-        throw std::runtime_error("a cell is folded at t = " + std::to_string(t) +
+      if (!dynamics.cells_upright(y.x))
+        throw std::runtime_error("a cell is folded at t = " + std::to_string(time) +
                                  ": the time step is too large for explicit Euler; reduce it or use "
                                  "the adaptive integrator (Dormand-Prince rejects such steps)");
-      tissue.set_positions(s.x); // the analysis walks the mesh
-      const FrameAnalysis a = analyse_frame(tissue, dynamics, s, rate.x, g);
+      tissue.set_positions(y.x); // the analysis walks the mesh
+      const FrameAnalysis a = analyse_frame(tissue, dynamics, y, rate.x, g);
       double mean_area = 0, area_dev = 0;
       for (const double A : g.area)
         {
@@ -130,7 +131,7 @@ namespace topofem::vertex_model
       mean_area /= g.area.size();
       area_dev = std::sqrt(area_dev / g.area.size());
       Statistics &st = context.statistics();
-      st.add("time", t);
+      st.add("time", time);
       st.add("step", static_cast<double>(step));
       st.add("time step", last_dt);
       st.add("energy", dynamics.energy());
@@ -147,7 +148,7 @@ namespace topofem::vertex_model
       st.add("mean area", mean_area);
       st.add("rms area deviation", area_dev);
       st.add("T1 total", t1_total);
-      st.add("T1 rate", t > last_frame_time ? t1_since / (t - last_frame_time) : 0.);
+      st.add("T1 rate", time > last_frame_time ? t1_since / (time - last_frame_time) : 0.);
       st.add("T2 total", t2_total);
       st.add("max torque residual", max_torque_residual);
       st.add("rejected steps", rejected);
@@ -158,27 +159,29 @@ namespace topofem::vertex_model
       st.end_row();
       t1_since            = 0;
       max_torque_residual = 0;
-      last_frame_time     = t;
+      last_frame_time     = time;
       if (params.write_frames)
         {
           // Point data: force f - dW/dX (before the constraint) and velocity.
           std::vector<Vec3> f(s.x.size());
           for (std::size_t m = 0; m < f.size(); ++m)
             f[m] = dynamics.traction()[m] + dynamics.passive_force()[m];
-          update_properties(tissue, s, g, f, rate.x);
+          update_properties(tissue, y, g, f, rate.x);
           const std::string name = frame_name(frame);
-          write_vtp(context.output_path(name), tissue, t);
-          pvd.add_frame(t, name);
+          write_vtp(context.output_path(name), tissue, time);
+          pvd.add_frame(time, name);
         }
       ++frame;
     };
 
-    double next_frame = t;
+    const bool interpolate_frames = adaptive && params.interpolate_frames;
+    State      dense; // a frame inside a step
+    double     next_frame = t;
     while (true)
       {
         if (t >= next_frame - eps)
           {
-            record();
+            record(s, t);
             next_frame = params.frame_interval > 0 ? next_frame + params.frame_interval : t;
             while (next_frame <= t + eps && params.frame_interval > 0)
               next_frame += params.frame_interval;
@@ -188,7 +191,7 @@ namespace topofem::vertex_model
         // Land on frame times and the end time exactly, without disturbing the
         // step-size controller's proposal.
         double dt_try = std::min(dt, params.end_time - t);
-        if (params.frame_interval > 0)
+        if (params.frame_interval > 0 && !interpolate_frames)
           dt_try = std::min(dt_try, next_frame - t);
         const auto       step_start = std::chrono::steady_clock::now();
         const std::clock_t cpu_start = std::clock();
@@ -197,6 +200,20 @@ namespace topofem::vertex_model
         t += r.dt_taken;
         last_dt = r.dt_taken;
         rejected += r.rejected;
+        // Frames strictly inside the step: dense output (not timed as integration).
+        if (interpolate_frames)
+          {
+            const double step_seconds = wall_seconds(step_start);
+            const double step_cpu     = double(std::clock() - cpu_start) / CLOCKS_PER_SEC;
+            while (params.frame_interval > 0 && next_frame < t - eps)
+              {
+                integrator->interpolate(dynamics, 1 - (t - next_frame) / r.dt_taken, dense);
+                record(dense, next_frame);
+                next_frame += params.frame_interval;
+              }
+            integration_seconds -= wall_seconds(step_start) - step_seconds;
+            integration_cpu -= double(std::clock() - cpu_start) / CLOCKS_PER_SEC - step_cpu;
+          }
         if (adaptive && r.dt_taken >= dt_try * (1 - 1e-12))
           dt = r.dt_next;
         // The adaptive step collapses to its minimum when a cell collapses
@@ -285,7 +302,7 @@ namespace topofem::vertex_model
 
     auto row = [&](unsigned int iteration, double W, double gradient) {
       CellGeometry g;
-      compute_geometry(net, x, g);
+      compute_geometry(net, x, g, params.mechanics.cell_area);
       double q = 0;
       for (unsigned int a = 0; a < net.n_cells; ++a)
         q += g.perimeter[a] / std::sqrt(g.area[a]);

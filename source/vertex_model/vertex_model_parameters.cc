@@ -88,6 +88,12 @@ namespace topofem::vertex_model
                       "Lambda, tension per bond: W contains Lambda sum_bonds l_b. TopoSPAM's "
                       "'bond_Tension' b corresponds to Lambda = 2 b (its forces use 2 b).");
     prm.declare_entry("Perimeter stiffness", "0", Double(0), "Gamma in W = ... + Gamma/2 L^2.");
+    prm.declare_entry("Cell area", "fan", Selection("fan|polygon"),
+                      "How A is measured. 'fan': sum of the unsigned fan triangles about the "
+                      "junction mean (cells must stay star-shaped about it). 'polygon': the length "
+                      "of the vector area, the shoelace area (non-convex cells allowed; W stays "
+                      "smooth, which a relaxation of a soft tissue, p0 near 3.8, needs). Equal for "
+                      "planar star-shaped cells.");
     prm.declare_entry("Friction", "1", Double(0), "xi in xi v = f - dW/dX (> 0).");
     prm.declare_entry("Sphere constraint", "true", Bool(),
                       "Keep the junctions on the sphere of radius R (a normal force removes the "
@@ -162,10 +168,19 @@ namespace topofem::vertex_model
     prm.declare_entry("Maximum time step", "5", Double(0), "Adaptive integrator: upper bound of the step.");
     prm.declare_entry("Minimum time step", "1e-8", Double(0),
                       "Adaptive integrator: lower bound; a step at this size is accepted whatever its error.");
+    prm.declare_entry("Interpolate frames", "false", Bool(),
+                      "Adaptive integrators: do not shorten steps to land on frame times; a frame "
+                      "inside a step is the integrator's dense output there (quadratic in the "
+                      "step, second order, projected on the constraints). Without it the frame "
+                      "interval caps the step. Noise, T1 and T2 act at the steps only.");
     prm.leave_subsection();
 
     prm.enter_subsection("Relaxation");
-    prm.declare_entry("Maximum iterations", "100000", Integer(1), "Gradient-descent iterations at most.");
+    prm.declare_entry("Method", "gradient descent", Selection("gradient descent|L-BFGS"),
+                      "Descent direction of the passive relaxation: -grad W, or the limited-memory "
+                      "quasi-Newton (L-BFGS, 10 pairs) direction; both with an Armijo line search "
+                      "that never lets W rise or a cell fold. L-BFGS needs far fewer iterations.");
+    prm.declare_entry("Maximum iterations", "100000", Integer(1), "Descent iterations at most.");
     prm.declare_entry("Gradient tolerance", "1e-9", Double(0), "Stop when max_m |dW/dX_m| is below.");
     prm.leave_subsection();
 
@@ -200,6 +215,7 @@ namespace topofem::vertex_model
     p.mechanics.preferred_area      = prm.get_double("Preferred area");
     p.mechanics.bond_tension        = prm.get_double("Bond tension");
     p.mechanics.perimeter_stiffness = prm.get_double("Perimeter stiffness");
+    p.mechanics.cell_area = prm.get("Cell area") == "polygon" ? CellArea::polygon : CellArea::fan;
     p.mechanics.lumen_stiffness     = prm.get_double("Lumen stiffness");
     p.active.friction               = prm.get_double("Friction");
     p.active.sphere_constraint      = prm.get_bool("Sphere constraint");
@@ -260,6 +276,7 @@ namespace topofem::vertex_model
     p.t1_enabled = prm.get_bool("Enable");
     p.t1.cutoff  = prm.get_double("Cutoff length");
     p.t1.opening = prm.get_double("Opening length");
+    p.t1.cell_area = p.mechanics.cell_area;
     if (p.t1_enabled && p.t1.opening <= p.t1.cutoff)
       throw InputError(section + "/T1 transitions/Opening length",
                        "must exceed the cutoff length (" + prm.get("Cutoff length") +
@@ -280,6 +297,7 @@ namespace topofem::vertex_model
     p.tolerance  = prm.get_double("Tolerance");
     p.dt_max     = prm.get_double("Maximum time step");
     p.dt_min     = prm.get_double("Minimum time step");
+    p.interpolate_frames = prm.get_bool("Interpolate frames");
     const std::string ts = section + "/Time stepping/";
     if (p.time_step <= 0)
       throw InputError(ts + "Time step", "must be > 0");
@@ -290,6 +308,7 @@ namespace topofem::vertex_model
     prm.leave_subsection();
 
     prm.enter_subsection("Relaxation");
+    p.relaxation.method = prm.get("Method") == "L-BFGS" ? RelaxationMethod::lbfgs : RelaxationMethod::gradient_descent;
     p.relaxation.max_iterations     = prm.get_integer("Maximum iterations");
     p.relaxation.gradient_tolerance = prm.get_double("Gradient tolerance");
     prm.leave_subsection();
@@ -372,7 +391,7 @@ namespace topofem::vertex_model
             // Scale about the centroid to a total area of Nc A0 (keep the shape).
             std::vector<Vec3> x = tissue.positions();
             CellGeometry      g;
-            compute_geometry(tissue.network(), x, g);
+            compute_geometry(tissue.network(), x, g, p.mechanics.cell_area);
             double total = 0;
             Vec3   mean;
             for (double a : g.area)

@@ -12,6 +12,7 @@ namespace topofem::vertex_model
                   const std::vector<Vec3> &x,
                   CellGeometry            &g,
                   bool                     with_volume,
+                  CellArea                 cell_area,
                   std::vector<Vec3>       *corner_u,
                   std::vector<Vec3>       *corner_e,
                   std::vector<double>     *corner_l)
@@ -54,6 +55,16 @@ namespace topofem::vertex_model
                   (*corner_l)[begin + i] = l;
                 }
             }
+          if (cell_area == CellArea::polygon)
+            {
+              // A = N . (vector area) with N its direction: the gradient is the
+              // fan's with every triangle's normal u replaced by N.
+              const double nv = norm(vector_area);
+              area            = 0.5 * nv;
+              if (corner_u)
+                for (unsigned int i = 0; i < m; ++i)
+                  (*corner_u)[begin + i] = nv > 0 ? (1.0 / nv) * vector_area : Vec3{};
+            }
           g.area[a]        = area;
           g.perimeter[a]   = perimeter;
           g.centre[a]      = c;
@@ -64,9 +75,9 @@ namespace topofem::vertex_model
   } // namespace
 
   void
-  compute_geometry(const Network &network, const std::vector<Vec3> &x, CellGeometry &g)
+  compute_geometry(const Network &network, const std::vector<Vec3> &x, CellGeometry &g, const CellArea cell_area)
   {
-    geometry_pass(network, x, g, true, nullptr, nullptr, nullptr);
+    geometry_pass(network, x, g, true, cell_area, nullptr, nullptr, nullptr);
   }
 
   double
@@ -81,7 +92,7 @@ namespace topofem::vertex_model
     thread_local std::vector<double> corner_l;
     CellGeometry                    &g     = geometry ? *geometry : local;
     const bool                       lumen = p.lumen_stiffness != 0;
-    geometry_pass(network, x, g, lumen, &corner_u, &corner_e, &corner_l);
+    geometry_pass(network, x, g, lumen, p.cell_area, &corner_u, &corner_e, &corner_l);
 
     const double K = p.area_stiffness, A0 = p.preferred_area, Gamma = p.perimeter_stiffness,
                  Lambda = p.bond_tension;

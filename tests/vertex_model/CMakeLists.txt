@@ -17,6 +17,8 @@ topofem_add_scene_test(vertex_hexagon_relaxation ${CMAKE_SOURCE_DIR}/prm/hexagon
 topofem_add_unit_test(vertex_model_runs model_runs.cc LIBRARIES ${VM_LIBS})
 # Linearly implicit Rosenbrock: hexagon decay rate, organoid Omega_z(t) within
 # 1 % of a tight reference, torque identity.
+# Rigidity transition: tension below the polygon bound, floppy ground state at p0 = 4.
+topofem_add_unit_test(vertex_rigidity_transition rigidity_transition.cc LIBRARIES ${VM_LIBS})
 topofem_add_unit_test(vertex_implicit_integrator implicit_integrator.cc LIBRARIES ${VM_LIBS})
 # The organoid scene (TopoSPAM's runcard): Omega_z follows the torque balance
 # (3/2)(Nc/Nv) F Phi/(xi R) within 4% (|c_a| < R by ~(l/2R)^2 ~ 2% and the

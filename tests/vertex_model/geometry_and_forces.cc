@@ -28,6 +28,9 @@ main()
       const double A = n / 4.0 * l * l / std::tan(M_PI / n);
       check_relative("area of the " + std::to_string(n) + "-gon", g.area[0], A, 1e-13);
       check_relative("perimeter of the " + std::to_string(n) + "-gon", g.perimeter[0], n * l, 1e-13);
+      CellGeometry polygon;
+      compute_geometry(t.network(), t.positions(), polygon, CellArea::polygon);
+      check_relative("polygon area of the " + std::to_string(n) + "-gon", polygon.area[0], A, 1e-13);
       const double q = g.perimeter[0] / std::sqrt(g.area[0]);
       check_relative("shape index of the " + std::to_string(n) + "-gon", q, 2 * std::sqrt(n * std::tan(M_PI / n)), 1e-13);
       if (n >= 4 && n <= 7)
@@ -50,8 +53,12 @@ main()
   mech.preferred_area      = 0.9;
   mech.bond_tension        = 0.27;
   mech.perimeter_stiffness = 0.11;
+  for (const CellArea area : {CellArea::fan, CellArea::polygon})
   for (const bool lumen : {false, true})
     {
+      mech.cell_area       = area;
+      const std::string variant = std::string(lumen ? " (with lumen term)" : "") +
+                                  (area == CellArea::polygon ? " (polygon area)" : "");
       mech.lumen_stiffness = lumen ? 0.05 : 0;
       mech.lumen_volume    = 4.0 / 3 * M_PI * R * R * R * 0.97;
       std::vector<Vec3> grad;
@@ -71,8 +78,7 @@ main()
             max_err         = std::max(max_err, std::abs(fd - an));
             max_grad        = std::max(max_grad, std::abs(an));
           }
-      check_close(std::string("max |dW/dX - FD| / max |dW/dX|") + (lumen ? " (with lumen term)" : ""),
-                  max_err / max_grad, 0, 1e-6);
+      check_close("max |dW/dX - FD| / max |dW/dX|" + variant, max_err / max_grad, 0, 1e-6);
 
       // Rigid-motion invariance: zero net force and torque.
       Vec3   net_force, net_torque;
@@ -83,12 +89,13 @@ main()
           net_torque += cross(x[m], grad[m]);
           scale += norm(grad[m]);
         }
-      check_close(std::string("|sum f| / sum |f| of passive forces") + (lumen ? " (lumen)" : ""),
+      check_close("|sum f| / sum |f| of passive forces" + variant,
                   norm(net_force) / scale, 0, 1e-13);
-      check_close(std::string("|sum X x f| / (R sum |f|) of passive forces") + (lumen ? " (lumen)" : ""),
+      check_close("|sum X x f| / (R sum |f|) of passive forces" + variant,
                   norm(net_torque) / (R * scale), 0, 1e-13);
     }
 
+  mech.cell_area = CellArea::fan;
   std::cout << "Torque identity with traction, alignment and the sphere constraint\n";
   {
     mech.lumen_stiffness = 0;

@@ -26,6 +26,24 @@ namespace topofem::vertex_model
     // Advances `state` by one accepted step, starting with the trial step dt.
     virtual StepResult
     step(Dynamics &dynamics, State &state, double dt) = 0;
+
+    // Dense output inside the last accepted step (theta in [0, 1] of it), from
+    // its start y_n, end y_{n+1} and initial rate k:
+    //   y(theta) = P(y_n + theta h k + theta^2 (y_{n+1} - y_n - h k)),
+    // exact at both ends, second order (the order of ROS2). Returns false if
+    // the integrator keeps none (explicit Euler).
+    bool
+    interpolate(const Dynamics &dynamics, double theta, State &out) const;
+
+  protected:
+    // Called by the adaptive integrators at the end of an accepted step.
+    void
+    keep_dense_output(const State &start, const State &start_rate, const State &end, double h);
+
+  private:
+    bool  has_dense_output = false;
+    State dense_start, dense_rate, dense_end;
+    double dense_h = 0;
   };
 
   // y_{n+1} = P(y_n + dt f(y_n)); first order, TopoSPAM's scheme. dt is fixed.

@@ -1,8 +1,11 @@
 #pragma once
-// Passive relaxation of the vertex model: gradient descent on W with a
-// backtracking (Armijo) line search. Every accepted iterate lowers W by at least
-// 1e-4 s |g|^2, so the descent is guaranteed; the step s grows by 1.5 after an
-// acceptance and halves on each rejection. With the sphere constraint the
+// Passive relaxation of the vertex model: descent on W with a backtracking
+// (Armijo) line search, along -g (gradient descent) or along the L-BFGS
+// direction (limited-memory quasi-Newton, two-loop recursion). Every accepted
+// iterate lowers W by at least 1e-4 s |g.d|, so the descent is guaranteed.
+// Gradient descent: the step s grows by 1.5 after an acceptance and halves on
+// each rejection. L-BFGS tries s = 1 first; a direction that is not a descent
+// direction, or whose line search fails, is replaced by -g (memory cleared). With the sphere constraint the
 // gradient is projected on the tangent planes and iterates are retracted onto
 // the sphere (radial projection). W is not differentiable where a bond has
 // length 0, so a tissue under tension needs T1 transitions while it relaxes:
@@ -17,8 +20,26 @@
 
 namespace topofem::vertex_model
 {
+  enum class RelaxationMethod
+  {
+    gradient_descent,
+    lbfgs
+  };
+
+  // Why relax() returned.
+  enum class RelaxationStop
+  {
+    converged,      // max |g| below the tolerance
+    iterations,     // the iteration budget is spent
+    short_bond,     // a bond below bond_cutoff (or a triangle below t2_area): T1/T2 due
+    no_descent,     // no step lowers W (a minimum at round-off, or at a kink of W)
+    folding         // every descent step folds a cell (the line search was cut by the fold guard)
+  };
+
   struct RelaxationParameters
   {
+    RelaxationMethod method         = RelaxationMethod::gradient_descent;
+    unsigned int     lbfgs_memory   = 10;
     unsigned int max_iterations     = 10000;
     double       gradient_tolerance = 1e-8; // stop when max_m |g_m| is below
     double       initial_step       = 0.1;
@@ -33,6 +54,7 @@ namespace topofem::vertex_model
     double       initial_energy = 0, energy = 0, gradient_norm = 0;
     bool         converged      = false;
     bool         short_bond     = false; // stopped because a bond fell below bond_cutoff
+    RelaxationStop stop         = RelaxationStop::iterations; // of the last round
     unsigned int t1_transitions = 0;     // relax_tissue only
     unsigned int t2_transitions = 0;     // relax_tissue only
   };

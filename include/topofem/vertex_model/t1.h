@@ -8,13 +8,15 @@
 // tangent plane, of the opening length. A bond is skipped if a cell would fall
 // below 3 sides, if it touches the border or a junction that is not three-fold,
 // or if c_a and c_b are already neighbours. A transition that would fold one
-// of the four cells (a fan triangle turning clockwise) is undone. Each
+// of the four cells (a fan triangle turning clockwise; with the polygon area,
+// the vector area turning inward) is undone. Each
 // transition keeps V - E + F and three-fold junctions by construction; after
 // the transitions of a call the invariants (Tissue::check_invariants: V - E + F
 // = 2, >= 3 sides, no inverted cell) are checked over the whole tissue, and a
 // violation throws.
 
 #include <topofem/vertex_model/tissue.h>
+#include <topofem/vertex_model/work_function.h>
 
 namespace topofem::vertex_model
 {
@@ -22,6 +24,10 @@ namespace topofem::vertex_model
   {
     double cutoff  = 0.04;  // bonds shorter than this are exchanged
     double opening = 0.045; // length of the new bond (> cutoff)
+    // The fold test after a transition, in the sense of W's area
+    // (work_function.h): fan, every fan triangle upright; polygon, the vector
+    // area outward (non-convex cells allowed).
+    CellArea cell_area = CellArea::fan;
   };
 
   // True if any bond of `network` at positions x is shorter than the cutoff

@@ -22,8 +22,24 @@
 
 namespace topofem::vertex_model
 {
+  // How a cell's area A is measured (both with exact gradients):
+  // - fan: sum_i |(X_i - c) x (X_{i+1} - c)|/2, the unsigned fan triangles
+  //   around the junction mean c (the default);
+  // - polygon: |sum_i (X_i - c) x (X_{i+1} - c)|/2 = |(1/2) sum_i X_i x X_{i+1}|,
+  //   the length of the vector area (the shoelace area of a planar cell).
+  // They agree for planar star-shaped cells. The fan area has a kink where c
+  // sees a bond edge-on (a fan triangle of zero area): a non-star-shaped cell
+  // above its preferred area is pulled into that kink and a relaxation stalls
+  // there; the polygon area is smooth wherever the vector area is not zero.
+  enum class CellArea
+  {
+    fan,
+    polygon
+  };
+
   struct MechanicalParameters
   {
+    CellArea cell_area = CellArea::fan;
     double area_stiffness      = 1.0; // K
     double preferred_area      = 1.0; // A0
     double bond_tension        = 0.0; // Lambda, per bond
@@ -43,7 +59,8 @@ namespace topofem::vertex_model
 
   // Fills `geometry` for the positions x.
   void
-  compute_geometry(const Network &network, const std::vector<Vec3> &x, CellGeometry &geometry);
+  compute_geometry(const Network &network, const std::vector<Vec3> &x, CellGeometry &geometry,
+                   CellArea cell_area = CellArea::fan);
 
   // Returns W; if gradient is given, sets (*gradient)[m] = dW/dX_m. If
   // geometry is given, it is filled as by compute_geometry.
