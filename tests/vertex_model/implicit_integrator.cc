@@ -5,7 +5,10 @@
 //    units to t = 200 within 1 % of a tight reference (Dormand–Prince,
 //    tolerance 1e-9), with the torque identity xi sum X x v = sum X x f at
 //    every step (residual < 1e-12) and fewer force evaluations than steps of
-//    explicit Euler at the TopoSPAM step 0.2 would take.
+//    explicit Euler at the TopoSPAM step 0.2 would take;
+// 3. the same with the frames interpolated (dense output, steps not cut at
+//    the frames): the same frame times, Omega_z within 1 %, fewer steps than
+//    the 20 frame intervals would allow.
 
 #include "check.h"
 #include "organoid_run.h"
@@ -63,5 +66,18 @@ main(int argc, char **argv)
               0, 1e-12);
   check("fewer force evaluations than explicit Euler steps at dt = 0.2 (1000)", ros.evaluations < 1000,
         std::to_string(ros.evaluations));
+
+  std::cout << "The same with frames interpolated (dense output), tolerance 0.03:\n";
+  const OrganoidRun dense = run_organoid("  set Integrator = Rosenbrock\n  set Tolerance = 3e-2\n  set Time step = 1\n"
+                                         "  set Maximum time step = 1000\n  set Interpolate frames = true\n",
+                                         200, 10, "topofem_vm_rosenbrock_dense");
+  std::cout << "    " << dense.steps << " steps, " << dense.evaluations << " force evaluations\n";
+  bool same_times = dense.times.size() == ref.times.size();
+  for (std::size_t i = 0; same_times && i < ref.times.size(); ++i)
+    same_times = std::abs(dense.times[i] - ref.times[i]) < 1e-9;
+  check("frames at the same times", same_times, std::to_string(dense.times.size()) + " frames");
+  check_close("max |Omega_z / Omega_z,ref - 1| (dense output)", omega_deviation(dense, ref), 0, 0.01);
+  check("fewer steps than frame intervals (20): steps not cut at the frames", dense.steps < 20,
+        std::to_string(static_cast<int>(dense.steps)) + " steps");
   return result();
 }

@@ -61,7 +61,7 @@ namespace vm_test
 
   struct OrganoidRun
   {
-    std::vector<double> omega, torque_residual;
+    std::vector<double> times, omega, torque_residual;
     double steps = 0, evaluations = 0, wall = 0, integration = 0, integration_cpu = 0; // wall: dynamics, frames included
   };
 
@@ -86,6 +86,7 @@ namespace vm_test
           << "\n  set Plots = false\n end\nend\n";
     Columns     c = run_scene(input.str(), directory_name);
     OrganoidRun r;
+    r.times           = c["time"];
     r.omega           = c["Omega_z"];
     r.torque_residual = c["max torque residual"];
     auto last         = [&](const std::string &name) { return c[name].empty() ? 0. : c[name].back(); };

@@ -17,9 +17,23 @@
 #include "check.h"
 #include "rigidity_relaxation.h"
 
+#include <iomanip>
 #include <iostream>
+#include <sstream>
+#include <string>
 
 using namespace vm_test;
+
+namespace
+{
+  std::string
+  scientific(const double x)
+  {
+    std::ostringstream s;
+    s << std::scientific << std::setprecision(2) << x;
+    return s.str();
+  }
+} // namespace
 
 int
 main()
@@ -33,7 +47,7 @@ main()
               << r.mean_perimeter / r.p0 << ", excess e " << r.excess << '\n';
   auto relative_excess = [](const RelaxedTissue &r) { return r.excess / (0.5 * r.p0 * r.p0); }; // e / (Gamma P0^2)
   check("p0 = 3.6 (rigid): the relaxation converges", solid.gradient < 1e-6 || solid.stop == RelaxationStop::no_descent,
-        "max |grad W| " + std::to_string(solid.gradient));
+        "max |grad W| " + scientific(solid.gradient));
   check("p0 = 3.6: mean P >= mean 2 sqrt(n tan(pi/n) A) > P0 (tension)",
         solid.mean_perimeter >= solid.perimeter_bound && solid.perimeter_bound > solid.p0,
         std::to_string(solid.mean_perimeter) + " >= " + std::to_string(solid.perimeter_bound) + " > 3.6");
@@ -41,7 +55,7 @@ main()
   check("p0 = 3.6: e >= Gamma/2 (mean P - P0)^2 > 0", solid.excess >= tension_bound && tension_bound > 0,
         std::to_string(solid.excess) + " >= " + std::to_string(tension_bound));
   check("p0 = 4.0 (floppy): e / (Gamma P0^2) < 1e-6", relative_excess(fluid) < 1e-6,
-        std::to_string(relative_excess(fluid)));
+        scientific(relative_excess(fluid)));
   check_relative("p0 = 4.0: mean shape index = P0 mean(A^-1/2)", fluid.shape_index, fluid.fluid_shape_index, 1e-4);
   check("p0 = 4.0: T1s keep firing (no barrier), more T1s than cells", fluid.t1 > Nc,
         std::to_string(fluid.t1) + " T1");
