@@ -14,12 +14,15 @@
 // Hence above the transition q = p0 mean(A^-1/2) ~ p0 (1 + delta/2), and the
 // onset is at p0* sqrt(1 - delta) for a flat p0*.
 // Coarse checks: |q - 3.81| < 0.06 for p0 <= 3.7; |q - p0 mean(A^-1/2)| < 0.01
-// for p0 >= 3.95. Arguments: seeds (default 2), then the cell counts
-// (default 400 1600).
+// for p0 >= 3.95. Then, for the first cell count and seed 1, the T1 energy
+// barriers of Bi et al. (2015) (rigidity_relaxation.h: 12 bonds shrunk
+// quasi-statically, the rest relaxed): mean and largest, in units of K A0^2.
+// Arguments: seeds (default 2), then the cell counts (default 400 1600).
 
 #include "../../tests/vertex_model/check.h"
 #include "../../tests/vertex_model/rigidity_relaxation.h"
 
+#include <algorithm>
 #include <cstdlib>
 #include <iomanip>
 #include <iostream>
@@ -70,6 +73,19 @@ main(int argc, char **argv)
                         mean.shape_index, mean.fluid_shape_index, 0.01);
         }
       std::cout << "Nc = " << Nc << ": floppy (e/(Gamma P0^2) < 1e-5) from p0 = " << onset << " on\n";
+    }
+  std::cout << "\nT1 energy barriers, Nc = " << sizes[0] << ", seed 1, 12 bonds (units K A0^2)\n\n"
+            << "| p0 | mean barrier | largest | smallest |\n|---|---|---|---|\n";
+  for (const double p0 : {3.5, 3.7, 3.8, 3.85, 3.9, 3.95, 4.0})
+    {
+      Tissue tissue;
+      relax_random_tissue(sizes[0], p0, 1, 3000, &tissue);
+      const std::vector<double> b = t1_barriers(tissue, p0, 12);
+      double mean = 0;
+      for (const double x : b)
+        mean += x / b.size();
+      std::cout << "| " << p0 << " | " << mean << " | " << *std::max_element(b.begin(), b.end()) << " | "
+                << *std::min_element(b.begin(), b.end()) << " |" << std::endl;
     }
   return result();
 }

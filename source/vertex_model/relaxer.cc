@@ -18,6 +18,8 @@ namespace topofem::vertex_model
       if (R > 0)
         for (std::size_t m = 0; m < y.size(); ++m)
           g[m] = tangential(g[m], normalized(y[m]));
+      for (const unsigned int m : parameters.fixed_junctions)
+        g[m] = Vec3{};
       return W;
     };
     auto max_norm = [](const std::vector<Vec3> &g) {

@@ -17,6 +17,7 @@
 #include <topofem/vertex_model/work_function.h>
 
 #include <functional>
+#include <vector>
 
 namespace topofem::vertex_model
 {
@@ -46,6 +47,7 @@ namespace topofem::vertex_model
     double       sphere_radius      = 0;    // > 0: junctions constrained to this sphere
     double       bond_cutoff        = 0;    // > 0: stop as soon as a bond is shorter (for a T1)
     double       t2_area            = 0;    // > 0: stop when a triangle is smaller (relax_tissue: T2)
+    std::vector<unsigned int> fixed_junctions;  // held in place (relax() only), e.g. a bond's ends
   };
 
   struct RelaxationResult
