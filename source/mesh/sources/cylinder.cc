@@ -57,10 +57,16 @@ namespace topofem
                   const double z = face->center()[2];
                   face->set_boundary_id(z < 1e-8 * height ? 1 : z > (1 - 1e-8) * height ? 2 : 0);
                 }
-          // Only the lateral surface is curved. A transfinite interior manifold
-          // fails here (deal.II 9.4 cannot invert it for the extruded disk), so
-          // interior cells stay flat; the mapping still follows the wall.
-          triangulation.set_all_manifold_ids_on_boundary(0, 0);
+          // Only the lateral surface (and the rims of the caps) is curved. The
+          // radial edges of the caps keep their default boundary id 0, so
+          // deal.II's set_all_manifold_ids_on_boundary(0, ...) would put them
+          // on the cylinder too (an edge through the axis then refines to a
+          // point off the axis and the mesh loses its symmetry about it);
+          // set_curved_manifold_ids marks faces and their edges by the face's
+          // id. A transfinite interior manifold fails here (deal.II 9.4 cannot
+          // invert it for the extruded disk), so interior cells stay flat; the
+          // mapping still follows the wall.
+          set_curved_manifold_ids(triangulation, numbers::flat_manifold_id, {{0, 0}});
           triangulation.set_manifold(0, CylindricalManifold<3>(Tensor<1, 3>({0., 0., 1.}),
                                                                Point<3>(axis[0], axis[1], 0.)));
         }
