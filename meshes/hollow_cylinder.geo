@@ -2,7 +2,7 @@
 // (transfinite) annulus of 4 x 4 cells around and 2 across, extruded along z in
 // one layer of hexahedra; bottom and top meshes match, so the ends can be a
 // periodic pair. A core-free domain for the 3D spiral/aster scenes (a line
-// defect on the axis of the full cylinder is not usable yet, doc/active_fluid.md).
+// defect on the axis of the full cylinder: meshes/full_cylinder.geo).
 // Physical tags (= boundary ids): 1 inner wall, 2 outer wall, 3 bottom (z = 0),
 // 4 top (z = 0.25); volume 10.
 // Curved boundaries in the scene: "1: cylinder 0 0 1 0 0 0; 2: cylinder 0 0 1 0 0 0".

@@ -162,6 +162,11 @@ namespace topofem
       double mode_amplitude = 0, velocity_error = 0, velocity_h1_error = 0;
       double polarity_error = 0, polarity_h1_error = 0;
       unsigned int stokes_iterations = 0;
+      // -(h, d_t p) of the discrete fields: the exact dF_h/dt of the
+      // semi-discrete system. It differs from energy_rate() by the power of
+      // the reactions at strongly anchored nodes (where d_t p_h = 0 but the
+      // rate R is not) and by the Stokes solver's residual.
+      double polarity_power = 0;
       // dF/dt predicted by the energy balance.
       double
       energy_rate() const
@@ -246,13 +251,18 @@ namespace topofem
     AffineConstraints<double>         increment_constraints; // hanging, periodic, zero on anchored boundaries
     AffineConstraints<double>         field_constraints;     // hanging, periodic (for h)
     TrilinosWrappers::SparseMatrix    mass, field_mass, elastic_operator, implicit_matrix;
+    TrilinosWrappers::SparseMatrix    implicit_preconditioner_matrix; // the implicit matrix the AMG was built for
     std::unique_ptr<TrilinosWrappers::PreconditionJacobi> mass_preconditioner, field_mass_preconditioner;
     std::unique_ptr<TrilinosWrappers::PreconditionAMG>    implicit_preconditioner;
-    double                            implicit_matrix_factor = -1;
+    double                            implicit_matrix_factor = -1; // M + factor B is in implicit_matrix
+    double                            preconditioner_factor  = -1; // the factor its AMG was built for
     std::vector<std::array<types::global_dof_index, dim>> nodes;
 
     // p and h (ghosted) of the evaluation in progress.
     Vector polarity, molecular_field;
+    // (h, phi_i) of the evaluation in progress (zero at constrained DoFs), so
+    // that (h, q_h) = q . molecular_field_load for any FE function q.
+    Vector molecular_field_load;
     // The accepted states p^n, p^(n-1), p^(n-2) (owned) and their spacing.
     Vector       state, state_1, state_2;
     double       time = 0, dt_1 = 0, dt_2 = 0;
@@ -359,12 +369,14 @@ namespace topofem
 
     polarity.reinit(owned_dofs, relevant_dofs, communicator);
     molecular_field.reinit(owned_dofs, relevant_dofs, communicator);
+    molecular_field_load.reinit(owned_dofs, communicator);
     state.reinit(owned_dofs, communicator);
     state_1.reinit(owned_dofs, communicator);
     state_2.reinit(owned_dofs, communicator);
     nodes = owned_nodes();
     assemble_constant_matrices();
     implicit_matrix_factor = -1;
+    implicit_preconditioner.reset();
   }
 
 
@@ -452,8 +464,9 @@ namespace topofem
     switch (kind)
       {
         case Anchoring::initial:
-          p = prm.initial.value(x);
-          break;
+          // As given, not normalised: a smooth defect core (|p| < 1) reaches
+          // the wall continuously.
+          return prm.initial.value(x);
         case Anchoring::normal:
           p = normal;
           break;
@@ -673,7 +686,8 @@ namespace topofem
     SolverCG<Vector> cg(control);
     cg.solve(field_mass, h, rhs, *field_mass_preconditioner);
     field_constraints.distribute(h);
-    molecular_field = h;
+    molecular_field      = h;
+    molecular_field_load = rhs;
   }
 
 
@@ -735,7 +749,12 @@ namespace topofem
             for (unsigned int d = 0; d < dim; ++d)
               c.body_force[d] = physics.external_force->value(values.quadrature_point(q), d);
           if (prm.ericksen_as_body_force)
-            c.body_force -= transpose(p_gradients[q]) * h;
+            // -(grad p)^T h_perp: equal to -(grad p)^T h at |p| = 1, where
+            // (grad p)^T p = grad |p|^2 / 2 = 0; without the h_par part that
+            // is singular (~K/h^3) in a melted defect core and, being a
+            // gradient, drives a spurious Taylor-Hood flow there. Its energy
+            // partner is the projected advection in assemble_rate.
+            c.body_force -= transpose(p_gradients[q]) * h_perp;
           else
             {
               const Tensor<2, dim> P = physics.frank.evaluate(p, p_gradients[q]).d_grad_p;
@@ -811,7 +830,11 @@ namespace topofem
               const Tensor<2, dim>  projector = internal::normal_projector(p);
               const Tensor<1, dim>  h_perp    = projector * h;
               const double          weight    = internal::core_weight(p);
-              Tensor<1, dim>        rate      = -(p_gradients[q] * v) - vorticity * p + weight * h_perp / physics.gamma;
+              // Advection projected normal to p: the partner of the Ericksen
+              // force -(grad p)^T h_perp (exact discrete energy balance).
+              const Tensor<1, dim>  advection = prm.ericksen_as_body_force ? projector * (p_gradients[q] * v)
+                                                                          : p_gradients[q] * v;
+              Tensor<1, dim>        rate      = -advection - vorticity * p + weight * h_perp / physics.gamma;
               if (physics.nu != 0)
                 rate -= weight * physics.nu * (projector * (strain * p));
               const double JxW = values.JxW(q);
@@ -901,6 +924,7 @@ namespace topofem
     solve_flow(t, e.diagnostics);
     assemble_rate(t, with_explicit_part, e);
     solve_mass(e.assembled, e.rate);
+    e.diagnostics.polarity_power = -(molecular_field_load * e.rate);
   }
 
 
@@ -989,18 +1013,32 @@ namespace topofem
         b1             = w;
       }
     const double factor = dt * implicit_scale / a0;
-    if (factor != implicit_matrix_factor)
+    // The matrix M + factor B follows every change of dt (in place); its AMG
+    // hierarchy, built on a copy (its Chebyshev smoother holds eigenvalue
+    // bounds of the matrix it was built for), is rebuilt only when factor has
+    // moved by more than 2x: an adaptive dt changes every step, and a slightly
+    // stale preconditioner costs an iteration or so, far less than a new setup.
+    if (implicit_matrix_factor < 0)
       {
-        implicit_matrix.copy_from(elastic_operator);
-        implicit_matrix *= factor;
-        implicit_matrix.add(1.0, mass);
+        implicit_matrix.copy_from(mass);
+        implicit_matrix.add(factor, elastic_operator);
+        implicit_matrix_factor = factor;
+      }
+    else if (factor != implicit_matrix_factor)
+      {
+        implicit_matrix.add(factor - implicit_matrix_factor, elastic_operator);
+        implicit_matrix_factor = factor;
+      }
+    if (!implicit_preconditioner || factor > 2 * preconditioner_factor || factor < 0.5 * preconditioner_factor)
+      {
+        implicit_preconditioner_matrix.copy_from(implicit_matrix);
         implicit_preconditioner = std::make_unique<TrilinosWrappers::PreconditionAMG>();
         TrilinosWrappers::PreconditionAMG::AdditionalData amg;
         amg.elliptic              = true;
         amg.higher_order_elements = prm.polarity_degree > 1;
         amg.n_cycles              = 1;
-        implicit_preconditioner->initialize(implicit_matrix, amg);
-        implicit_matrix_factor = factor;
+        implicit_preconditioner->initialize(implicit_preconditioner_matrix, amg);
+        preconditioner_factor = factor;
       }
     Vector rhs(owned_dofs, communicator);
     rhs.add(dt / a0, current.assembled);
@@ -1274,6 +1312,7 @@ namespace topofem
     unsigned int step = 0, rejected_in_a_row = 0;
     double       dt = prm.time.initial_step, next_output = prm.output_interval;
     double       previous_energy = 0, previous_rate = 0;
+    double       renormalisation_change = 0; // F(renormalised p) - F(p) of the last step, to first order
 
     evaluate(state, time, prm.time.integrator == TimeIntegrator::imex_bdf2, current);
     auto record = [&](const double step_dt, const double error) {
@@ -1301,6 +1340,8 @@ namespace topofem
           residual = std::abs(measured - predicted) / scale;
         }
       stats.add("Energy balance residual", residual);
+      stats.add("Polarity power", d.polarity_power);
+      stats.add("Renormalisation energy change", renormalisation_change);
       stats.add("Stokes iterations", d.stokes_iterations);
       stats.add("Min nodal |p|", [&] {
         double m = std::numeric_limits<double>::max();
@@ -1373,7 +1414,9 @@ namespace topofem
                                    " with the fixed time step " + std::to_string(dt) +
                                    "; use a smaller step or the adaptive integrator");
         rejected_in_a_row = 0;
+        Vector raw(p_new);
         renormalise(p_new);
+        raw -= p_new;
         state_2 = state_1;
         state_1 = state;
         state   = p_new;
@@ -1384,6 +1427,7 @@ namespace topofem
         ++history_length;
         std::swap(previous, current);
         evaluate(state, time, prm.time.integrator == TimeIntegrator::imex_bdf2, current);
+        renormalisation_change = raw * molecular_field_load;
         if (!std::isfinite(current.diagnostics.frank_energy) || !std::isfinite(current.diagnostics.max_velocity))
           throw std::runtime_error("the flow or the elastic energy became non-finite at t = " + std::to_string(time));
         record(dt, prm.time.fixed_step ? 0 : error);

@@ -65,6 +65,11 @@ namespace topofem
                       "Point defects (2D) or line defects along z (3D) added to the angle, "
                       "separated by ';': 'aster x0 y0', 'vortex x0 y0', 'spiral x0 y0 psi', "
                       "'antivortex x0 y0' (charge -1). Each adds charge * atan2(y - y0, x - x0) + psi.");
+    prm.declare_entry("Defect core radius", "0", Patterns::Double(0),
+                      "0: point (line) defects, |p| = 1 except p = 0 on a core that falls on a "
+                      "node. r_c > 0: a smooth core, |p| = r/sqrt(r^2 + r_c^2) around each defect "
+                      "(r the distance to it), so that a mesh finer than r_c resolves it (later "
+                      "steps renormalise nodes with |p| >= 1/2).");
     prm.declare_entry("Random perturbation", "0", Patterns::Double(0),
                       "Amplitude a of a uniform random angle perturbation in [-a, a] at each node.");
     prm.declare_entry("Seed", "1", Patterns::Integer(0),
@@ -249,7 +254,14 @@ namespace topofem
         p[1] = std::sin(theta);
       }
     const double norm = p.norm();
-    return norm > 0 ? p / norm : p;
+    double       core = 1; // the smooth cores' |p|
+    if (!vector && core_radius > 0)
+      for (const PolarityDefect &d : defects)
+        {
+          const double r = std::hypot(x[0] - d.x0, x[1] - d.y0);
+          core *= r / std::sqrt(r * r + core_radius * core_radius);
+        }
+    return norm > 0 ? p * (core / norm) : p;
   }
 
   template <int dim>
@@ -296,6 +308,7 @@ namespace topofem
                                              first_components(prm.get("Vector"), dim), dim, constants);
     initial.defects          = parse_defects(section + "Initial polarity/Defects", prm.get("Defects"));
     initial.random_amplitude = prm.get_double("Random perturbation");
+    initial.core_radius      = prm.get_double("Defect core radius");
     initial.seed             = prm.get_integer("Seed");
     if (initial.vector && (!initial.defects.empty() || initial.random_amplitude > 0))
       throw InputError(section + "Initial polarity/Vector",

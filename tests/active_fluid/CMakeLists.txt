@@ -44,7 +44,7 @@ topofem_add_scene_test(active_fluid_a3_parallel_nu_minus_one ${S}/a3_parallel_nu
 
 # A5: energy balance every step; passive runs never raise F.
 topofem_add_scene_test(active_fluid_a5_energy_balance_active ${S}/a5_energy_balance_active.prm
-  CHECK ${CHECK} energy-balance --max 1e-3)
+  CHECK sh -c "${CHECK} energy-balance --max 1e-3 && ${CHECK} power-identity --max 1e-6")
 topofem_add_scene_test(active_fluid_a5_energy_balance_passive ${S}/a5_energy_balance_passive.prm
   CHECK sh -c "${CHECK} energy-balance --max 1e-3 && ${CHECK} monotone-energy")
 
@@ -62,6 +62,14 @@ topofem_add_scene_test(active_fluid_a8_aster_coarse ${S}/a8_aster_coarse.prm)
 topofem_add_scene_test(active_fluid_a8_aster_fine ${S}/a8_aster_fine.prm
   CHECK ${CHECK} order ${B}/active_fluid_a8_aster_coarse --min 2)
 set_tests_properties(active_fluid_a8_aster_fine PROPERTIES DEPENDS active_fluid_a8_aster_coarse)
+
+# A8 in the full cylinder (3D, line defect with a smooth core on the axis): the
+# aster's flow vanishes at order >= 2; the spiral's v_theta within 0.5%.
+topofem_add_scene_test(active_fluid_a8_aster_cylinder_coarse ${S}/a8_aster_cylinder_coarse.prm)
+topofem_add_scene_test(active_fluid_a8_aster_cylinder_fine ${S}/a8_aster_cylinder_fine.prm
+  CHECK ${CHECK} order ${B}/active_fluid_a8_aster_cylinder_coarse --min 2)
+set_tests_properties(active_fluid_a8_aster_cylinder_fine PROPERTIES DEPENDS active_fluid_a8_aster_cylinder_coarse)
+topofem_add_scene_test(active_fluid_a8_spiral_cylinder ${S}/a8_spiral_cylinder.prm CHECK ${CHECK} velocity-error --max 0.005)
 
 # The same periodic run on 2 processes agrees with the serial one.
 topofem_add_scene_test(active_fluid_a6_zeta_mpi2 ${S}/a6_zeta.prm NPROC 2
@@ -116,6 +124,12 @@ active_fluid_levels(a10_space 3 4 5 CHECK ${CHECK} space-rates
 # E4: full-disk aster with one Frank constant; each halving of h adds
 # pi K ln 2 to F (1%, and closer than at the coarser pair), no NaN at r = 0.
 active_fluid_levels(e4_aster_disk 2 3 4 CHECK ${CHECK} core-energy --tolerance 0.01)
+# E4 in 3D: a line defect on the axis of the full cylinder, pi K ln 2 per unit
+# length and halving of h (levels 1, 2, 3 at t = 0). Level 3 (6144 cells) takes
+# minutes: benchmark label, not in CI.
+active_fluid_levels(e4_aster_cylinder 1 2 3 CHECK ${CHECK} core-energy --tolerance 0.01)
+set_tests_properties(active_fluid_e4_aster_cylinder_level1 active_fluid_e4_aster_cylinder_level2
+  active_fluid_e4_aster_cylinder_level3 PROPERTIES LABELS benchmark)
 
 # E5: a mesh h/4 at the coarse dt: IMEX stays finite and gives the A1 rate;
 # the explicit integrator rejects steps and cuts dt by >= 16 (h^2), same rate.

@@ -9,6 +9,9 @@ so a scene's parameters can change without touching the check.
   decays | grows            sign of the measured rate (A3 brackets, sign flips)
   threshold OTHER_RUN       the threshold interpolated from this and another run (A3, 1%)
   energy-balance --max r    the per-step energy residual (A5)
+  power-identity --max r    -(h, d_t p_h) (the exact dF_h/dt) against the sum of the physical powers
+                            (-elastic - viscous dissipation + active power) at every state, relative
+                            to the largest term: an identity without strongly anchored boundaries
   stable --max r            E1: finite, |p| = 1 at the nodes, dt adapted by > 10x, residual <= r
   monotone-energy           passive runs: F never increases (A2, A5)
   same-as OTHER_RUN         identical statistics (A6)
@@ -178,6 +181,15 @@ def main():
         worst = s["Energy balance residual"][1:].max()
         print(f"largest energy-balance residual over {len(s['Time']) - 1} steps: {worst:.3g} (allowed {a.max})")
         ok = worst <= a.max
+    elif a.check == "power-identity":
+        s = read_statistics(os.path.join(a.run, "statistics"))
+        terms = -s["Elastic dissipation"] - s["Viscous dissipation"] + s["Active power"]
+        scale = np.maximum.reduce([np.abs(terms), s["Elastic dissipation"], s["Viscous dissipation"],
+                                   np.abs(s["Active power"]), np.full(len(terms), 1e-300)])
+        worst = np.max(np.abs(s["Polarity power"] - terms) / scale)
+        print(f"largest |-(h, d_t p) - (physical powers)| / scale over {len(terms)} states: {worst:.3g} "
+              f"(allowed {a.max})")
+        ok = worst <= a.max
     elif a.check == "stable":
         s = read_statistics(os.path.join(a.run, "statistics"))
         finite, unit = finite_and_unit(s)
@@ -206,7 +218,7 @@ def main():
         fine = read_statistics(os.path.join(a.run, "statistics"))
         coarse = read_statistics(os.path.join(a.other, "statistics"))
         vf, vc = math.sqrt(fine["Kinetic energy"][-1]), math.sqrt(coarse["Kinetic energy"][-1])
-        hf, hc = fine["Cells"][-1] ** -0.5, coarse["Cells"][-1] ** -0.5
+        hf, hc = fine["Cells"][-1] ** (-1 / P["dim"]), coarse["Cells"][-1] ** (-1 / P["dim"])
         order = math.log(vc / vf) / math.log(hc / hf)
         print(f"||v||: {vc:.3g} -> {vf:.3g}, observed order {order:.3g} (required {a.min})")
         ok = order >= a.min

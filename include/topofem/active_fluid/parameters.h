@@ -64,6 +64,7 @@ namespace topofem
     std::shared_ptr<dealii::FunctionParser<dim>> vector; // or a vector field (overrides the angle)
     std::vector<PolarityDefect>                  defects;
     double       random_amplitude = 0; // uniform angle noise in [-a, a]
+    double       core_radius      = 0; // > 0: smooth defect cores, |p| = r / sqrt(r^2 + r_c^2)
     unsigned int seed             = 1;
 
     // The unit polarity at x (zero only if the expression is zero there).
