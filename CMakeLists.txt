@@ -51,17 +51,15 @@ if("fem" IN_LIST TOPOFEM_LIBRARIES)
   target_link_libraries(topofem_fem topofem_core ${GMSH_LIBRARY})
 endif()
 if("fem" IN_LIST TOPOFEM_LIBRARIES)
-  # The active polar fluid, on the Stokes core.
-  topofem_area_library(active_fluid active_fluid)
-  target_link_libraries(topofem_active_fluid topofem_fem)
-endif()
-if("fem" IN_LIST TOPOFEM_LIBRARIES)
   # Comparison against meshfree (TopoSPAM/OpenFPM) results: readers, FEM point
-  # evaluation, scattered-data interpolation. Not linked to the active fluid
-  # (models are found through the registry), so that the active fluid may use
-  # it to start from a meshfree snapshot.
+  # evaluation, scattered-data interpolation. It does not link the active fluid
+  # (models are found through the registry), so the active fluid can use it.
   topofem_area_library(compare compare)
   target_link_libraries(topofem_compare topofem_fem VTK::IOXML VTK::CommonCore VTK::CommonDataModel)
+  # The active polar fluid, on the Stokes core; its initial polarity may be
+  # read from a TopoFEM output or meshfree data (the compare area's readers).
+  topofem_area_library(active_fluid active_fluid)
+  target_link_libraries(topofem_active_fluid topofem_fem topofem_compare)
 endif()
 foreach(area vertex_model spring_lattice)
   if("${area}" IN_LIST TOPOFEM_LIBRARIES AND EXISTS ${CMAKE_SOURCE_DIR}/source/${area})

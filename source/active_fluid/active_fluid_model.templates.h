@@ -24,6 +24,8 @@
 
 #include <topofem/active_fluid/active_fluid_model.h>
 #include <topofem/active_fluid/parameters.h>
+#include <topofem/core/atomic_file.h>
+#include <topofem/core/checkpoint.h>
 #include <topofem/core/input_error.h>
 #include <topofem/core/progress.h>
 #include <topofem/core/run_context.h>
@@ -34,6 +36,8 @@
 
 #include <cmath>
 #include <complex>
+#include <fstream>
+#include <optional>
 #include <tuple>
 #include <iomanip>
 #include <set>
@@ -222,7 +226,29 @@ namespace topofem
 
     void
     adapt_mesh();
-    unsigned int
+
+    // The loop variables of run() that a checkpoint keeps (the integrator's
+    // history and the mesh are members).
+    struct RunState
+    {
+      unsigned int step = 0;
+      double       dt = 0, next_output = 0, previous_energy = 0, previous_rate = 0;
+      double       wall_time = 0;       // of the run up to the checkpoint
+      bool         adapt_pending = false; // the last step skipped a due mesh adaptation
+    };
+    // Triangulation, every FE vector of the state and the integrator's
+    // history, the scalars, the statistics table and the output index, into
+    // <output>/checkpoint-<step>/, published atomically as <output>/checkpoint.
+    void
+    write_checkpoint(RunContext &context, const RunState &run_state);
+    // The reverse, onto the coarse mesh; sets up the spaces.
+    void
+    read_checkpoint(const std::filesystem::path &directory, RunContext &context, RunState &run_state);
+    // The FE vectors of a checkpoint, in a fixed order (absent ones are zero).
+    std::vector<Vector *>
+    checkpointed_vectors();
+
+    double
     count_defects(const Vector &p) const;
     void
     write_output(double time, RunContext &context);
@@ -269,6 +295,8 @@ namespace topofem
     bool         stokes_matrix_current = false;
     bool         stokes_matrix_depends_on_p = false;
     unsigned int total_rejected = 0;
+    // The checkpoint this run continues from (Resume), if any.
+    std::optional<std::filesystem::path> resume_from;
   };
 
 
@@ -294,6 +322,33 @@ namespace topofem
                                    ? prm.backflow_stabilisation
                                    : prm.physics.gamma * std::pow(1 + std::abs(prm.physics.nu), 2) / (4 * prm.physics.eta);
     implicit_scale = (1 + stabilisation) / prm.physics.gamma;
+
+    // What a restart may change: the end, the step budget, output,
+    // postprocessors and the checkpoint settings; nothing that alters the state.
+    prm.fingerprint = parameter_fingerprint(handler, {"Model", "Dimension", "Mesh/", "Boundary conditions/", "Active fluid/"},
+                                            {"Active fluid/Time stepping/End time", "Active fluid/Time stepping/Maximum steps",
+                                             "Active fluid/Output/", "Active fluid/Postprocessors/",
+                                             "Active fluid/Checkpoint/"});
+    if (prm.checkpoint.resume != CheckpointParameters::Resume::never)
+      {
+        const std::filesystem::path output = handler.get("Output directory");
+        const std::string           entry  = "Active fluid/Checkpoint/Resume";
+        resume_from                        = checkpoint::latest(output);
+        if (!resume_from && prm.checkpoint.resume == CheckpointParameters::Resume::required)
+          throw InputError(entry, "true, but the output directory '" + output.string() +
+                                    "' holds no complete checkpoint (checkpoint/ and its 'complete' mark); "
+                                    "use 'auto' to start from the initial state when there is none");
+        if (resume_from)
+          {
+            const std::string differences =
+              fingerprint_differences(read_fingerprint(*resume_from / "parameters.txt"), prm.fingerprint);
+            if (!differences.empty())
+              throw InputError(entry, "the checkpoint " + resume_from->string() +
+                                        " was written with other parameters:\n" + differences +
+                                        "A restart may change only the end time, 'Maximum steps', the output, the "
+                                        "postprocessors and the checkpoint settings; set Resume = false to start anew");
+          }
+      }
   }
 
 
@@ -1101,30 +1156,61 @@ namespace topofem
 
 
   template <int dim>
-  unsigned int
+  double
   ActiveFluidModel<dim>::count_defects(const Vector &p) const
   {
-    // Winding of p around each cell's vertices (2D): a cell around which the
-    // angle turns by +-2 pi holds a defect.
-    if (dim != 2)
-      return 0;
+    // 2D: cells around whose vertices the angle of p turns by +-2 pi (point
+    // defects). 3D: cell faces around whose vertices the projection of p onto
+    // the face's plane turns by +-2 pi (faces a line defect pierces; a
+    // straight line through n layers of cells pierces n + 1 faces normal to
+    // it). An interior (or periodic) face is seen from both sides and counts
+    // 1/2 from each; faces where p is nearly normal to the face (projection
+    // below |p|/2 at a vertex, or p = 0) have no planar winding and are skipped.
     Vector ghosted(owned_dofs, relevant_dofs, communicator);
     ghosted = p;
-    unsigned int count = 0;
-    const unsigned int order[] = {0, 1, 3, 2};
+    const unsigned int order[] = {0, 1, 3, 2}; // the vertices of a quadrilateral in cyclic order
+    auto               value   = [&](const auto &object, const unsigned int v) {
+      Tensor<1, dim> x;
+      for (unsigned int c = 0; c < dim; ++c)
+        x[c] = ghosted[object->vertex_dof_index(v, c)];
+      return x;
+    };
+    // The winding of p (projected onto span(e1, e2)) around a quadrilateral.
+    auto winding = [&](const auto &object, const Tensor<1, dim> &e1, const Tensor<1, dim> &e2) {
+      double total = 0, angles[4];
+      for (unsigned int k = 0; k < 4; ++k)
+        {
+          const Tensor<1, dim> x = value(object, order[k]);
+          const double         a = x * e1 + 0.0, b = x * e2 + 0.0; // + 0.0: no signed zeros in atan2
+          if (dim == 3 && (std::hypot(a, b) < 0.5 * x.norm() || x.norm() == 0))
+            return 0.0;
+          angles[k] = std::atan2(b, a);
+        }
+      for (unsigned int k = 0; k < 4; ++k)
+        total += std::remainder(angles[(k + 1) % 4] - angles[k], 2 * M_PI);
+      return total;
+    };
+    double count = 0;
     for (const auto &cell : dof_handler->active_cell_iterators())
       if (cell->is_locally_owned())
         {
-          double winding = 0;
-          for (unsigned int k = 0; k < 4; ++k)
+          if constexpr (dim == 2)
             {
-              const unsigned int a = order[k], b = order[(k + 1) % 4];
-              const double       angle_a = std::atan2(ghosted[cell->vertex_dof_index(a, 1)], ghosted[cell->vertex_dof_index(a, 0)]);
-              const double       angle_b = std::atan2(ghosted[cell->vertex_dof_index(b, 1)], ghosted[cell->vertex_dof_index(b, 0)]);
-              winding += std::remainder(angle_b - angle_a, 2 * M_PI);
+              Tensor<1, dim> e1, e2;
+              e1[0] = e2[1] = 1;
+              if (std::abs(winding(cell, e1, e2)) > M_PI)
+                count += 1;
             }
-          if (std::abs(winding) > M_PI)
-            ++count;
+          else
+            for (const unsigned int f : cell->face_indices())
+              {
+                const auto           face = cell->face(f);
+                const Tensor<1, dim> t1 = face->vertex(1) - face->vertex(0), t2 = face->vertex(2) - face->vertex(0);
+                const Tensor<1, dim> e1 = t1 / t1.norm(), n = cross_product_3d(t1, t2);
+                const Tensor<1, dim> e2 = cross_product_3d(n, e1) / cross_product_3d(n, e1).norm();
+                if (std::abs(winding(face, e1, e2)) > M_PI)
+                  count += cell->at_boundary(f) && !cell->has_periodic_neighbor(f) ? 1.0 : 0.5;
+              }
         }
     return Utilities::MPI::sum(count, communicator);
   }
@@ -1228,6 +1314,111 @@ namespace topofem
 
 
   template <int dim>
+  std::vector<TrilinosWrappers::MPI::Vector *>
+  ActiveFluidModel<dim>::checkpointed_vectors()
+  {
+    std::vector<Vector *> v = {&state,
+                               &state_1,
+                               &state_2,
+                               &current.rate,
+                               &current.explicit_part,
+                               &current.assembled,
+                               &previous.rate,
+                               &previous.explicit_part,
+                               &previous.assembled};
+    for (Vector *x : v)
+      if (x->size() != dof_handler->n_dofs())
+        x->reinit(owned_dofs, communicator);
+    return v;
+  }
+
+
+  template <int dim>
+  void
+  ActiveFluidModel<dim>::write_checkpoint(RunContext &context, const RunState &run_state)
+  {
+    const std::filesystem::path directory =
+      checkpoint::begin(context.output_directory(), run_state.step, communicator);
+    // FE vectors: deal.II's serialization with the triangulation (ghosted
+    // copies, in the order of checkpointed_vectors(); then h; then v, Pi).
+    std::vector<Vector> ghosted;
+    ghosted.reserve(10);
+    for (const Vector *x : checkpointed_vectors())
+      ghosted.emplace_back(owned_dofs, relevant_dofs, communicator) = *x;
+    ghosted.emplace_back(owned_dofs, relevant_dofs, communicator) = molecular_field;
+    std::vector<const Vector *> polarity_vectors;
+    for (const Vector &x : ghosted)
+      polarity_vectors.push_back(&x);
+    parallel::distributed::SolutionTransfer<dim, Vector> polarity_transfer(*dof_handler);
+    polarity_transfer.prepare_for_serialization(polarity_vectors);
+    using BlockVector = std::decay_t<decltype(stokes->solution())>;
+    parallel::distributed::SolutionTransfer<dim, BlockVector> flow_transfer(stokes->get_dof_handler());
+    flow_transfer.prepare_for_serialization(stokes->solution());
+    triangulation->save((directory / "mesh").string());
+
+    if (context.is_root())
+      {
+        // Scalars with 17 digits (exact round trip), the statistics table and the output index.
+        write_file_atomically(directory / "state.txt", [&](std::ostream &out) {
+          const Diagnostics &d = current.diagnostics;
+          out << std::setprecision(17) << time << ' ' << dt_1 << ' ' << dt_2 << ' ' << history_length << ' '
+              << total_rejected << ' ' << run_state.step << ' ' << run_state.dt << ' ' << run_state.next_output << ' '
+              << run_state.previous_energy << ' ' << run_state.previous_rate << ' ' << run_state.wall_time << ' '
+              << run_state.adapt_pending << '\n'
+              << d.frank_energy << ' ' << d.kinetic_energy << ' ' << d.max_velocity << ' ' << d.elastic_dissipation
+              << ' ' << d.viscous_dissipation << ' ' << d.active_power << ' ' << d.external_power << ' '
+              << d.source_power << ' ' << d.stokes_iterations << '\n';
+        });
+        write_file_atomically(directory / "statistics.txt", [&](std::ostream &out) { context.statistics().save(out); });
+        write_file_atomically(directory / "output.txt", [&](std::ostream &out) { field_output.save(out); });
+        write_fingerprint(directory / "parameters.txt", prm.fingerprint);
+      }
+    checkpoint::commit(context.output_directory(), directory, communicator);
+    context.log() << "  checkpoint at t = " << time << ", step " << run_state.step << ": " << directory.string()
+                  << std::endl;
+  }
+
+
+  template <int dim>
+  void
+  ActiveFluidModel<dim>::read_checkpoint(const std::filesystem::path &directory, RunContext &context,
+                                         RunState &run_state)
+  {
+    std::ifstream in(directory / "state.txt");
+    Diagnostics  &d = current.diagnostics;
+    in >> time >> dt_1 >> dt_2 >> history_length >> total_rejected >> run_state.step >> run_state.dt >>
+      run_state.next_output >> run_state.previous_energy >> run_state.previous_rate >> run_state.wall_time >>
+      run_state.adapt_pending >> d.frank_energy >> d.kinetic_energy >> d.max_velocity >> d.elastic_dissipation >>
+      d.viscous_dissipation >> d.active_power >> d.external_power >> d.source_power >> d.stokes_iterations;
+    if (!in)
+      throw std::runtime_error("the checkpoint " + directory.string() + " is unreadable (state.txt)");
+
+    triangulation->load((directory / "mesh").string());
+    stokes->setup_dofs(time);
+    setup_polarity_space();
+    std::vector<Vector *> targets = checkpointed_vectors();
+    Vector                h(owned_dofs, communicator);
+    targets.push_back(&h);
+    parallel::distributed::SolutionTransfer<dim, Vector> polarity_transfer(*dof_handler);
+    polarity_transfer.deserialize(targets);
+    molecular_field = h;
+    polarity        = state;
+    using BlockVector = std::decay_t<decltype(stokes->solution())>;
+    BlockVector flow(stokes->owned_partitioning(), communicator);
+    parallel::distributed::SolutionTransfer<dim, BlockVector> flow_transfer(stokes->get_dof_handler());
+    flow_transfer.deserialize(flow);
+    stokes->set_solution(flow);
+    stokes_matrix_current = false;
+
+    std::ifstream statistics(directory / "statistics.txt"), output(directory / "output.txt");
+    context.statistics().restore(statistics);
+    field_output.restore(output, context);
+    context.log() << "  resumed from the checkpoint " << directory.string() << " at t = " << time << ", step "
+                  << run_state.step << std::endl;
+  }
+
+
+  template <int dim>
   void
   ActiveFluidModel<dim>::run(RunContext &context)
   {
@@ -1236,46 +1427,86 @@ namespace topofem
     triangulation     = std::make_unique<parallel::distributed::Triangulation<dim>>(
       communicator, typename Triangulation<dim>::MeshSmoothing(Triangulation<dim>::smoothing_on_refinement |
                                                                Triangulation<dim>::smoothing_on_coarsening));
-    mesh.create(*triangulation);
+    // A checkpoint's refinement is loaded onto the coarse mesh.
+    if (resume_from)
+      mesh.create_coarse(*triangulation);
+    else
+      mesh.create(*triangulation);
     mapping = std::make_unique<MappingQ<dim>>(mesh.mapping_degree(prm.velocity_degree));
     stokes  = std::make_unique<StokesSolver<dim>>(*triangulation, *mapping, prm.velocity_degree, velocity_bc,
                                                  mesh.periodic_pairs(), stokes_parameters);
     fe          = std::make_unique<FESystem<dim>>(FE_Q<dim>(prm.polarity_degree), dim);
     dof_handler = std::make_unique<DoFHandler<dim>>(*triangulation);
-    stokes->setup_dofs(0);
-    setup_polarity_space();
 
-    // Initial polarity at the nodes, then the anchoring values.
-    {
-      struct Initial : public Function<dim>
+    if (prm.initial.file)
       {
-        const InitialPolarity<dim> &initial;
-        explicit Initial(const InitialPolarity<dim> &initial)
-          : Function<dim>(dim)
-          , initial(initial)
-        {}
-        void
-        vector_value(const Point<dim> &x, dealii::Vector<double> &value) const override
+        // The file's field on this mesh: its (global) bounding box is the
+        // period of the periodic directions.
+        Point<dim> lo, hi;
+        for (unsigned int d = 0; d < dim; ++d)
+          {
+            lo[d] = std::numeric_limits<double>::max();
+            hi[d] = -lo[d];
+          }
+        for (const auto &cell : triangulation->active_cell_iterators())
+          if (cell->is_locally_owned())
+            for (const unsigned int v : cell->vertex_indices())
+              for (unsigned int d = 0; d < dim; ++d)
+                {
+                  lo[d] = std::min(lo[d], cell->vertex(v)[d]);
+                  hi[d] = std::max(hi[d], cell->vertex(v)[d]);
+                }
+        for (unsigned int d = 0; d < dim; ++d)
+          {
+            lo[d] = Utilities::MPI::min(lo[d], communicator);
+            hi[d] = Utilities::MPI::max(hi[d], communicator);
+          }
+        std::array<bool, dim> periodic{};
+        for (const PeriodicPair &pair : mesh.periodic_pairs())
+          periodic[pair.direction] = true;
+        prm.initial.from_file = prm.initial.file->bind(BoundingBox<dim>(std::make_pair(lo, hi)), periodic);
+        log << "  initial polarity from " << prm.initial.file->description() << std::endl;
+      }
+
+    RunState run_state;
+    if (resume_from)
+      read_checkpoint(*resume_from, context, run_state);
+    else
+      {
+        time = prm.time.start_time;
+        stokes->setup_dofs(time);
+        setup_polarity_space();
+        // Initial polarity at the nodes, then the anchoring values.
+        struct Initial : public Function<dim>
         {
-          const Tensor<1, dim> p = initial.value(x);
-          for (unsigned int d = 0; d < dim; ++d)
-            value[d] = p[d];
-        }
-      } initial(prm.initial);
-      VectorTools::interpolate(*mapping, *dof_handler, initial, state);
-      apply_strong_anchoring(state);
-      field_constraints.distribute(state);
-    }
+          const InitialPolarity<dim> &initial;
+          explicit Initial(const InitialPolarity<dim> &initial)
+            : Function<dim>(dim)
+            , initial(initial)
+          {}
+          void
+          vector_value(const Point<dim> &x, dealii::Vector<double> &value) const override
+          {
+            const Tensor<1, dim> p = initial.value(x);
+            for (unsigned int d = 0; d < dim; ++d)
+              value[d] = p[d];
+          }
+        } initial(prm.initial);
+        VectorTools::interpolate(*mapping, *dof_handler, initial, state);
+        apply_strong_anchoring(state);
+        field_constraints.distribute(state);
+      }
     report_startup(log);
 
     Statistics &stats = context.statistics();
-    Progress    progress(log, 0, prm.time.end_time);
+    Progress    progress(log, time, prm.time.end_time);
     Timer       wall;
-    unsigned int step = 0, rejected_in_a_row = 0;
-    double       dt = prm.time.initial_step, next_output = prm.output_interval;
-    double       previous_energy = 0, previous_rate = 0;
+    unsigned int &step = run_state.step, rejected_in_a_row = 0;
+    double       &dt = run_state.dt, &next_output = run_state.next_output;
+    double       &previous_energy = run_state.previous_energy, &previous_rate = run_state.previous_rate;
+    const double  wall_before = run_state.wall_time;
+    const bool    imex        = prm.time.integrator == TimeIntegrator::imex_bdf2;
 
-    evaluate(state, time, prm.time.integrator == TimeIntegrator::imex_bdf2, current);
     auto record = [&](const double step_dt, const double error) {
       const Diagnostics &d = current.diagnostics;
       stats.add("Step", step);
@@ -1328,23 +1559,48 @@ namespace topofem
           stats.add("Polarity H1 error", d.polarity_h1_error);
         }
       if (prm.postprocessors.defects)
-        stats.add("Defects", count_defects(state));
+        stats.add(dim == 2 ? "Defects" : "Defect line faces", count_defects(state));
       stats.add("Cells", double(triangulation->n_global_active_cells()));
-      stats.add("Wall time", wall.wall_time());
+      stats.add("Wall time", wall_before + wall.wall_time());
       stats.end_row();
       previous_energy = d.frank_energy;
       previous_rate   = d.energy_rate();
     };
-    record(0, 0);
-    write_output(time, context);
+    // Mesh adaptation every N steps; the previous evaluation is needed on the new mesh too.
+    auto adapt = [&]() {
+      adapt_mesh();
+      if (history_length > 0)
+        evaluate(state_1, time - dt_1, imex, previous);
+      evaluate(state, time, imex, current);
+    };
+    const auto &checkpoints     = prm.checkpoint;
+    unsigned int last_checkpoint = resume_from ? step : std::numeric_limits<unsigned int>::max();
+    double       last_checkpoint_wall = 0;
+    auto         save = [&](const bool adapt_pending) {
+      run_state.wall_time     = wall_before + wall.wall_time();
+      run_state.adapt_pending = adapt_pending;
+      write_checkpoint(context, run_state);
+      last_checkpoint      = step;
+      last_checkpoint_wall = wall.wall_time();
+    };
+
+    if (!resume_from)
+      {
+        dt          = prm.time.initial_step;
+        next_output = time + prm.output_interval;
+        evaluate(state, time, imex, current);
+        record(0, 0);
+        write_output(time, context);
+      }
+    else if (run_state.adapt_pending)
+      adapt(); // as the uninterrupted run did after this step
 
     const double end = prm.time.end_time;
     while (time < end * (1 - 1e-12) && step < prm.time.maximum_steps)
       {
         dt = std::min({dt, prm.time.maximum_step, end - time});
         Vector       p_new(owned_dofs, communicator);
-        const double error = prm.time.integrator == TimeIntegrator::imex_bdf2 ? attempt_bdf2(dt, p_new)
-                                                                              : attempt_abm2(dt, p_new);
+        const double error = imex ? attempt_bdf2(dt, p_new) : attempt_abm2(dt, p_new);
         const unsigned int order = history_length == 0 ? 1 : 2;
         const double exponent = 1.0 / (order + 1);
         if (!prm.time.fixed_step && !(error <= 1))
@@ -1383,7 +1639,7 @@ namespace topofem
         ++step;
         ++history_length;
         std::swap(previous, current);
-        evaluate(state, time, prm.time.integrator == TimeIntegrator::imex_bdf2, current);
+        evaluate(state, time, imex, current);
         if (!std::isfinite(current.diagnostics.frank_energy) || !std::isfinite(current.diagnostics.max_velocity))
           throw std::runtime_error("the flow or the elastic energy became non-finite at t = " + std::to_string(time));
         record(dt, prm.time.fixed_step ? 0 : error);
@@ -1400,15 +1656,21 @@ namespace topofem
 
         if (!prm.time.fixed_step)
           dt *= std::min(2.0, std::max(0.2, 0.9 * std::pow(std::max(error, 1e-10), -exponent)));
-        if (prm.refinement.every > 0 && step % prm.refinement.every == 0 && !last)
-          {
-            adapt_mesh();
-            // The previous evaluation is needed on the new mesh too.
-            if (history_length > 0)
-              evaluate(state_1, time - dt_1, prm.time.integrator == TimeIntegrator::imex_bdf2, previous);
-            evaluate(state, time, prm.time.integrator == TimeIntegrator::imex_bdf2, current);
-          }
+        const bool adaptation_due = prm.refinement.every > 0 && step % prm.refinement.every == 0;
+        if (adaptation_due && !last)
+          adapt();
+        // Checkpoints after the step is complete (the wall-time criterion is
+        // decided collectively: the processes' clocks differ).
+        const bool by_steps = checkpoints.every_steps > 0 && step % checkpoints.every_steps == 0;
+        const bool by_wall  = checkpoints.every_seconds > 0 &&
+                             Utilities::MPI::max(wall.wall_time() - last_checkpoint_wall, communicator) >=
+                               checkpoints.every_seconds;
+        if (by_steps || by_wall)
+          save(adaptation_due && last);
       }
+    // A final checkpoint, from which a run with a later end time continues.
+    if (checkpoints.enabled() && last_checkpoint != step)
+      save(prm.refinement.every > 0 && step > 0 && step % prm.refinement.every == 0);
     log << "  " << step << " steps (" << total_rejected << " rejected), final dt " << dt_1 << ", F "
         << current.diagnostics.frank_energy << ", max |v| " << current.diagnostics.max_velocity << std::endl;
     stats.write_csv(context.output_directory() / "statistics.csv");

@@ -1,3 +1,5 @@
+#include <deal.II/lac/vector.h>
+
 #include <topofem/active_fluid/parameters.h>
 #include <topofem/core/input_error.h>
 #include <topofem/fem/expression.h>
@@ -70,6 +72,17 @@ namespace topofem
     prm.declare_entry("Seed", "1", Patterns::Integer(0),
                       "Seed of the random perturbation; the value at a node depends only on the "
                       "seed and the node's position, so runs on any number of processes agree.");
+    prm.declare_entry("File", "", Patterns::Anything(),
+                      "If not empty: p read from a file, replacing Angle, Vector, Defects and the "
+                      "perturbation. A TopoFEM field output (.vtu, .pvtu, or a .pvd: its last frame) is "
+                      "evaluated exactly on its cells; meshfree point data (TopoSPAM/OpenFPM .vtp, .pvtp, "
+                      ".csv) are interpolated by moving least squares (third order; periodic images along "
+                      "periodic mesh directions). Then p is normalised at the nodes (where |p| >= 1/2; a "
+                      "melted defect core is kept). Relative names: the working directory, then TopoFEM's "
+                      "source directory ($TOPOFEM_SOURCE_DIR is replaced by it).");
+    prm.declare_entry("Field", "auto", Patterns::Anything(),
+                      "The point array of 'File' that holds p; 'auto': 'polarity' (TopoFEM) or "
+                      "'00-Polarization' (TopoSPAM). Vectors of 3 components with z = 0 serve a 2D scene.");
     prm.leave_subsection();
 
     prm.enter_subsection("Polarity boundary conditions");
@@ -93,6 +106,9 @@ namespace topofem
                       "flow coupling extrapolated (stable at dt >> gamma h^2/K); 'explicit ABM2': "
                       "Adams-Bashforth-Moulton predictor-corrector as in TopoSPAM (two Stokes "
                       "solves per step, dt ~ gamma h^2/K). Both adapt dt to 'Tolerance'.");
+    prm.declare_entry("Start time", "0", Patterns::Anything(),
+                      "Model time of the initial state: a number, or 'file': the time of the frame "
+                      "'Initial polarity/File' (its TimeValue or TIME array, or its .pvd time).");
     prm.declare_entry("End time", "1", Patterns::Double(0), "The run stops at this time.");
     prm.declare_entry("Initial time step", "1e-3", Patterns::Double(0), "First dt.");
     prm.declare_entry("Tolerance", "1e-5", Patterns::Double(0),
@@ -120,6 +136,7 @@ namespace topofem
     prm.declare_entry("Maximum level", "8", Patterns::Integer(0), "No cell is refined beyond this level.");
     prm.leave_subsection();
 
+    CheckpointParameters::declare_parameters(prm);
     StokesSolverParameters::declare_parameters(prm);
     FieldOutput<2>::declare_parameters(prm, active_fluid_fields, "polarity, velocity");
     prm.enter_subsection("Output");
@@ -143,7 +160,10 @@ namespace topofem
                       "model constants may be used) against which the relative L2 and H1-seminorm "
                       "errors of p are reported each step.");
     prm.declare_entry("Count defects", "false", Patterns::Bool(),
-                      "2D: count the cells around which p winds (point defects) each step.");
+                      "Each step, 2D: 'Defects', the cells around which p winds by +-2 pi (point "
+                      "defects); 3D: 'Defect line faces', the cell faces around which the projection "
+                      "of p onto the face winds by +-2 pi (line defects: a straight line through n "
+                      "layers of cells pierces n + 1 faces).");
     prm.leave_subsection();
     prm.leave_subsection();
   }
@@ -219,6 +239,15 @@ namespace topofem
   InitialPolarity<dim>::value(const Point<dim> &x) const
   {
     Tensor<1, dim> p;
+    if (from_file)
+      {
+        dealii::Vector<double> values(dim);
+        from_file->vector_value(x, values);
+        for (unsigned int d = 0; d < dim; ++d)
+          p[d] = values[d];
+        const double norm = p.norm();
+        return norm >= 0.5 ? p / norm : p;
+      }
     if (vector)
       {
         for (unsigned int d = 0; d < dim; ++d)
@@ -300,6 +329,17 @@ namespace topofem
     if (initial.vector && (!initial.defects.empty() || initial.random_amplitude > 0))
       throw InputError(section + "Initial polarity/Vector",
                        "defects and random perturbations act on the angle; give 'Angle' instead of 'Vector'");
+    if (!prm.get("File").empty())
+      {
+        if (initial.vector || !initial.defects.empty() || initial.random_amplitude > 0)
+          throw InputError(section + "Initial polarity/File",
+                           "a polarity read from a file replaces 'Vector', 'Defects' and 'Random perturbation': "
+                           "give either the file or those");
+        initial.file = std::make_shared<PolarityFile<dim>>(section + "Initial polarity/File", prm.get("File"),
+                                                           prm.get("Field"));
+      }
+    else if (prm.get("Field") != "auto")
+      throw InputError(section + "Initial polarity/Field", "names the field of 'File', but no file is given");
     prm.leave_subsection();
 
     prm.enter_subsection("Polarity boundary conditions");
@@ -322,6 +362,28 @@ namespace topofem
     prm.enter_subsection("Time stepping");
     time.integrator   = prm.get("Integrator") == "IMEX BDF2" ? TimeIntegrator::imex_bdf2 : TimeIntegrator::explicit_abm2;
     time.end_time     = prm.get_double("End time");
+    if (const std::string start = prm.get("Start time"); start == "file")
+      {
+        if (!initial.file)
+          throw InputError(section + "Time stepping/Start time", "'file' needs 'Initial polarity/File'");
+        if (!initial.file->time())
+          throw InputError(section + "Time stepping/Start time",
+                           initial.file->description() + " carries no time (no TimeValue or TIME array): give "
+                                                         "the start time as a number");
+        time.start_time = *initial.file->time();
+      }
+    else
+      {
+        std::size_t used = 0;
+        try
+          {
+            time.start_time = std::stod(start, &used);
+          }
+        catch (...)
+          {}
+        if (used == 0 || used != start.size())
+          throw InputError(section + "Time stepping/Start time", "'" + start + "' is neither a number nor 'file'");
+      }
     time.initial_step = prm.get_double("Initial time step");
     time.tolerance    = prm.get_double("Tolerance");
     time.minimum_step = prm.get_double("Minimum time step");
@@ -345,6 +407,8 @@ namespace topofem
     if (time.tolerance <= 0 && !time.fixed_step)
       throw InputError(section + "Time stepping/Tolerance", "must be positive (or set 'Fixed time step')");
     prm.leave_subsection();
+
+    checkpoint.parse_parameters(prm);
 
     prm.enter_subsection("Mesh refinement");
     refinement.every            = prm.get_integer("Refine every");

@@ -5,6 +5,7 @@
 #include <topofem/compare/metrics.h>
 #include <topofem/compare/readers.h>
 #include <topofem/core/input_error.h>
+#include <topofem/core/input_file.h>
 #include <topofem/core/run_context.h>
 #include <topofem/core/scene_file.h>
 
@@ -34,32 +35,10 @@ namespace topofem::compare
   {
     const std::string section = "Compare";
 
-    // A relative path is looked up in the working directory, then in TopoFEM's
-    // source directory; $TOPOFEM_SOURCE_DIR is replaced by the latter.
-    std::filesystem::path
-    find_file(std::string name)
-    {
-      const std::string key = "$TOPOFEM_SOURCE_DIR";
-      if (const auto p = name.find(key); p != std::string::npos)
-        name.replace(p, key.size(), TOPOFEM_SOURCE_DIR);
-      const std::filesystem::path path(name);
-      if (path.is_absolute() || std::filesystem::exists(path))
-        return path;
-      const std::filesystem::path in_source = std::filesystem::path(TOPOFEM_SOURCE_DIR) / path;
-      return std::filesystem::exists(in_source) ? in_source : path;
-    }
-
     std::filesystem::path
     existing_file(const dealii::ParameterHandler &prm, const std::string &entry, const std::string &path)
     {
-      const std::string name = prm.get(entry);
-      if (name.empty())
-        throw InputError(path, "a file name is needed");
-      const std::filesystem::path file = find_file(name);
-      if (!std::filesystem::is_regular_file(file))
-        throw InputError(path, "the file '" + name + "' does not exist (looked in the working directory and in " +
-                                 TOPOFEM_SOURCE_DIR ")");
-      return file;
+      return existing_input_file(path, prm.get(entry));
     }
 
     std::vector<std::string>

@@ -37,15 +37,16 @@ namespace topofem::compare
     return s.empty() ? "(none)" : s;
   }
 
+  std::string
+  lower_case_extension(const std::filesystem::path &file)
+  {
+    std::string e = file.extension().string();
+    std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return std::tolower(c); });
+    return e;
+  }
+
   namespace
   {
-    std::string
-    extension(const std::filesystem::path &file)
-    {
-      std::string e = file.extension().string();
-      std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return std::tolower(c); });
-      return e;
-    }
 
     void
     require_readable(const std::filesystem::path &file)
@@ -82,7 +83,7 @@ namespace topofem::compare
   read_vtk_points(const std::filesystem::path &file)
   {
     require_readable(file);
-    const std::string ext = extension(file);
+    const std::string ext = lower_case_extension(file);
     internal::CapturedVtkMessages messages;
     vtkSmartPointer<vtkXMLReader> reader;
     if (ext == ".pvtp")
@@ -329,7 +330,7 @@ namespace topofem::compare
     std::string f = format;
     if (f == "auto")
       {
-        const std::string ext = extension(file);
+        const std::string ext = lower_case_extension(file);
         if (ext == ".vtp" || ext == ".pvtp" || ext == ".vtu" || ext == ".pvtu")
           f = "vtk xml";
         else if (ext == ".csv")

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <iomanip>
 #include <sstream>
+#include <stdexcept>
 
 namespace topofem
 {
@@ -54,6 +55,52 @@ namespace topofem
   {
     const auto it = rows.at(row).find(column);
     return it == rows.at(row).end() ? "" : it->second;
+  }
+
+  void
+  Statistics::save(std::ostream &out) const
+  {
+    // One line per column name, then one line per row with a tab between
+    // values; an unset value is written as "\x01".
+    out << columns.size() << ' ' << rows.size() << '\n';
+    for (const std::string &c : columns)
+      out << c << '\n';
+    for (const auto &row : rows)
+      for (std::size_t c = 0; c < columns.size(); ++c)
+        {
+          const auto it = row.find(columns[c]);
+          out << (it == row.end() ? std::string("\x01") : it->second) << (c + 1 < columns.size() ? '\t' : '\n');
+        }
+  }
+
+  void
+  Statistics::restore(std::istream &in)
+  {
+    std::size_t n_columns = 0, n_rows = 0;
+    std::string line;
+    if (!(in >> n_columns >> n_rows) || !std::getline(in, line))
+      throw std::runtime_error("the statistics table of the checkpoint is unreadable");
+    columns.assign(n_columns, "");
+    for (std::string &c : columns)
+      std::getline(in, c);
+    rows.assign(n_rows, {});
+    for (auto &row : rows)
+      {
+        std::getline(in, line);
+        std::istringstream values(line);
+        for (const std::string &c : columns)
+          {
+            std::string value;
+            std::getline(values, value, '\t');
+            if (value != "\x01")
+              row[c] = value;
+          }
+      }
+    if (!in)
+      throw std::runtime_error("the statistics table of the checkpoint is truncated");
+    current.clear();
+    rows_written = 0;
+    write();
   }
 
   void

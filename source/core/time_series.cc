@@ -13,6 +13,19 @@ namespace topofem
   TimeSeriesIndex::add_frame(const double time, const std::string &file)
   {
     entries.emplace_back(time, file);
+    write();
+  }
+
+  void
+  TimeSeriesIndex::restore(const std::vector<std::pair<double, std::string>> &frames)
+  {
+    entries = frames;
+    write();
+  }
+
+  void
+  TimeSeriesIndex::write() const
+  {
     write_file_atomically(pvd_file, [&](std::ostream &out) {
       out << "<?xml version=\"1.0\"?>\n"
           << "<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n"

@@ -89,6 +89,36 @@ namespace topofem
     ++frame;
   }
 
+  template <int dim>
+  void
+  FieldOutput<dim>::save(std::ostream &out) const
+  {
+    const auto &frames = index ? index->frames() : std::vector<std::pair<double, std::string>>();
+    out << frame << ' ' << frames.size() << '\n' << std::setprecision(17);
+    for (const auto &[t, file] : frames)
+      out << t << ' ' << file << '\n';
+  }
+
+  template <int dim>
+  void
+  FieldOutput<dim>::restore(std::istream &in, RunContext &context)
+  {
+    std::size_t n_frames = 0;
+    in >> frame >> n_frames;
+    std::vector<std::pair<double, std::string>> frames(n_frames);
+    for (auto &[t, file] : frames)
+      in >> t >> file;
+    if (!in)
+      throw std::runtime_error("the field-output index of the checkpoint is unreadable");
+    if (format == "vtu" && !frames.empty())
+      {
+        index = std::make_unique<TimeSeriesIndex>(context.output_directory() / "solution.pvd");
+        if (context.is_root())
+          index->restore(frames);
+        context.set_main_result("solution.pvd");
+      }
+  }
+
   template class FieldOutput<2>;
   template class FieldOutput<3>;
 } // namespace topofem

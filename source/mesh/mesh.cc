@@ -209,6 +209,14 @@ namespace topofem
   void
   Mesh<dim>::create(parallel::distributed::Triangulation<dim> &triangulation) const
   {
+    create_coarse(triangulation);
+    triangulation.refine_global(initial_global_refinement);
+  }
+
+  template <int dim>
+  void
+  Mesh<dim>::create_coarse(parallel::distributed::Triangulation<dim> &triangulation) const
+  {
     source->create_coarse_mesh(triangulation);
     attach_curved_boundaries(triangulation);
     for (const PeriodicPair &pair : periodic)
@@ -222,7 +230,6 @@ namespace topofem
                              std::to_string(pair.boundary_2) + " have no matching faces");
         triangulation.add_periodicity(faces);
       }
-    triangulation.refine_global(initial_global_refinement);
   }
 
   template <int dim>

@@ -123,3 +123,34 @@ topofem_add_scene_test(active_fluid_e5_fine_mesh_coarse_dt_imex ${S}/e5_fine_mes
   CHECK sh -c "${CHECK} rejects-or-fixed && ${CHECK} growth-rate --tolerance 0.005")
 topofem_add_scene_test(active_fluid_e5_fine_mesh_coarse_dt_explicit ${S}/e5_fine_mesh_coarse_dt_explicit.prm
   CHECK sh -c "${CHECK} rejects-or-fixed --min 16 && ${CHECK} growth-rate --tolerance 0.005")
+
+# Initial polarity from a file. Round trip: a run writes p, a second run on the
+# same mesh starts from its last frame; its initial p equals the first run's
+# final p to the single precision of the VTU files.
+topofem_add_scene_test(active_fluid_roundtrip_first ${S}/roundtrip_first.prm)
+configure_file(${S}/roundtrip_second.prm.in ${B}/roundtrip_second.prm @ONLY)
+topofem_add_scene_test(active_fluid_roundtrip_second ${B}/roundtrip_second.prm)
+set_tests_properties(active_fluid_roundtrip_second PROPERTIES DEPENDS active_fluid_roundtrip_first)
+configure_file(${S}/roundtrip_compare.prm.in ${B}/roundtrip_compare.prm @ONLY)
+topofem_add_scene_test(active_fluid_roundtrip_compare ${B}/roundtrip_compare.prm
+  CHECK ${TOPOFEM_PYTHON} ${CMAKE_SOURCE_DIR}/tests/compare/check_compare.py max polarity 1e-6)
+set_tests_properties(active_fluid_roundtrip_compare PROPERTIES DEPENDS active_fluid_roundtrip_second)
+# From TopoSPAM's t = 0 frames (Gd = 36, 54): the interpolated p against the
+# stated initial condition; moving least squares converges at third order in
+# the particle spacing.
+topofem_add_scene_test(active_fluid_snapshot_m1_gd36 ${S}/snapshot_m1_gd36.prm)
+topofem_add_scene_test(active_fluid_snapshot_m1_gd54 ${S}/snapshot_m1_gd54.prm
+  CHECK ${CHECK} snapshot-order ${B}/active_fluid_snapshot_m1_gd36 --min 2.8)
+set_tests_properties(active_fluid_snapshot_m1_gd54 PROPERTIES DEPENDS active_fluid_snapshot_m1_gd36)
+# Bad input: missing file, missing field, wrong dimension, conflicts.
+add_test(NAME active_fluid_bad_input COMMAND ${S}/bad_input.sh $<TARGET_FILE:topofem> ${B}/bad_input)
+
+# Checkpoint/restart: 16 steps at once and 8 + 8 with a restart give identical
+# statistics and final state; changed parameters and a missing checkpoint refused.
+add_test(NAME active_fluid_restart COMMAND ${S}/restart.sh $<TARGET_FILE:topofem> ${B}/restart ${S})
+add_test(NAME active_fluid_restart_mpi2
+         COMMAND ${S}/restart.sh $<TARGET_FILE:topofem> ${B}/restart_mpi2 ${S} mpirun --allow-run-as-root --oversubscribe -np 2)
+
+# 3D line defects: two straight lines through 4 layers of cells pierce 2 x 5 faces.
+topofem_add_scene_test(active_fluid_defect_lines_3d ${S}/defect_lines_3d.prm
+  CHECK sh -c "${TABLE} 'Defect line faces' --min 10 --max 10")

@@ -25,6 +25,10 @@ so a scene's parameters can change without touching the check.
                             E4: successive differences of the final Frank energy (per unit height
                             in 3D) against pi K ln(h_coarse/h_fine); the finest within r, and
                             closer than the one before; every statistic finite
+  snapshot-order OTHER_RUN --min q
+                            initial p interpolated from TopoSPAM frames (Gd from the file names):
+                            the t = 0 Polarity error of this (finer) frame against OTHER_RUN's; the
+                            order log(e_other/e)/log(Gd/Gd_other) must reach q
   rejects-or-fixed          E5: finite, |p| = 1 at the nodes; an adaptive run must have rejected
                             steps and shrunk dt below its first step / --min (explicit stability
                             dt ~ h^2)
@@ -33,6 +37,7 @@ import argparse
 import json
 import math
 import os
+import re
 import sys
 
 import numpy as np
@@ -191,6 +196,17 @@ def main():
         rise = np.max(np.diff(F) / F[:-1])
         print(f"largest relative rise of F per step: {rise:.3g}")
         ok = rise <= 1e-12
+    elif a.check == "snapshot-order":
+        def error_and_gd(run):
+            raw = json.load(open(os.path.join(run, "parameters.json")))
+            name = raw["Active fluid"]["Initial polarity"]["File"]["value"]
+            gd = int(re.search(r"Gd(\d+)", name).group(1))
+            return read_statistics(os.path.join(run, "statistics"))["Polarity error"][0], gd
+        (e, gd), (e_other, gd_other) = error_and_gd(a.run), error_and_gd(a.other)
+        order = math.log(e_other / e) / math.log(gd / gd_other)
+        print(f"relative L2 error of the interpolated p: Gd = {gd_other}: {e_other:.4g}, Gd = {gd}: {e:.4g}; "
+              f"order {order:.3f} (required {a.min})")
+        ok = order >= a.min
     elif a.check == "same-as":
         s, o = read_statistics(os.path.join(a.run, "statistics")), read_statistics(os.path.join(a.other, "statistics"))
         worst = 0

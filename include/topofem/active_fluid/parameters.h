@@ -6,6 +6,8 @@
 #include <deal.II/base/point.h>
 
 #include <topofem/active_fluid/frank_elasticity.h>
+#include <topofem/active_fluid/polarity_file.h>
+#include <topofem/core/checkpoint.h>
 
 #include <map>
 #include <memory>
@@ -65,8 +67,14 @@ namespace topofem
     std::vector<PolarityDefect>                  defects;
     double       random_amplitude = 0; // uniform angle noise in [-a, a]
     unsigned int seed             = 1;
+    // Or read from a file (replaces all of the above); `from_file` is its
+    // interpolant, bound to the mesh when the run starts.
+    std::shared_ptr<PolarityFile<dim>>           file;
+    std::shared_ptr<const dealii::Function<dim>> from_file;
 
-    // The unit polarity at x (zero only if the expression is zero there).
+    // The unit polarity at x (zero only if the expression is zero there). From
+    // a file: normalised where |p| >= 1/2, kept where |p| < 1/2 (a melted
+    // defect core, as the model's renormalisation keeps it).
     dealii::Tensor<1, dim>
     value(const dealii::Point<dim> &x) const;
   };
@@ -98,6 +106,7 @@ namespace topofem
   struct TimeStepping
   {
     TimeIntegrator integrator       = TimeIntegrator::imex_bdf2;
+    double         start_time       = 0;
     double         end_time         = 1;
     double         initial_step     = 1e-3;
     double         tolerance        = 1e-5;
@@ -124,7 +133,7 @@ namespace topofem
     unsigned int          mode_component = 1;
     std::shared_ptr<dealii::FunctionParser<dim>> exact_velocity; // relative L2 and H1 velocity errors
     std::shared_ptr<dealii::FunctionParser<dim>> exact_polarity; // relative L2 and H1 polarity errors
-    bool                  defects = false; // count winding-number defects (2D)
+    bool                  defects = false; // count winding-number defects (2D points, 3D line faces)
   };
 
   // The fields the model can write ("a|b|c").
@@ -147,6 +156,9 @@ namespace topofem
     TimeStepping                     time;
     PolarityRefinement               refinement;
     ActiveFluidPostprocessors<dim>   postprocessors;
+    CheckpointParameters             checkpoint;
+    // The scene entries a restart must not change.
+    ParameterFingerprint             fingerprint;
     double                           output_interval = 0;
     double                           backflow_stabilisation = -1; // < 0: automatic
     // The Ericksen stress as the body force -(grad p)^T h (its divergence up to

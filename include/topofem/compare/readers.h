@@ -33,6 +33,10 @@ namespace topofem::compare
   ParticleData
   read_meshfree(const std::filesystem::path &file, const std::string &format = "auto");
 
+  // The file's extension in lower case (".pvtp").
+  std::string
+  lower_case_extension(const std::filesystem::path &file);
+
   // The formats for a Patterns::Selection.
   inline const char *
   meshfree_formats()

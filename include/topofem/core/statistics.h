@@ -3,6 +3,7 @@
 // on disk after every row (written atomically) so a killed run loses nothing.
 #include <chrono>
 #include <filesystem>
+#include <iosfwd>
 #include <map>
 #include <string>
 #include <vector>
@@ -42,6 +43,13 @@ namespace topofem
     {
       return rows.size();
     }
+
+    // The columns and finished rows as text, and back (for checkpoints: a
+    // restarted run continues the same table). restore() replaces the table.
+    void
+    save(std::ostream &out) const;
+    void
+    restore(std::istream &in);
 
     // Value of a column in a finished row (empty string if unset).
     std::string

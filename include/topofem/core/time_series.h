@@ -17,6 +17,10 @@ namespace topofem
     void
     add_frame(double time, const std::string &file);
 
+    // Replaces the entries (a restarted run continues the series) and rewrites the file.
+    void
+    restore(const std::vector<std::pair<double, std::string>> &frames);
+
     const std::vector<std::pair<double, std::string>> &
     frames() const
     {
@@ -24,6 +28,9 @@ namespace topofem
     }
 
   private:
+    void
+    write() const;
+
     std::filesystem::path                        pvd_file;
     std::vector<std::pair<double, std::string>> entries;
   };

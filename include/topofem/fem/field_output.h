@@ -44,6 +44,14 @@ namespace topofem
     void
     write(dealii::DataOut<dim> &data_out, double time, RunContext &context);
 
+    // The frame counter and the .pvd entries written so far, and back: a run
+    // restarted from a checkpoint continues the series (frames after the
+    // checkpoint are overwritten). The hdf5 series restarts its .xdmf index.
+    void
+    save(std::ostream &out) const;
+    void
+    restore(std::istream &in, RunContext &context);
+
     unsigned int
     patch_subdivisions(unsigned int fe_degree) const
     {

@@ -35,6 +35,9 @@ namespace topofem
     // by "Initial global refinement".
     void
     create(dealii::parallel::distributed::Triangulation<dim> &triangulation) const;
+    // The same without the global refinement (the mesh a checkpoint's refinement is loaded onto).
+    void
+    create_coarse(dealii::parallel::distributed::Triangulation<dim> &triangulation) const;
 
     const std::vector<PeriodicPair> &
     periodic_pairs() const

@@ -1,0 +1,86 @@
+#pragma once
+// Generic parts of checkpoint/restart, for any model:
+// - CheckpointParameters: subsection "Checkpoint" (every N steps, every T wall
+//   seconds, Resume = false|true|auto);
+// - checkpoint directories: each checkpoint is written into its own
+//   directory <output>/checkpoint-<step>/ and, once complete, published by
+//   atomically renaming a symbolic link <output>/checkpoint onto it, so that a
+//   run killed at any moment leaves the last complete checkpoint in place;
+// - a parameter fingerprint: the scene's entries that a restart must not
+//   change, stored with the checkpoint and compared on resume.
+#include <deal.II/base/mpi.h>
+#include <deal.II/base/parameter_handler.h>
+
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace topofem
+{
+  struct CheckpointParameters
+  {
+    enum class Resume
+    {
+      never,     // false: start from the initial state (an old checkpoint is overwritten)
+      required,  // true: continue from the checkpoint; an error if there is none
+      if_present // auto: continue if there is a checkpoint, else start
+    };
+
+    unsigned int every_steps   = 0; // 0: never
+    double       every_seconds = 0; // wall time; 0: never
+    Resume       resume        = Resume::never;
+
+    bool
+    enabled() const
+    {
+      return every_steps > 0 || every_seconds > 0;
+    }
+
+    // Declares subsection "Checkpoint" in the current subsection.
+    static void
+    declare_parameters(dealii::ParameterHandler &prm);
+    // Enters subsection "Checkpoint" of the current subsection.
+    void
+    parse_parameters(dealii::ParameterHandler &prm);
+  };
+
+  // The entries of a scene (path "A/B/entry" -> value) below the given
+  // prefixes, except those below the ignored prefixes. A prefix ending in '/'
+  // names a subsection, otherwise one entry.
+  using ParameterFingerprint = std::map<std::string, std::string>;
+
+  ParameterFingerprint
+  parameter_fingerprint(const dealii::ParameterHandler &prm,
+                        const std::vector<std::string> &prefixes,
+                        const std::vector<std::string> &ignored);
+
+  void
+  write_fingerprint(const std::filesystem::path &file, const ParameterFingerprint &fingerprint);
+
+  ParameterFingerprint
+  read_fingerprint(const std::filesystem::path &file);
+
+  // "" if equal; otherwise one line per differing entry:
+  // "  Entry/path: checkpoint 'a', scene 'b'".
+  std::string
+  fingerprint_differences(const ParameterFingerprint &checkpoint, const ParameterFingerprint &scene);
+
+  namespace checkpoint
+  {
+    // The complete checkpoint of an output directory, if any.
+    std::optional<std::filesystem::path>
+    latest(const std::filesystem::path &output_directory);
+
+    // Creates (empty) the directory for the checkpoint of `step`; collective.
+    std::filesystem::path
+    begin(const std::filesystem::path &output_directory, unsigned long step, MPI_Comm communicator);
+
+    // Marks `directory` complete, publishes it as <output>/checkpoint and
+    // removes older checkpoint directories; collective.
+    void
+    commit(const std::filesystem::path &output_directory, const std::filesystem::path &directory,
+           MPI_Comm communicator);
+  } // namespace checkpoint
+} // namespace topofem

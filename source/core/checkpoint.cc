@@ -1,0 +1,183 @@
+#include <topofem/core/atomic_file.h>
+#include <topofem/core/checkpoint.h>
+
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+namespace topofem
+{
+  void
+  CheckpointParameters::declare_parameters(dealii::ParameterHandler &prm)
+  {
+    prm.enter_subsection("Checkpoint");
+    prm.declare_entry("Every steps", "0", dealii::Patterns::Integer(0),
+                      "Write a checkpoint (output directory, checkpoint/) every N accepted steps; 0: never. "
+                      "When checkpoints are enabled, one is also written at the end of the run.");
+    prm.declare_entry("Every wall seconds", "0", dealii::Patterns::Double(0),
+                      "Write a checkpoint when this much wall time has passed since the last one; 0: never.");
+    prm.declare_entry("Resume", "false", dealii::Patterns::Selection("false|true|auto"),
+                      "true: continue from the checkpoint in the output directory (an error if there is none "
+                      "or if it was written with different parameters; only the end time, the step budget, "
+                      "the output, the postprocessors and the checkpoint settings may change); auto: continue "
+                      "if there is one, else start from the initial state; false: start from the initial state.");
+    prm.leave_subsection();
+  }
+
+  void
+  CheckpointParameters::parse_parameters(dealii::ParameterHandler &prm)
+  {
+    prm.enter_subsection("Checkpoint");
+    every_steps         = prm.get_integer("Every steps");
+    every_seconds       = prm.get_double("Every wall seconds");
+    const std::string r = prm.get("Resume");
+    resume = r == "true" ? Resume::required : r == "auto" ? Resume::if_present : Resume::never;
+    prm.leave_subsection();
+  }
+
+  ParameterFingerprint
+  parameter_fingerprint(const dealii::ParameterHandler &prm,
+                        const std::vector<std::string> &prefixes,
+                        const std::vector<std::string> &ignored)
+  {
+    // Walk the short PRM print: "subsection X", "end", "set A = B".
+    std::ostringstream text;
+    prm.print_parameters(text, dealii::ParameterHandler::ShortPRM);
+    std::istringstream       in(text.str());
+    std::vector<std::string> path;
+    ParameterFingerprint     result;
+    auto                     below = [](const std::string &entry, const std::string &prefix) {
+      return prefix.back() == '/' ? entry.rfind(prefix, 0) == 0 : entry == prefix;
+    };
+    for (std::string line; std::getline(in, line);)
+      {
+        line.erase(0, line.find_first_not_of(" \t"));
+        if (line.rfind("subsection ", 0) == 0)
+          path.push_back(line.substr(11));
+        else if (line == "end" && !path.empty())
+          path.pop_back();
+        else if (line.rfind("set ", 0) == 0)
+          {
+            const auto  equals = line.find(" = ");
+            std::string entry  = equals == std::string::npos ? line.substr(4) : line.substr(4, equals - 4);
+            std::string value  = equals == std::string::npos ? "" : line.substr(equals + 3);
+            entry.erase(entry.find_last_not_of(" ") + 1);
+            std::string full;
+            for (const std::string &s : path)
+              full += s + "/";
+            full += entry;
+            bool keep = false;
+            for (const std::string &p : prefixes)
+              keep = keep || below(full, p);
+            for (const std::string &p : ignored)
+              keep = keep && !below(full, p);
+            if (keep)
+              result[full] = value;
+          }
+      }
+    return result;
+  }
+
+  void
+  write_fingerprint(const std::filesystem::path &file, const ParameterFingerprint &fingerprint)
+  {
+    write_file_atomically(file, [&](std::ostream &out) {
+      for (const auto &[entry, value] : fingerprint)
+        out << entry << '\t' << value << '\n';
+    });
+  }
+
+  ParameterFingerprint
+  read_fingerprint(const std::filesystem::path &file)
+  {
+    std::ifstream in(file);
+    if (!in)
+      throw std::runtime_error("cannot read " + file.string());
+    ParameterFingerprint result;
+    for (std::string line; std::getline(in, line);)
+      {
+        const auto tab = line.find('\t');
+        if (tab != std::string::npos)
+          result[line.substr(0, tab)] = line.substr(tab + 1);
+      }
+    return result;
+  }
+
+  std::string
+  fingerprint_differences(const ParameterFingerprint &checkpoint, const ParameterFingerprint &scene)
+  {
+    std::string differences;
+    auto        value = [](const ParameterFingerprint &f, const std::string &entry) {
+      const auto it = f.find(entry);
+      return it == f.end() ? std::string("(not set)") : "'" + it->second + "'";
+    };
+    ParameterFingerprint all = checkpoint;
+    all.insert(scene.begin(), scene.end());
+    for (const auto &[entry, unused] : all)
+      if (value(checkpoint, entry) != value(scene, entry))
+        differences += "  " + entry + ": checkpoint " + value(checkpoint, entry) + ", scene " + value(scene, entry) + "\n";
+    return differences;
+  }
+
+  namespace checkpoint
+  {
+    namespace
+    {
+      const char *const link_name = "checkpoint", *const complete_marker = "complete";
+    }
+
+    std::optional<std::filesystem::path>
+    latest(const std::filesystem::path &output_directory)
+    {
+      const std::filesystem::path link = output_directory / link_name;
+      std::error_code             error;
+      if (!std::filesystem::is_symlink(link, error))
+        return std::nullopt;
+      const std::filesystem::path target = output_directory / std::filesystem::read_symlink(link, error);
+      if (error || !std::filesystem::is_regular_file(target / complete_marker))
+        return std::nullopt;
+      return target;
+    }
+
+    std::filesystem::path
+    begin(const std::filesystem::path &output_directory, const unsigned long step, MPI_Comm communicator)
+    {
+      // The published checkpoint is never rewritten in place: a run that
+      // starts anew (Resume = false) and reaches the step of the published
+      // one writes under the alternative name.
+      std::filesystem::path directory = output_directory / ("checkpoint-" + std::to_string(step));
+      std::error_code       error;
+      if (const auto published = latest(output_directory);
+          published && std::filesystem::equivalent(*published, directory, error))
+        directory += "-b";
+      if (dealii::Utilities::MPI::this_mpi_process(communicator) == 0)
+        {
+          std::filesystem::remove_all(directory); // a partial leftover of a killed run
+          std::filesystem::create_directories(directory);
+        }
+      MPI_Barrier(communicator);
+      return directory;
+    }
+
+    void
+    commit(const std::filesystem::path &output_directory, const std::filesystem::path &directory,
+           MPI_Comm communicator)
+    {
+      MPI_Barrier(communicator); // every process has written its part
+      if (dealii::Utilities::MPI::this_mpi_process(communicator) == 0)
+        {
+          write_file_atomically(directory / complete_marker, [](std::ostream &out) { out << "complete\n"; });
+          const std::filesystem::path link      = output_directory / link_name;
+          const std::filesystem::path temporary = output_directory / ".checkpoint.link.tmp";
+          std::filesystem::remove(temporary);
+          std::filesystem::create_directory_symlink(directory.filename(), temporary);
+          commit_file(temporary, link); // rename(2): atomic, also over the old link
+          for (const auto &entry : std::filesystem::directory_iterator(output_directory))
+            if (entry.is_directory() && !entry.is_symlink() && entry.path().filename() != directory.filename() &&
+                entry.path().filename().string().rfind("checkpoint-", 0) == 0)
+              std::filesystem::remove_all(entry.path());
+        }
+      MPI_Barrier(communicator);
+    }
+  } // namespace checkpoint
+} // namespace topofem

@@ -1,0 +1,71 @@
+#!/bin/bash
+# Checkpoint/restart of the active fluid: 16 steps at once against 8 steps, a
+# restart from the checkpoint (Resume = true) and 8 more. The statistics must
+# be identical row by row in every column but the wall time (the table's 10
+# digits), and the final checkpoints' scalars (time, dt history, energies; 17
+# digits) identical: the restart reproduces the run bit for bit. The 8-step
+# run stops on a step where the mesh adaptation is due, so the restart must
+# perform it first. Then: a restart with a changed physical parameter is
+# refused naming the entry, and Resume = true without a checkpoint is refused.
+# Usage: restart.sh TOPOFEM WORK_DIRECTORY SOURCE_DIRECTORY [MPIRUN...]
+topofem=$1
+work=$2
+here=$3
+shift 3
+run=("$@" "$topofem")
+rm -rf "$work" && mkdir -p "$work" && cd "$work" || exit 1
+failures=0
+scene() { # NAME OUTPUT STEPS [extra lines]
+  printf 'include %s/restart.prm\nset Output directory = %s\nsubsection Active fluid\n  subsection Time stepping\n    set Maximum steps = %s\n  end\n%b\nend\n' \
+    "$here" "$2" "$3" "${4:-}" > "$1.prm"
+}
+scene full out_full 16
+scene half out_restart 8
+scene resume out_restart 16 '  subsection Checkpoint\n    set Resume = true\n  end'
+for s in full half resume; do
+  "${run[@]}" $s.prm > $s.log 2>&1 || { echo "FAIL: $s run"; cat $s.log; exit 1; }
+done
+grep -q "resumed from the checkpoint" resume.log || { echo "FAIL: the resumed run did not resume"; failures=$((failures + 1)); }
+/usr/bin/python3 - out_full/statistics.csv out_restart/statistics.csv <<'PY' || failures=$((failures + 1))
+import csv, sys
+a, b = (list(csv.DictReader(open(f))) for f in sys.argv[1:3])
+assert len(a) == len(b) == 17, f"{len(a)} and {len(b)} rows, 17 expected"
+cells = [c for c in a[0] if c != "Wall time"]
+differ = [(r["Step"], c, r[c], s[c]) for r, s in zip(a, b) for c in cells if r[c] != s[c]]
+assert not differ, f"differences: {differ[:5]}"
+assert len({r["Cells"] for r in a}) > 1, "the mesh never changed: the test would not test the mesh transfer"
+print(f"ok   restart: {len(a)} rows x {len(cells)} columns identical (cells {a[0]['Cells']} -> {a[-1]['Cells']})")
+PY
+if cmp -s out_full/checkpoint/state.txt out_restart/checkpoint/state.txt; then
+  echo "ok   final checkpoint scalars identical: $(head -c 120 out_full/checkpoint/state.txt)"
+else
+  echo "FAIL: final checkpoint scalars differ"; cat out_full/checkpoint/state.txt out_restart/checkpoint/state.txt
+  failures=$((failures + 1))
+fi
+
+# A changed physical parameter: refused, naming the entry and both values.
+scene changed out_restart 24 '  subsection Physics\n    set eta = 2\n  end\n  subsection Checkpoint\n    set Resume = true\n  end'
+if "${run[@]}" changed.prm > changed.log 2>&1; then
+  echo "FAIL: a restart with another eta ran"; failures=$((failures + 1))
+elif grep -qF "changed.prm:" changed.log && grep -qF "entry 'Active fluid/Checkpoint/Resume'" changed.log &&
+     grep -qF "Active fluid/Physics/eta: checkpoint '1', scene '2'" changed.log; then
+  echo "ok   changed parameter refused: $(head -c 300 changed.log)"
+else
+  echo "FAIL: message"; cat changed.log; failures=$((failures + 1))
+fi
+# Resume = true with no checkpoint: refused, nothing written.
+scene none out_none 4 '  subsection Checkpoint\n    set Resume = true\n  end'
+if ! "${run[@]}" none.prm > none.log 2>&1 && grep -qF "holds no complete checkpoint" none.log && [ ! -e out_none ]; then
+  echo "ok   no checkpoint refused: $(head -c 300 none.log)"
+else
+  echo "FAIL: Resume = true without a checkpoint"; cat none.log; failures=$((failures + 1))
+fi
+# Resume = auto without a checkpoint starts from the initial state.
+scene auto out_auto 2 '  subsection Checkpoint\n    set Resume = auto\n  end'
+if "${run[@]}" auto.prm > auto.log 2>&1 && ! grep -q "resumed" auto.log && [ -e out_auto/checkpoint/complete ]; then
+  echo "ok   Resume = auto without a checkpoint starts anew and leaves one"
+else
+  echo "FAIL: Resume = auto"; cat auto.log; failures=$((failures + 1))
+fi
+echo "$failures failure(s)"
+[ $failures -eq 0 ]
