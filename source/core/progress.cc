@@ -48,9 +48,10 @@ namespace topofem
     const double wall   = elapsed();
     const double done   = (time - start_time) / (end_time - start_time);
     const double remain = done > 0 ? wall * (1 - done) / done : NAN;
+    const std::streamsize precision = out.precision(); // restored below: later log lines keep theirs
     out << "  step " << std::setw(6) << step << "  t = " << std::setprecision(5) << std::setw(11)
         << time << "  dt = " << std::setw(11) << dt << "  " << std::setw(5) << std::fixed
         << std::setprecision(1) << 100 * done << "%  elapsed " << format_duration(wall) << "  ETA "
-        << format_duration(remain) << std::defaultfloat << std::endl;
+        << format_duration(remain) << std::defaultfloat << std::setprecision(precision) << std::endl;
   }
 } // namespace topofem

@@ -154,3 +154,14 @@ add_test(NAME active_fluid_restart_mpi2
 # 3D line defects: two straight lines through 4 layers of cells pierce 2 x 5 faces.
 topofem_add_scene_test(active_fluid_defect_lines_3d ${S}/defect_lines_3d.prm
   CHECK sh -c "${TABLE} 'Defect line faces' --min 10 --max 10")
+
+# TopoFEM started from TopoSPAM's M2 frame 1 and compared with its frame 4
+# (issue 6): from the same state, the Gd = 54 frames differ from TopoFEM less
+# than the Gd = 36 ones in p, v and pressure (TopoSPAM converges towards
+# TopoFEM's answer, which is 15x closer to its own fine reference).
+topofem_add_scene_test(active_fluid_compare_m2_from_snapshot_gd36 ${S}/compare_m2_from_snapshot_gd36.prm
+  CHECK ${TOPOFEM_PYTHON} ${CMAKE_SOURCE_DIR}/tests/compare/check_compare.py particles 1296)
+topofem_add_scene_test(active_fluid_compare_m2_from_snapshot ${CMAKE_SOURCE_DIR}/prm/compare_m2_from_snapshot.prm
+  CHECK ${TOPOFEM_PYTHON} ${CMAKE_SOURCE_DIR}/tests/compare/check_compare.py particles 2916
+        -- within ${B}/active_fluid_compare_m2_from_snapshot_gd36 polarity velocity pressure)
+set_tests_properties(active_fluid_compare_m2_from_snapshot PROPERTIES DEPENDS active_fluid_compare_m2_from_snapshot_gd36)

@@ -3,11 +3,12 @@
 # restart from the checkpoint (Resume = true) and 8 more. The statistics must
 # be identical row by row in every column but the wall time (the table's 10
 # digits), and the final checkpoints' scalars (time, dt history, energies; 17
-# digits) identical: the restart reproduces the run bit for bit. The 8-step
+# digits; all but the wall time) identical: the restart reproduces the run bit for bit. The 8-step
 # run stops on a step where the mesh adaptation is due, so the restart must
 # perform it first. Then: a restart with a changed physical parameter is
 # refused naming the entry, and Resume = true without a checkpoint is refused.
-# Usage: restart.sh TOPOFEM WORK_DIRECTORY SOURCE_DIRECTORY [MPIRUN...]
+# Usage: restart.sh TOPOFEM WORK_DIRECTORY SOURCE_DIRECTORY [MPIRUN...] (with
+# MPIRUN: the runs on several processes, without the refusals)
 topofem=$1
 work=$2
 here=$3
@@ -36,13 +37,21 @@ assert not differ, f"differences: {differ[:5]}"
 assert len({r["Cells"] for r in a}) > 1, "the mesh never changed: the test would not test the mesh transfer"
 print(f"ok   restart: {len(a)} rows x {len(cells)} columns identical (cells {a[0]['Cells']} -> {a[-1]['Cells']})")
 PY
-if cmp -s out_full/checkpoint/state.txt out_restart/checkpoint/state.txt; then
-  echo "ok   final checkpoint scalars identical: $(head -c 120 out_full/checkpoint/state.txt)"
+# The scalars of the final checkpoints, but the wall time (11th on line 1).
+scalars() { awk 'NR == 1 { $11 = "" } { print }' "$1/checkpoint/state.txt"; }
+if [ "$(scalars out_full)" = "$(scalars out_restart)" ]; then
+  echo "ok   final checkpoint scalars identical: $(scalars out_full | head -c 160)"
 else
-  echo "FAIL: final checkpoint scalars differ"; cat out_full/checkpoint/state.txt out_restart/checkpoint/state.txt
+  echo "FAIL: final checkpoint scalars differ"; scalars out_full; scalars out_restart
   failures=$((failures + 1))
 fi
 
+# The refusals are the same on any number of processes: checked serially only.
+if [ $# -gt 0 ]; then
+  echo "$failures failure(s)"
+  [ $failures -eq 0 ]
+  exit
+fi
 # A changed physical parameter: refused, naming the entry and both values.
 scene changed out_restart 24 '  subsection Physics\n    set eta = 2\n  end\n  subsection Checkpoint\n    set Resume = true\n  end'
 if "${run[@]}" changed.prm > changed.log 2>&1; then
