@@ -14,3 +14,9 @@ refused() {
   [ ! -e "out_$name" ] || { echo "FAIL $name: wrote into its output directory"; ok=0; }
   if [ $ok = 1 ]; then echo "ok   $name: $(head -c 400 "$name.out")"; else cat "$name.out"; failures=$((failures + 1)); fi
 }
+
+# fresh_work_directory DIR: the cases run in a new, empty DIR; no failures yet.
+fresh_work_directory() {
+  rm -rf "$1" && mkdir -p "$1" && cd "$1" || exit 1
+  failures=0
+}

@@ -136,7 +136,8 @@ namespace topofem
     prm.declare_entry("Maximum level", "8", Patterns::Integer(0), "No cell is refined beyond this level.");
     prm.leave_subsection();
 
-    CheckpointParameters::declare_parameters(prm);
+    CheckpointParameters::declare_parameters(
+      prm, "the end time, 'Maximum steps', the output, the postprocessors and the checkpoint settings");
     StokesSolverParameters::declare_parameters(prm);
     FieldOutput<2>::declare_parameters(prm, active_fluid_fields, "polarity, velocity");
     prm.enter_subsection("Output");

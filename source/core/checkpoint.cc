@@ -8,7 +8,7 @@
 namespace topofem
 {
   void
-  CheckpointParameters::declare_parameters(dealii::ParameterHandler &prm)
+  CheckpointParameters::declare_parameters(dealii::ParameterHandler &prm, const std::string &may_change)
   {
     prm.enter_subsection("Checkpoint");
     prm.declare_entry("Every steps", "0", dealii::Patterns::Integer(0),
@@ -18,9 +18,9 @@ namespace topofem
                       "Write a checkpoint when this much wall time has passed since the last one; 0: never.");
     prm.declare_entry("Resume", "false", dealii::Patterns::Selection("false|true|auto"),
                       "true: continue from the checkpoint in the output directory (an error if there is none "
-                      "or if it was written with different parameters; only the end time, the step budget, "
-                      "the output, the postprocessors and the checkpoint settings may change); auto: continue "
-                      "if there is one, else start from the initial state; false: start from the initial state.");
+                      "or if it was written with different parameters; only " + may_change + " may change); "
+                      "auto: continue if there is one, else start from the initial state; false: start from "
+                      "the initial state.");
     prm.leave_subsection();
   }
 

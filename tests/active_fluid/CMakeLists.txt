@@ -142,6 +142,16 @@ topofem_add_scene_test(active_fluid_snapshot_m1_gd36 ${S}/snapshot_m1_gd36.prm)
 topofem_add_scene_test(active_fluid_snapshot_m1_gd54 ${S}/snapshot_m1_gd54.prm
   CHECK ${CHECK} snapshot-order ${B}/active_fluid_snapshot_m1_gd36 --min 2.8)
 set_tests_properties(active_fluid_snapshot_m1_gd54 PROPERTIES DEPENDS active_fluid_snapshot_m1_gd36)
+# The same from OpenFPM CSV files of the exact initial condition.
+add_test(NAME active_fluid_snapshot_csv_files COMMAND ${TOPOFEM_PYTHON} ${S}/write_particles_csv.py ${B} 36 54)
+foreach(GD 36 54)
+  configure_file(${S}/snapshot_csv.prm.in ${B}/snapshot_csv_gd${GD}.prm @ONLY)
+endforeach()
+topofem_add_scene_test(active_fluid_snapshot_csv_gd36 ${B}/snapshot_csv_gd36.prm)
+topofem_add_scene_test(active_fluid_snapshot_csv_gd54 ${B}/snapshot_csv_gd54.prm
+  CHECK ${CHECK} snapshot-order ${B}/active_fluid_snapshot_csv_gd36 --min 2.8)
+set_tests_properties(active_fluid_snapshot_csv_gd36 PROPERTIES DEPENDS active_fluid_snapshot_csv_files)
+set_tests_properties(active_fluid_snapshot_csv_gd54 PROPERTIES DEPENDS "active_fluid_snapshot_csv_gd36;active_fluid_snapshot_csv_files")
 # Bad input: missing file, missing field, wrong dimension, conflicts.
 add_test(NAME active_fluid_bad_input COMMAND ${S}/bad_input.sh $<TARGET_FILE:topofem> ${B}/bad_input)
 

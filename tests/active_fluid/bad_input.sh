@@ -4,11 +4,10 @@
 # allowed, and write nothing. Usage: bad_input.sh TOPOFEM WORK_DIRECTORY
 topofem=$1
 work=$2
-. "$(cd "$(dirname "$0")" && pwd)/../refused_scene.sh"
-rm -rf "$work" && mkdir -p "$work" && cd "$work" || exit 1
-failures=0
-ref=$(cd "$(dirname "$0")/../../../shared/reference/topospam/active_fluid_2d" && pwd)
 here=$(cd "$(dirname "$0")" && pwd)
+ref=$(cd "$here/../../../shared/reference/topospam/active_fluid_2d" && pwd)
+. "$here/../refused_scene.sh"
+fresh_work_directory "$work"
 
 # expect NAME DIMENSION 'Initial polarity lines' 'Time stepping lines' 'pattern' ['pattern' ...]
 expect() {

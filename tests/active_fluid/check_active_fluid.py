@@ -200,7 +200,7 @@ def main():
         def error_and_gd(run):
             raw = json.load(open(os.path.join(run, "parameters.json")))
             name = raw["Active fluid"]["Initial polarity"]["File"]["value"]
-            gd = int(re.search(r"Gd(\d+)", name).group(1))
+            gd = int(re.search(r"Gd(\d+)", name, re.IGNORECASE).group(1))
             return read_statistics(os.path.join(run, "statistics"))["Polarity error"][0], gd
         (e, gd), (e_other, gd_other) = error_and_gd(a.run), error_and_gd(a.other)
         order = math.log(e_other / e) / math.log(gd / gd_other)

@@ -69,12 +69,15 @@ if ! "${run[@]}" none.prm > none.log 2>&1 && grep -qF "holds no complete checkpo
 else
   echo "FAIL: Resume = true without a checkpoint"; cat none.log; failures=$((failures + 1))
 fi
-# Resume = auto without a checkpoint starts from the initial state.
-scene auto out_auto 2 '  subsection Checkpoint\n    set Resume = auto\n  end'
-if "${run[@]}" auto.prm > auto.log 2>&1 && ! grep -q "resumed" auto.log && [ -e out_auto/checkpoint/complete ]; then
-  echo "ok   Resume = auto without a checkpoint starts anew and leaves one"
+# Resume = auto without a checkpoint starts from the initial state; a
+# checkpoint after every step by wall time (1e-9 s), only the last one kept.
+scene auto out_auto 2 '  subsection Checkpoint\n    set Resume = auto\n    set Every steps = 0\n    set Every wall seconds = 1e-9\n  end'
+if "${run[@]}" auto.prm > auto.log 2>&1 && ! grep -q "resumed" auto.log && [ "$(grep -c 'checkpoint at' auto.log)" = 2 ] &&
+   [ "$(readlink out_auto/checkpoint)" = checkpoint-2 ] && [ "$(ls -d out_auto/checkpoint-* | wc -l)" = 1 ] &&
+   [ -e out_auto/checkpoint/complete ]; then
+  echo "ok   Resume = auto without a checkpoint starts anew; wall-time checkpoints after steps 1 and 2, the last kept"
 else
-  echo "FAIL: Resume = auto"; cat auto.log; failures=$((failures + 1))
+  echo "FAIL: Resume = auto / wall-time checkpoints"; cat auto.log; ls -la out_auto; failures=$((failures + 1))
 fi
 echo "$failures failure(s)"
 [ $failures -eq 0 ]

@@ -38,9 +38,10 @@ namespace topofem
       return every_steps > 0 || every_seconds > 0;
     }
 
-    // Declares subsection "Checkpoint" in the current subsection.
+    // Declares subsection "Checkpoint" in the current subsection;
+    // `may_change` says which entries a restart may change (for the documentation).
     static void
-    declare_parameters(dealii::ParameterHandler &prm);
+    declare_parameters(dealii::ParameterHandler &prm, const std::string &may_change);
     // Enters subsection "Checkpoint" of the current subsection.
     void
     parse_parameters(dealii::ParameterHandler &prm);
