@@ -135,6 +135,12 @@ configure_file(${S}/roundtrip_compare.prm.in ${B}/roundtrip_compare.prm @ONLY)
 topofem_add_scene_test(active_fluid_roundtrip_compare ${B}/roundtrip_compare.prm
   CHECK ${TOPOFEM_PYTHON} ${CMAKE_SOURCE_DIR}/tests/compare/check_compare.py max polarity 1e-6)
 set_tests_properties(active_fluid_roundtrip_compare PROPERTIES DEPENDS active_fluid_roundtrip_second)
+# The same in 3D (two line defects): F, kinetic energy, max |v| of the start equal to 1e-6.
+topofem_add_scene_test(active_fluid_roundtrip_3d_first ${S}/roundtrip_3d_first.prm)
+configure_file(${S}/roundtrip_3d_second.prm.in ${B}/roundtrip_3d_second.prm @ONLY)
+topofem_add_scene_test(active_fluid_roundtrip_3d_second ${B}/roundtrip_3d_second.prm
+  CHECK sh -c "${CHECK} same-as ${B}/active_fluid_roundtrip_3d_first --max 1e-6 && ${TABLE} 'Defect line faces' --min 10 --max 10")
+set_tests_properties(active_fluid_roundtrip_3d_second PROPERTIES DEPENDS active_fluid_roundtrip_3d_first)
 # From TopoSPAM's t = 0 frames (Gd = 36, 54): the interpolated p against the
 # stated initial condition; moving least squares converges at third order in
 # the particle spacing.
