@@ -142,3 +142,61 @@ topofem_add_scene_test(active_fluid_e5_fine_mesh_coarse_dt_imex ${S}/e5_fine_mes
   CHECK sh -c "${CHECK_SH} rejects-or-fixed && ${CHECK_SH} growth-rate --tolerance 0.005")
 topofem_add_scene_test(active_fluid_e5_fine_mesh_coarse_dt_explicit ${S}/e5_fine_mesh_coarse_dt_explicit.prm
   CHECK sh -c "${CHECK_SH} rejects-or-fixed --min 16 && ${CHECK_SH} growth-rate --tolerance 0.005")
+
+# Initial polarity from a file. Round trip: a run writes p, a second run on the
+# same mesh starts from its last frame; its initial p equals the first run's
+# final p to the single precision of the VTU files.
+topofem_add_scene_test(active_fluid_roundtrip_first ${S}/roundtrip_first.prm)
+configure_file(${S}/roundtrip_second.prm.in ${B}/roundtrip_second.prm @ONLY)
+topofem_add_scene_test(active_fluid_roundtrip_second ${B}/roundtrip_second.prm)
+set_tests_properties(active_fluid_roundtrip_second PROPERTIES DEPENDS active_fluid_roundtrip_first)
+configure_file(${S}/roundtrip_compare.prm.in ${B}/roundtrip_compare.prm @ONLY)
+topofem_add_scene_test(active_fluid_roundtrip_compare ${B}/roundtrip_compare.prm
+  CHECK ${TOPOFEM_PYTHON} ${CMAKE_SOURCE_DIR}/tests/compare/check_compare.py max polarity 1e-6)
+set_tests_properties(active_fluid_roundtrip_compare PROPERTIES DEPENDS active_fluid_roundtrip_second)
+# The same in 3D (two line defects): F, kinetic energy, max |v| of the start equal to 1e-6.
+topofem_add_scene_test(active_fluid_roundtrip_3d_first ${S}/roundtrip_3d_first.prm)
+configure_file(${S}/roundtrip_3d_second.prm.in ${B}/roundtrip_3d_second.prm @ONLY)
+topofem_add_scene_test(active_fluid_roundtrip_3d_second ${B}/roundtrip_3d_second.prm
+  CHECK sh -c "${CHECK_SH} same-as ${B}/active_fluid_roundtrip_3d_first --max 1e-6 && ${TABLE_SH} 'Defect line faces' --min 10 --max 10")
+set_tests_properties(active_fluid_roundtrip_3d_second PROPERTIES DEPENDS active_fluid_roundtrip_3d_first)
+# From TopoSPAM's t = 0 frames (Gd = 36, 54): the interpolated p against the
+# stated initial condition; moving least squares converges at third order in
+# the particle spacing.
+topofem_add_scene_test(active_fluid_snapshot_m1_gd36 ${S}/snapshot_m1_gd36.prm)
+topofem_add_scene_test(active_fluid_snapshot_m1_gd54 ${S}/snapshot_m1_gd54.prm
+  CHECK ${CHECK} snapshot-order ${B}/active_fluid_snapshot_m1_gd36 --min 2.8)
+set_tests_properties(active_fluid_snapshot_m1_gd54 PROPERTIES DEPENDS active_fluid_snapshot_m1_gd36)
+# The same from OpenFPM CSV files of the exact initial condition.
+add_test(NAME active_fluid_snapshot_csv_files COMMAND ${TOPOFEM_PYTHON} ${S}/write_particles_csv.py ${B} 36 54)
+foreach(GD 36 54)
+  configure_file(${S}/snapshot_csv.prm.in ${B}/snapshot_csv_gd${GD}.prm @ONLY)
+endforeach()
+topofem_add_scene_test(active_fluid_snapshot_csv_gd36 ${B}/snapshot_csv_gd36.prm)
+topofem_add_scene_test(active_fluid_snapshot_csv_gd54 ${B}/snapshot_csv_gd54.prm
+  CHECK ${CHECK} snapshot-order ${B}/active_fluid_snapshot_csv_gd36 --min 2.8)
+set_tests_properties(active_fluid_snapshot_csv_gd36 PROPERTIES DEPENDS active_fluid_snapshot_csv_files)
+set_tests_properties(active_fluid_snapshot_csv_gd54 PROPERTIES DEPENDS "active_fluid_snapshot_csv_gd36;active_fluid_snapshot_csv_files")
+# Bad input: missing file, missing field, wrong dimension, conflicts.
+add_test(NAME active_fluid_bad_input COMMAND ${S}/bad_input.sh $<TARGET_FILE:topofem> ${B}/bad_input)
+
+# Checkpoint/restart: 16 steps at once and 8 + 8 with a restart give identical
+# statistics and final state; changed parameters and a missing checkpoint refused.
+add_test(NAME active_fluid_restart COMMAND ${S}/restart.sh $<TARGET_FILE:topofem> ${B}/restart ${S})
+add_test(NAME active_fluid_restart_mpi2
+         COMMAND ${S}/restart.sh $<TARGET_FILE:topofem> ${B}/restart_mpi2 ${S} mpirun --allow-run-as-root --oversubscribe -np 2)
+
+# 3D line defects: two straight lines through 4 layers of cells pierce 2 x 5 faces.
+topofem_add_scene_test(active_fluid_defect_lines_3d ${S}/defect_lines_3d.prm
+  CHECK sh -c "${TABLE_SH} 'Defect line faces' --min 10 --max 10")
+
+# TopoFEM started from TopoSPAM's M2 frame 1 and compared with its frame 4
+# (issue 6): from the same state, the Gd = 54 frames differ from TopoFEM less
+# than the Gd = 36 ones in p, v and pressure (TopoSPAM converges towards
+# TopoFEM's answer, which is 15x closer to its own fine reference).
+topofem_add_scene_test(active_fluid_compare_m2_from_snapshot_gd36 ${S}/compare_m2_from_snapshot_gd36.prm
+  CHECK ${TOPOFEM_PYTHON} ${CMAKE_SOURCE_DIR}/tests/compare/check_compare.py particles 1296)
+topofem_add_scene_test(active_fluid_compare_m2_from_snapshot ${CMAKE_SOURCE_DIR}/prm/compare_m2_from_snapshot.prm
+  CHECK ${TOPOFEM_PYTHON} ${CMAKE_SOURCE_DIR}/tests/compare/check_compare.py particles 2916
+        -- within ${B}/active_fluid_compare_m2_from_snapshot_gd36 polarity velocity pressure)
+set_tests_properties(active_fluid_compare_m2_from_snapshot PROPERTIES DEPENDS active_fluid_compare_m2_from_snapshot_gd36)
