@@ -622,8 +622,8 @@ namespace topofem
         double norm2 = 0;
         for (unsigned int c = 0; c < dim; ++c)
           norm2 += p[node[c]] * p[node[c]];
-        if (norm2 < 0.25)
-          continue; // a melted defect core (|p| < 1/2) is left as it is
+        if (norm2 < melted_core_length * melted_core_length)
+          continue; // a melted defect core is left as it is
         const double scale = 1 / std::sqrt(norm2);
         for (unsigned int c = 0; c < dim; ++c)
           p[node[c]] *= scale;
@@ -1574,24 +1574,11 @@ namespace topofem
       stats.add("Polarity power", d.polarity_power);
       stats.add("Renormalisation energy change", renormalisation_change);
       stats.add("Stokes iterations", d.stokes_iterations);
-      stats.add("Min nodal |p|", [&] {
-        double m = std::numeric_limits<double>::max();
-        for (const auto &node : nodes)
-          {
-            if (field_constraints.is_constrained(node[0]))
-              continue; // hanging nodes interpolate their parents
-            double s = 0;
-            for (unsigned int c = 0; c < dim; ++c)
-              s += state[node[c]] * state[node[c]];
-            m = std::min(m, std::sqrt(s));
-          }
-        return Utilities::MPI::min(m, communicator);
-      }());
-      // Renormalisation leaves melted defect cores (|p| < 1/2) as they are;
-      // every other independent node is unit.
+      // Renormalisation leaves melted defect cores as they are; every other
+      // independent node is unit. Hanging nodes interpolate their parents.
       {
+        double       min_norm   = std::numeric_limits<double>::max(), off_unit = 0;
         unsigned int core_nodes = 0;
-        double       off_unit   = 0;
         for (const auto &node : nodes)
           {
             if (field_constraints.is_constrained(node[0]))
@@ -1599,11 +1586,14 @@ namespace topofem
             double s = 0;
             for (unsigned int c = 0; c < dim; ++c)
               s += state[node[c]] * state[node[c]];
-            if (s < 0.25)
+            const double norm = std::sqrt(s);
+            min_norm          = std::min(min_norm, norm);
+            if (norm < melted_core_length)
               ++core_nodes;
             else
-              off_unit = std::max(off_unit, std::abs(std::sqrt(s) - 1));
+              off_unit = std::max(off_unit, std::abs(norm - 1));
           }
+        stats.add("Min nodal |p|", Utilities::MPI::min(min_norm, communicator));
         stats.add("Core nodes", double(Utilities::MPI::sum(core_nodes, communicator)));
         stats.add("Max nodal ||p| - 1| outside cores", Utilities::MPI::max(off_unit, communicator));
       }

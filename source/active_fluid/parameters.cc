@@ -252,7 +252,7 @@ namespace topofem
         for (unsigned int d = 0; d < dim; ++d)
           p[d] = values[d];
         const double norm = p.norm();
-        return norm >= 0.5 ? p / norm : p;
+        return norm >= melted_core_length ? p / norm : p;
       }
     if (vector)
       {

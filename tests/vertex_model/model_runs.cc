@@ -96,10 +96,7 @@ namespace
       RunContext context(MPI_COMM_WORLD, dir);
       model->run(context);
     }
-    std::ifstream      in(dir / "frames/tissue_00001.vtp");
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
+    return text_of(dir / "frames/tissue_00001.vtp");
   }
 } // namespace
 

@@ -16,6 +16,10 @@
 
 namespace topofem
 {
+  // |p| below which a node counts as a melted defect core: renormalisation,
+  // file input and the |p| statistics leave such nodes as they are.
+  constexpr double melted_core_length = 0.5;
+
   // Material constants (physics.md §1 names).
   template <int dim>
   struct ActiveFluidPhysics
