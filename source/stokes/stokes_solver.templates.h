@@ -69,9 +69,9 @@ namespace topofem
           schur_iterations += control.last_step();
           dst.block(1) *= -1.0;
         }
-        TrilinosWrappers::MPI::Vector &rhs = rhs_u_init(src);
+        TrilinosWrappers::MPI::Vector &rhs = velocity_work_vector(rhs_u, src);
         rhs = src.block(0);
-        system.block(0, 1).vmult(tmp_u_init(src), dst.block(1));
+        system.block(0, 1).vmult(velocity_work_vector(tmp_u, src), dst.block(1));
         rhs.add(-1.0, tmp_u);
         if (cg_velocity_block)
           {
@@ -91,19 +91,13 @@ namespace topofem
       mutable unsigned int velocity_iterations = 0, schur_iterations = 0;
 
     private:
-      TrilinosWrappers::MPI::Vector &
-      tmp_u_init(const TrilinosWrappers::MPI::BlockVector &src) const
+      // Sized on first use: the block layout is known only from the first vector.
+      static TrilinosWrappers::MPI::Vector &
+      velocity_work_vector(TrilinosWrappers::MPI::Vector &work, const TrilinosWrappers::MPI::BlockVector &src)
       {
-        if (tmp_u.size() != src.block(0).size())
-          tmp_u.reinit(src.block(0));
-        return tmp_u;
-      }
-      TrilinosWrappers::MPI::Vector &
-      rhs_u_init(const TrilinosWrappers::MPI::BlockVector &src) const
-      {
-        if (rhs_u.size() != src.block(0).size())
-          rhs_u.reinit(src.block(0));
-        return rhs_u;
+        if (work.size() != src.block(0).size())
+          work.reinit(src.block(0));
+        return work;
       }
 
       const TrilinosWrappers::BlockSparseMatrix  &system;
