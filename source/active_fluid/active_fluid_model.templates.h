@@ -23,6 +23,7 @@
 #include <deal.II/numerics/vector_tools.h>
 
 #include <topofem/active_fluid/active_fluid_model.h>
+#include <topofem/active_fluid/defects.h>
 #include <topofem/active_fluid/parameters.h>
 #include <topofem/core/atomic_file.h>
 #include <topofem/core/checkpoint.h>
@@ -253,8 +254,8 @@ namespace topofem
     std::vector<Vector *>
     checkpointed_vectors();
 
-    double
-    count_defects(const Vector &p) const;
+    Defects<dim>
+    find_defects_of(const Vector &p, bool trace_lines) const;
     void
     write_output(double time, RunContext &context);
     void
@@ -1194,63 +1195,12 @@ namespace topofem
 
 
   template <int dim>
-  double
-  ActiveFluidModel<dim>::count_defects(const Vector &p) const
+  Defects<dim>
+  ActiveFluidModel<dim>::find_defects_of(const Vector &p, const bool trace_lines) const
   {
-    // 2D: cells around whose vertices the angle of p turns by +-2 pi (point
-    // defects). 3D: cell faces around whose vertices the projection of p onto
-    // the face's plane turns by +-2 pi (faces a line defect pierces; a
-    // straight line through n layers of cells pierces n + 1 faces normal to
-    // it). An interior (or periodic) face is seen from both sides and counts
-    // 1/2 from each; faces where p is nearly normal to the face (projection
-    // below |p|/2 at a vertex, or p = 0) have no planar winding and are skipped.
     Vector ghosted(owned_dofs, relevant_dofs, communicator);
     ghosted = p;
-    const unsigned int order[] = {0, 1, 3, 2}; // the vertices of a quadrilateral in cyclic order
-    auto               value   = [&](const auto &object, const unsigned int v) {
-      Tensor<1, dim> x;
-      for (unsigned int c = 0; c < dim; ++c)
-        x[c] = ghosted[object->vertex_dof_index(v, c)];
-      return x;
-    };
-    // The winding of p (projected onto span(e1, e2)) around a quadrilateral.
-    auto winding = [&](const auto &object, const Tensor<1, dim> &e1, const Tensor<1, dim> &e2) {
-      double total = 0, angles[4];
-      for (unsigned int k = 0; k < 4; ++k)
-        {
-          const Tensor<1, dim> x = value(object, order[k]);
-          const double         a = x * e1 + 0.0, b = x * e2 + 0.0; // + 0.0: no signed zeros in atan2
-          if (dim == 3 && (std::hypot(a, b) < 0.5 * x.norm() || x.norm() == 0))
-            return 0.0;
-          angles[k] = std::atan2(b, a);
-        }
-      for (unsigned int k = 0; k < 4; ++k)
-        total += std::remainder(angles[(k + 1) % 4] - angles[k], 2 * M_PI);
-      return total;
-    };
-    double count = 0;
-    for (const auto &cell : dof_handler->active_cell_iterators())
-      if (cell->is_locally_owned())
-        {
-          if constexpr (dim == 2)
-            {
-              Tensor<1, dim> e1, e2;
-              e1[0] = e2[1] = 1;
-              if (std::abs(winding(cell, e1, e2)) > M_PI)
-                count += 1;
-            }
-          else
-            for (const unsigned int f : cell->face_indices())
-              {
-                const auto           face = cell->face(f);
-                const Tensor<1, dim> t1 = face->vertex(1) - face->vertex(0), t2 = face->vertex(2) - face->vertex(0);
-                const Tensor<1, dim> e1 = t1 / t1.norm(), n = cross_product_3d(t1, t2);
-                const Tensor<1, dim> e2 = cross_product_3d(n, e1) / cross_product_3d(n, e1).norm();
-                if (std::abs(winding(face, e1, e2)) > M_PI)
-                  count += cell->at_boundary(f) && !cell->has_periodic_neighbor(f) ? 1.0 : 0.5;
-              }
-        }
-    return Utilities::MPI::sum(count, communicator);
+    return find_defects(*dof_handler, ghosted, trace_lines, communicator);
   }
 
 
@@ -1303,6 +1253,16 @@ namespace topofem
       }
     data_out.build_patches(*mapping, field_output.patch_subdivisions(prm.velocity_degree),
                            DataOut<dim>::curved_inner_cells);
+    if (field_output.wants("defects"))
+      {
+        const Defects<dim> defects = find_defects(*dof_handler, p, true, communicator);
+        std::ostringstream name;
+        name << "defects/defects-" << std::setw(5) << std::setfill('0') << field_output.frame_number()
+             << (dim == 2 ? ".txt" : ".vtp");
+        const std::filesystem::path file = context.output_path(name.str());
+        if (context.is_root())
+          write_defects(file, defects, t);
+      }
     field_output.write(data_out, t, context);
   }
 
@@ -1610,7 +1570,17 @@ namespace topofem
           stats.add("Polarity H1 error", d.polarity_h1_error);
         }
       if (prm.postprocessors.defects)
-        stats.add(dim == 2 ? "Defects" : "Defect line faces", count_defects(state));
+        {
+          const Defects<dim> defects = find_defects_of(state, true);
+          if constexpr (dim == 2)
+            stats.add("Defects", double(defects.points.size()));
+          else
+            {
+              stats.add("Defect line faces", defects.pierced_faces);
+              stats.add("Defect lines", double(defects.lines.size()));
+              stats.add("Defect line length", defects.line_length());
+            }
+        }
       stats.add("Cells", double(triangulation->n_global_active_cells()));
       stats.add("Wall time", wall_before + wall.wall_time());
       stats.end_row();

@@ -17,7 +17,7 @@ namespace topofem
 
   const std::string active_fluid_fields =
     "polarity|polarity magnitude|velocity|pressure|vorticity|strain rate|molecular field|"
-    "frank energy|partition";
+    "frank energy|partition|defects";
 
   void
   declare_active_fluid_parameters(ParameterHandler &prm)
@@ -168,8 +168,13 @@ namespace topofem
     prm.declare_entry("Count defects", "false", Patterns::Bool(),
                       "Each step, 2D: 'Defects', the cells around which p winds by +-2 pi (point "
                       "defects); 3D: 'Defect line faces', the cell faces around which the projection "
-                      "of p onto the face winds by +-2 pi (line defects: a straight line through n "
-                      "layers of cells pierces n + 1 faces).");
+                      "of p onto the face winds by +-2 pi (a straight line through n layers of cells "
+                      "pierces n + 1 faces; each face counts once, also on adaptive meshes), and the "
+                      "line defects traced through them: 'Defect lines' (connected curves, periodic "
+                      "images joined) and 'Defect line length' (the polylines through the piercing "
+                      "points, the zeros of the interpolated projection of p). The output field "
+                      "'defects' writes the positions with each frame (defects/defects-N.txt: x, y, "
+                      "charge; 3D defects/defects-N.vtp: the lines).");
     prm.leave_subsection();
     prm.leave_subsection();
   }

@@ -186,9 +186,36 @@ add_test(NAME active_fluid_restart COMMAND ${S}/restart.sh $<TARGET_FILE:topofem
 add_test(NAME active_fluid_restart_mpi2
          COMMAND ${S}/restart.sh $<TARGET_FILE:topofem> ${B}/restart_mpi2 ${S} mpirun --allow-run-as-root --oversubscribe -np 2)
 
-# 3D line defects: two straight lines through 4 layers of cells pierce 2 x 5 faces.
+# 3D line defects: two straight lines through 4 layers of cells pierce 2 x 5
+# faces and are traced as 2 lines of length 0.5 each (exact: the field does not
+# depend on z, so the piercing points of all layers lie on one vertical).
 topofem_add_scene_test(active_fluid_defect_lines_3d ${S}/defect_lines_3d.prm
-  CHECK sh -c "${TABLE_SH} 'Defect line faces' --min 10 --max 10")
+  CHECK sh -c "${TABLE_SH} 'Defect line faces' --min 10 --max 10 && ${TABLE_SH} 'Defect lines' --min 2 --max 2 && ${TABLE_SH} 'Defect line length' --min 0.999999999999 --max 1.000000000001")
+# Tracing (defects.h): the lines close through periodic faces (2 loops, 2 x 4
+# distinct faces); adaptive meshes count each face once (integers) and keep the
+# curves whole across faces with hanging children; a tilted line's traced length
+# converges (error O(h): the piercing points are zeros of the interpolated,
+# normalised field, measured 0.054 and 0.010 at h_z = 0.125 and 0.0625, bound
+# h_z/2); a line leaving through a periodic face is joined with its image.
+set(LINES ${TOPOFEM_PYTHON} ${S}/check_defect_lines.py .)
+topofem_shell_words(LINES_SH ${LINES})
+topofem_add_scene_test(active_fluid_defect_lines_periodic_3d ${S}/defect_lines_periodic_3d.prm
+  CHECK sh -c "${TABLE_SH} 'Defect line faces' --min 8 --max 8 && ${LINES_SH} --lines 2 --closed 2 --pieces 2 --length 1")
+topofem_add_scene_test(active_fluid_defect_lines_adaptive_3d ${S}/defect_lines_adaptive_3d.prm
+  CHECK sh -c "${TABLE_SH} 'Defect line faces' --integer && ${TABLE_SH} Cells --min 65 --rows 1 && ${LINES_SH} --frame 2 --lines 2 --closed 2 --length 1")
+topofem_add_scene_test(active_fluid_defect_line_tilted_adaptive_3d ${S}/defect_line_tilted_adaptive_3d.prm
+  CHECK sh -c "${TABLE_SH} 'Defect line faces' --integer && ${TABLE_SH} Cells --min 65 --rows 1 && ${TABLE_SH} 'Defect lines' --min 1 --max 1")
+foreach(level_and_half_h 2:0.0625 3:0.03125)
+  string(REPLACE ":" ";" level_and_half_h ${level_and_half_h})
+  list(GET level_and_half_h 0 level)
+  list(GET level_and_half_h 1 half_h)
+  topofem_add_scene_test(active_fluid_defect_line_tilted_3d_level${level} ${S}/defect_line_tilted_3d_level${level}.prm
+    CHECK ${LINES} --lines 1 --closed 0 --length 0.7071067811865476 --tolerance ${half_h})
+endforeach()
+foreach(nproc 1 2)
+  topofem_add_scene_test(active_fluid_defect_lines_tilted_periodic_3d_np${nproc} ${S}/defect_lines_tilted_periodic_3d.prm
+    NPROC ${nproc} CHECK ${LINES} --lines 2 --closed 0 --pieces 3 --length 1.4142135623730951 --tolerance 0.0625)
+endforeach()
 
 # TopoFEM started from TopoSPAM's M2 frame 1 and compared with its frame 4
 # (issue 6): from the same state, the Gd = 54 frames differ from TopoFEM less

@@ -40,6 +40,13 @@ namespace topofem
       return format != "none" && !fields.empty();
     }
 
+    // The number of the next frame (files a model writes next to it carry it).
+    unsigned int
+    frame_number() const
+    {
+      return frame;
+    }
+
     // Writes one frame of `data_out` (patches already built) at `time`.
     void
     write(dealii::DataOut<dim> &data_out, double time, RunContext &context);
