@@ -212,6 +212,10 @@ foreach(level_and_half_h 2:0.0625 3:0.03125)
   topofem_add_scene_test(active_fluid_defect_line_tilted_3d_level${level} ${S}/defect_line_tilted_3d_level${level}.prm
     CHECK ${LINES} --lines 1 --closed 0 --length 0.7071067811865476 --tolerance ${half_h})
 endforeach()
+# 2D positions: the aster and antivortex found with their charges, 0.11 from the
+# true positions at h = 1.25 (asserted within h/2).
+topofem_add_scene_test(active_fluid_defect_points_2d ${S}/defect_points_2d.prm
+  CHECK ${LINES} --points "3.1 5.1 1, 6.9 5.1 -1" --within 0.625)
 foreach(nproc 1 2)
   topofem_add_scene_test(active_fluid_defect_lines_tilted_periodic_3d_np${nproc} ${S}/defect_lines_tilted_periodic_3d.prm
     NPROC ${nproc} CHECK ${LINES} --lines 2 --closed 0 --pieces 3 --length 1.4142135623730951 --tolerance 0.0625)

@@ -1,12 +1,16 @@
 #!/usr/bin/python3
-"""Asserts properties of the 3D defect lines a run wrote (defects/defects-N.vtp).
+"""Asserts properties of the defects a run wrote with the output field 'defects'.
 
   check_defect_lines.py RUN_DIR [--frame N] [--lines N] [--closed N] [--pieces N]
                         [--length L --tolerance T]
+  check_defect_lines.py RUN_DIR [--frame N] --points "x y charge, ..." --within D
 
+3D (defects/defects-N.vtp):
 --lines: number of lines; --closed: how many of them are loops; --pieces: number of
 polylines (a line crossing a periodic boundary continues in a new piece);
 --length: total length of the lines within --tolerance (absolute).
+2D (defects/defects-N.txt): exactly the listed point defects, each found within
+distance D of its position with its charge.
 """
 import argparse
 import math
@@ -22,7 +26,22 @@ parser.add_argument("--closed", type=int)
 parser.add_argument("--pieces", type=int)
 parser.add_argument("--length", type=float)
 parser.add_argument("--tolerance", type=float, default=1e-12)
+parser.add_argument("--points")
+parser.add_argument("--within", type=float)
 a = parser.parse_args()
+
+if a.points is not None:
+    file = pathlib.Path(a.run) / "defects" / f"defects-{a.frame:05d}.txt"
+    found = [[float(v) for v in line.split()] for line in open(file) if line.strip() and not line.startswith("#")]
+    expected = [[float(v) for v in p.split()] for p in a.points.split(",")]
+    print(f"{file}: {found}")
+    failures = [] if len(found) == len(expected) else [f"{len(found)} defects, expected {len(expected)}"]
+    for x, y, charge in expected:
+        if not any(math.dist((x, y), f[:2]) <= a.within and f[2] == charge for f in found):
+            failures.append(f"no defect of charge {charge:+g} within {a.within} of ({x}, {y})")
+    for f in failures:
+        print("FAIL:", f)
+    sys.exit(1 if failures else 0)
 
 file = pathlib.Path(a.run) / "defects" / f"defects-{a.frame:05d}.vtp"
 piece = ET.parse(file).getroot().find("PolyData/Piece")
