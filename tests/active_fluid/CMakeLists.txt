@@ -212,6 +212,10 @@ foreach(level_and_half_h 2:0.0625 3:0.03125)
   topofem_add_scene_test(active_fluid_defect_line_tilted_3d_level${level} ${S}/defect_line_tilted_3d_level${level}.prm
     CHECK ${LINES} --lines 1 --closed 0 --length 0.7071067811865476 --tolerance ${half_h})
 endforeach()
+# A9: the tilted aster in the cylinder escapes into the third dimension; F per
+# unit height ends at 3 pi K (measured 6.8e-5 off at level 1; allowed 1e-3).
+topofem_add_scene_test(active_fluid_a9_escape_cylinder ${S}/a9_escape_cylinder.prm
+  CHECK ${CHECK} escaped-radial --tolerance 1e-3)
 # 2D positions: the aster and antivortex found with their charges, 0.11 from the
 # true positions at h = 1.25 (asserted within h/2).
 topofem_add_scene_test(active_fluid_defect_points_2d ${S}/defect_points_2d.prm

@@ -28,6 +28,11 @@ so a scene's parameters can change without touching the check.
                             E4: successive differences of the final Frank energy (per unit height
                             in 3D) against pi K ln(h_coarse/h_fine); the finest within r, and
                             closer than the one before; every statistic finite
+  escaped-radial --tolerance r
+                            A9: the final Frank energy per unit height against 3 pi K, the escaped
+                            radial structure of a cylinder with radial anchoring (one constant:
+                            p = sin chi e_r + cos chi e_z, tan(chi/2) = r/R); F never increases until
+                            within 1e-6 of its final value; the final state has |p| = 1 at every node
   snapshot-order OTHER_RUN --min q
                             initial p interpolated from TopoSPAM frames (Gd from the file names):
                             the t = 0 Polarity error of this (finer) frame against OTHER_RUN's; the
@@ -282,6 +287,27 @@ def main():
             ok = ok and finite
         print(f"all statistics finite: {ok}; allowed deviation {a.tolerance}, decreasing under refinement")
         ok = ok and deviations[-1] <= a.tolerance and all(b < c for b, c in zip(deviations[1:], deviations))
+    elif a.check == "escaped-radial":
+        K = P["Ks"]
+        if not (P["Kb"] == K and P["Kt"] == K and P["dim"] == 3):
+            parser.error("escaped-radial needs 3D and one Frank constant")
+        s = read_statistics(os.path.join(a.run, "statistics"))
+        finite, unit = finite_and_unit(s)
+        F = s["Frank energy"]
+        per_height = F[-1] / P["cylinder height"]
+        deviation = abs(per_height / (3 * math.pi * K) - 1)
+        # Descent, except on the converged floor (within 1e-6 of the final F), where the
+        # nodal renormalisation moves F by ~1e-8 either way.
+        rises = np.diff(F) / F[:-1]
+        away = (F[:-1] - F[-1]) / F[-1] > 1e-6
+        rise = np.max(rises[away], initial=0)
+        floor = np.max(rises[~away], initial=0)
+        print(f"F per unit height {F[0] / P['cylinder height']:.8g} -> {per_height:.8g}, 3 pi K = "
+              f"{3 * math.pi * K:.8g}: relative deviation {deviation:.3g} (allowed {a.tolerance}); "
+              f"largest relative rise of F per step {rise:.3g} before the final 1e-6, {floor:.3g} after; "
+              f"final min nodal |p| {s['Min nodal |p|'][-1]:.12g}, core nodes {int(s['Core nodes'][-1])}; "
+              f"all finite: {finite}")
+        ok = finite and deviation <= a.tolerance and rise <= 1e-12 and s["Min nodal |p|"][-1] >= 1 - 1e-9
     elif a.check == "rejects-or-fixed":
         s = read_statistics(os.path.join(a.run, "statistics"))
         finite, unit = finite_and_unit(s)
