@@ -1,5 +1,6 @@
 #include <deal.II/base/mpi.h>
 
+#include <topofem/compare/cell_statistics.h>
 #include <topofem/compare/compare_model.h>
 #include <topofem/compare/fem_snapshot.h>
 #include <topofem/compare/metrics.h>
@@ -15,6 +16,8 @@
 #include <vtkPolyData.h>
 #include <vtkSmartPointer.h>
 #include <vtkXMLPolyDataWriter.h>
+
+#include <deal.II/base/patterns.h>
 
 #include <cmath>
 #include <cstdlib>
@@ -55,6 +58,25 @@ namespace topofem::compare
             parts.push_back(part);
         }
       return parts;
+    }
+
+    // The whole text as a number, or nothing.
+    std::optional<double>
+    parse_number(const std::string &text)
+    {
+      std::size_t used = 0;
+      double      x    = 0;
+      try
+        {
+          x = std::stod(text, &used);
+        }
+      catch (const std::exception &)
+        {
+          return std::nullopt;
+        }
+      if (used == 0 || used != text.size())
+        return std::nullopt;
+      return x;
     }
 
     // The parameters of a scene run by the comparison: the same top level as
@@ -99,6 +121,43 @@ namespace topofem::compare
       frame.fields[spec] = std::move(sum);
     }
 
+    // A named point array for write_point_arrays: n_components values per point.
+    struct PointArray
+    {
+      std::string                name;
+      unsigned int               n_components;
+      const std::vector<double> *values;
+    };
+
+    // Points with their arrays as binary VTK XML PolyData (for ParaView).
+    void
+    write_point_arrays(const std::filesystem::path       &file,
+                       const std::vector<dealii::Point<3>> &points,
+                       const std::vector<PointArray>     &arrays)
+    {
+      auto poly = vtkSmartPointer<vtkPolyData>::New();
+      auto xyz  = vtkSmartPointer<vtkPoints>::New();
+      xyz->SetDataTypeToDouble();
+      for (const auto &x : points)
+        xyz->InsertNextPoint(x[0], x[1], x[2]);
+      poly->SetPoints(xyz);
+      for (const PointArray &a : arrays)
+        {
+          auto array = vtkSmartPointer<vtkDoubleArray>::New();
+          array->SetName(a.name.c_str());
+          array->SetNumberOfComponents(a.n_components);
+          for (std::size_t j = 0; j < points.size(); ++j)
+            array->InsertNextTuple(&(*a.values)[j * a.n_components]);
+          poly->GetPointData()->AddArray(array);
+        }
+      auto writer = vtkSmartPointer<vtkXMLPolyDataWriter>::New();
+      writer->SetFileName(file.c_str());
+      writer->SetInputData(poly);
+      writer->SetDataModeToBinary();
+      if (writer->Write() != 1)
+        throw std::runtime_error("cannot write " + file.string());
+    }
+
     struct FieldPair
     {
       std::string fem, meshfree;
@@ -110,6 +169,43 @@ namespace topofem::compare
   declare_parameters(dealii::ParameterHandler &prm)
   {
     prm.enter_subsection(section);
+    prm.declare_entry("Mode", "fields", Selection("fields|cell statistics"),
+                      "'fields': the FEM fields at the meshfree particles ('Fields'). 'cell statistics': two "
+                      "vertex-model frames (cells as polygons of junctions: TopoSPAM's .json, TopoFEM's tissue "
+                      ".vtp or its tissue.pvd at the meshfree time), compared by what both define whatever "
+                      "their cell networks ('Cell statistics'); the FEM side is 'FEM/File' (any 'Source').");
+    prm.enter_subsection("Cell statistics");
+    prm.declare_entry("Statistics", "area, perimeter, shape index, neighbours, polarity order, rotational order, radius",
+                      dealii::Patterns::MultipleSelection(
+                        "area|perimeter|shape index|neighbours|polarity order|rotational order|radius|energy"),
+                      "What to compare. Distributions over the cells (area, perimeter, shape index P/sqrt(A), "
+                      "neighbours = sides): their quantile functions (relative L2 = 2-Wasserstein distance / rms, "
+                      "max difference), with each frame's mean and std. Numbers of the frame (relative and "
+                      "absolute difference): polarity order (mean p_a . p_b over bonds), rotational order "
+                      "(|sum n_a x p_a| / Nc), radius (mean distance of the junctions from the fitted sphere's "
+                      "centre), energy (the work function, 'Energy'). p is normalised (TopoSPAM's |p| = 1 is soft).");
+    prm.declare_entry("Cell area", "fan", Selection("fan|polygon|spherical"),
+                      "The cell area of 'area' and 'shape index': 'fan' (flat fan triangles about the junction "
+                      "mean, TopoFEM's default), 'polygon' (length of the vector area), 'spherical' (the geodesic "
+                      "polygon on the fitted sphere; the cells' areas sum to 4 pi R^2 exactly).");
+    prm.declare_entry("Polarity field", "auto", Anything(),
+                      "The cell field of the polarity in both frames; 'auto': cells_polarity (TopoSPAM) or "
+                      "polarity (TopoFEM).");
+    prm.declare_entry("Shapes", "none", Selection("none|cell centres by index|junctions by index"),
+                      "Also compare the frames node by node as shapes, after the rigid motion (Kabsch) that best "
+                      "maps the meshfree points onto the FEM ones: the cell centres (cells keep their index "
+                      "through T1 transitions, so two runs from the same input file can be compared) or the "
+                      "junctions (the same network, e.g. a frame and a moved copy). Reported as the row "
+                      "'cell centres' / 'junctions' with the rotation and translation; difference.vtp.");
+    prm.enter_subsection("Energy");
+    prm.declare_entry("Area stiffness", "1", Double(0), "K of W = sum [K/2 (A - A0)^2 + Gamma/2 P^2] + Lambda sum l.");
+    prm.declare_entry("Preferred area", "1", Double(0), "A0.");
+    prm.declare_entry("Bond tension", "0", Double(), "Lambda (TopoSPAM's forces use 2 x its bond_Tension).");
+    prm.declare_entry("Perimeter stiffness", "0", Double(0), "Gamma.");
+    prm.declare_entry("Cell area", "fan", Selection("fan|polygon|spherical"),
+                      "The area in W (TopoFEM's vertex model: fan, or polygon).");
+    prm.leave_subsection();
+    prm.leave_subsection();
     prm.enter_subsection("Meshfree");
     prm.declare_entry("File", "", Anything(),
                       "The meshfree frame: VTK XML PolyData (.vtp, or .pvtp with its pieces; ASCII, "
@@ -167,8 +263,19 @@ namespace topofem::compare
                       "after the rigid motion (translation, rotation) that best maps the meshfree positions "
                       "onto the other frame's (Kabsch), reported as the field 'positions'.");
     prm.declare_entry("Maps", "true", Bool(),
-                      "Draw maps/<field>.png (meshfree, FEM, difference side by side; 2D) with "
-                      "/usr/bin/python3 and matplotlib; the script is copied into the output directory.");
+                      "Draw maps/<field>.png (meshfree, FEM, difference side by side; a 3D cloud on a planar "
+                      "slice, 'Map slice ...'; vectors as their magnitude with in-plane arrows) and, for cell "
+                      "statistics, maps/cell_statistics.png (histograms) with /usr/bin/python3 and matplotlib; the "
+                      "script is copied into the output directory.");
+    prm.declare_entry("Map slice normal", "z", Selection("x|y|z"),
+                      "3D maps: the slice is the plane normal to this axis (in-plane axes: y, z for x; z, x for "
+                      "y; x, y for z).");
+    prm.declare_entry("Map slice position", "mid", Anything(),
+                      "3D maps: the plane's coordinate along the normal, or 'mid': through the particle closest "
+                      "to the middle of the cloud's extent.");
+    prm.declare_entry("Map slice thickness", "auto", Anything(),
+                      "3D maps: the particles within half of this of the plane are shown; 'auto': the particle "
+                      "spacing (median distance to the nearest distinct neighbour: one layer of a lattice).");
     prm.leave_subsection();
   }
 
@@ -203,6 +310,16 @@ namespace topofem::compare
       run_scene(RunContext &context);
       void
       write_outputs(const Sampled &sampled, RunContext &context) const;
+      void
+      parse_fields(dealii::ParameterHandler &prm);
+      void
+      parse_cell_statistics(dealii::ParameterHandler &prm);
+      ParticleData
+      read_cell_frame(const std::filesystem::path &file) const;
+      void
+      run_cell_statistics(RunContext &context);
+      void
+      draw_maps(RunContext &context) const;
 
       ParticleData           meshfree;
       double                 time = 0;
@@ -215,7 +332,15 @@ namespace topofem::compare
       bool                   match_by_index = false;
       bool                   rigid_motion   = false;
       bool                   maps           = true;
+      std::array<std::string, 3> map_slice; // normal, position, thickness
       std::vector<FieldPair> fields;
+
+      // Mode 'cell statistics'.
+      bool                     cell_mode = false;
+      CellStatisticsOptions    cell_options;
+      std::vector<std::string> cell_quantities;
+      std::string              shapes = "none";
+      CellFrameStatistics      meshfree_cells;
 
       // Source 'scene': the scene, parsed up front so that its errors stop the run before anything is written.
       std::unique_ptr<dealii::ParameterHandler> scene_prm;
@@ -260,20 +385,10 @@ namespace topofem::compare
                                             " carries no time (no TimeValue array): set the frame's time here");
           time = *meshfree.time;
         }
+      else if (const auto t = parse_number(time_entry))
+        time = *t;
       else
-        {
-          std::size_t used = 0;
-          try
-            {
-              time = std::stod(time_entry, &used);
-            }
-          catch (const std::exception &)
-            {
-              used = 0;
-            }
-          if (used == 0 || used != time_entry.size())
-            throw InputError(mf + "Time", "'" + time_entry + "' is neither 'file' nor a number");
-        }
+        throw InputError(mf + "Time", "'" + time_entry + "' is neither 'file' nor a number");
       prm.leave_subsection();
 
       prm.enter_subsection("FEM");
@@ -291,6 +406,76 @@ namespace topofem::compare
                         (source == "scene" && result_ext != ".pvd" && result_ext != ".pvtu" && result_ext != ".vtu");
       prm.leave_subsection();
 
+      cell_mode = prm.get("Mode") == "cell statistics";
+      maps      = prm.get_bool("Maps");
+      map_slice = {prm.get("Map slice normal"), prm.get("Map slice position"), prm.get("Map slice thickness")};
+      for (const auto &[entry, word] : {std::pair{"Map slice position", "mid"}, std::pair{"Map slice thickness", "auto"}})
+        if (const std::string value = prm.get(entry); value != word)
+          {
+            const auto x = parse_number(value);
+            if (!x || (word == std::string("auto") && !(*x > 0)))
+              throw InputError(section + "/" + entry, "'" + value + "' is neither '" + word + "' nor a " +
+                                                         (word == std::string("auto") ? "positive " : "") + "number");
+          }
+      if (cell_mode)
+        parse_cell_statistics(prm);
+      else
+        parse_fields(prm);
+      prm.leave_subsection();
+
+
+      if (source == "scene")
+        {
+          scene_prm = std::make_unique<dealii::ParameterHandler>();
+          declare_scene_parameters(*scene_prm);
+          SceneFile scene;
+          try
+            {
+              scene.read(fem_file, *scene_prm);
+              const std::string model = scene_prm->get("Model");
+              if (model == "compare")
+                throw InputError("Model", "a comparison cannot run another comparison");
+              if (scene_prm->get_integer("Dimension") != dim)
+                throw InputError("Dimension", "the scene is " + scene_prm->get("Dimension") +
+                                                "D, the comparison " + std::to_string(dim) + "D");
+              scene_output = std::filesystem::path(output_directory) / "fem_run";
+              scene_prm->set("Output directory", scene_output.string());
+              scene_model = ModelRegistry::create(model, dim);
+              scene_model->parse_parameters(*scene_prm);
+            }
+          catch (const InputError &e)
+            {
+              const std::string message = e.what();
+              const std::string where =
+                e.entry_path.empty() || message.find(".prm:") != std::string::npos ?
+                  message :
+                  scene.where(e.entry_path) + "entry '" + e.entry_path + "': " + message;
+              // "x.prm:5:" would make the front end take the message as located already.
+              throw InputError(fe + "File",
+                               "in the scene it names: " +
+                                 std::regex_replace(where, std::regex(R"(\.prm:([0-9]+):)"), ".prm, line $1:"));
+            }
+        }
+      else if (source == "output" && !cell_mode)
+        {
+          // Read now, so that a wrong file or a missing frame stops the run before anything is written.
+          try
+            {
+              FemSnapshot<dim> check(fem_file, time, time_tolerance);
+              for (const auto &f : fields)
+                check.field(f.fem);
+            }
+          catch (const DataError &e)
+            {
+              throw InputError(fe + "File", e.what());
+            }
+        }
+    }
+
+    template <int dim>
+    void
+    CompareModel<dim>::parse_fields(dealii::ParameterHandler &prm)
+    {
       const auto constant = split(prm.get("Up to a constant"), ','), sign = split(prm.get("Up to sign"), ',');
       for (const std::string &pair : split(prm.get("Fields"), ';'))
         {
@@ -325,55 +510,70 @@ namespace topofem::compare
                          "particle file) matched 'by index' (the same particles in both frames)");
       if (fields.empty() && !rigid_motion)
         throw InputError(section + "/Fields", "no field to compare");
-      maps = prm.get_bool("Maps");
-      prm.leave_subsection();
+    }
 
-      if (source == "scene")
+    template <int dim>
+    void
+    CompareModel<dim>::parse_cell_statistics(dealii::ParameterHandler &prm)
+    {
+      const std::string entry = section + "/Cell statistics/";
+      auto measure = [](const std::string &name) {
+        return name == "fan" ? CellAreaMeasure::fan : name == "polygon" ? CellAreaMeasure::polygon : CellAreaMeasure::spherical;
+      };
+      prm.enter_subsection("Cell statistics");
+      cell_quantities             = split(prm.get("Statistics"), ',');
+      cell_options.area           = measure(prm.get("Cell area"));
+      cell_options.polarity_field = prm.get("Polarity field");
+      shapes                      = prm.get("Shapes");
+      prm.enter_subsection("Energy");
+      cell_options.area_stiffness      = prm.get_double("Area stiffness");
+      cell_options.preferred_area      = prm.get_double("Preferred area");
+      cell_options.bond_tension        = prm.get_double("Bond tension");
+      cell_options.perimeter_stiffness = prm.get_double("Perimeter stiffness");
+      cell_options.energy_area         = measure(prm.get("Cell area"));
+      prm.leave_subsection();
+      prm.leave_subsection();
+      if (prm.get_bool("Remove rigid motion"))
+        throw InputError(section + "/Remove rigid motion",
+                         "is for 'Mode = fields'; with cell statistics, 'Cell statistics/Shapes' compares shapes");
+      if (cell_quantities.empty() && shapes == "none")
+        throw InputError(entry + "Statistics", "nothing to compare (and 'Shapes = none')");
+      const bool needs_polarity =
+        std::any_of(cell_quantities.begin(), cell_quantities.end(), [](const std::string &q) {
+          return q == "polarity order" || q == "rotational order";
+        });
+      try
         {
-          scene_prm = std::make_unique<dealii::ParameterHandler>();
-          declare_scene_parameters(*scene_prm);
-          SceneFile scene;
-          try
-            {
-              scene.read(fem_file, *scene_prm);
-              const std::string model = scene_prm->get("Model");
-              if (model == "compare")
-                throw InputError("Model", "a comparison cannot run another comparison");
-              if (scene_prm->get_integer("Dimension") != dim)
-                throw InputError("Dimension", "the scene is " + scene_prm->get("Dimension") +
-                                                "D, the comparison " + std::to_string(dim) + "D");
-              scene_output = std::filesystem::path(output_directory) / "fem_run";
-              scene_prm->set("Output directory", scene_output.string());
-              scene_model = ModelRegistry::create(model, dim);
-              scene_model->parse_parameters(*scene_prm);
-            }
-          catch (const InputError &e)
-            {
-              const std::string message = e.what();
-              const std::string where =
-                e.entry_path.empty() || message.find(".prm:") != std::string::npos ?
-                  message :
-                  scene.where(e.entry_path) + "entry '" + e.entry_path + "': " + message;
-              // "x.prm:5:" would make the front end take the message as located already.
-              throw InputError(fe + "File",
-                               "in the scene it names: " +
-                                 std::regex_replace(where, std::regex(R"(\.prm:([0-9]+):)"), ".prm, line $1:"));
-            }
+          meshfree_cells = cell_statistics(meshfree, cell_options);
         }
-      else if (source == "output")
+      catch (const DataError &e)
         {
-          // Read now, so that a wrong file or a missing frame stops the run before anything is written.
-          try
-            {
-              FemSnapshot<dim> check(fem_file, time, time_tolerance);
-              for (const auto &f : fields)
-                check.field(f.fem);
-            }
-          catch (const DataError &e)
-            {
-              throw InputError(fe + "File", e.what());
-            }
+          throw InputError(section + "/Meshfree/File", e.what());
         }
+      if (needs_polarity && !meshfree_cells.polarity_order)
+        throw InputError(entry + "Polarity field",
+                         meshfree.source + ": no polarity ('auto' looks for the cell fields cells_polarity and "
+                                           "polarity); name it here or leave the polarity and rotational order out");
+      // A FEM frame that is already there is checked now, before anything is written.
+      if (source != "scene")
+        try
+          {
+            if (needs_polarity && !cell_statistics(read_cell_frame(fem_file), cell_options).polarity_order)
+              throw DataError(fem_file.string() + ": no polarity cell field (see 'Cell statistics/Polarity field')");
+          }
+        catch (const DataError &e)
+          {
+            throw InputError(section + "/FEM/File", e.what());
+          }
+    }
+
+    template <int dim>
+    ParticleData
+    CompareModel<dim>::read_cell_frame(const std::filesystem::path &file) const
+    {
+      if (lower_case_extension(file) == ".pvd")
+        return read_meshfree(pvd_frame(file, time, time_tolerance).second);
+      return read_meshfree(file);
     }
 
     template <int dim>
@@ -542,6 +742,8 @@ namespace topofem::compare
     void
     CompareModel<dim>::run(RunContext &context)
     {
+      if (cell_mode)
+        return run_cell_statistics(context);
       if (source == "scene")
         run_scene(context);
       Sampled sampled;
@@ -641,29 +843,21 @@ namespace topofem::compare
     CompareModel<dim>::write_outputs(const Sampled &, RunContext &context) const
     {
       // difference.vtp: the compared particles with both fields and their difference.
-      auto poly   = vtkSmartPointer<vtkPolyData>::New();
-      auto points = vtkSmartPointer<vtkPoints>::New();
-      points->SetDataTypeToDouble();
+      std::vector<dealii::Point<3>> points;
+      std::vector<PointArray>       arrays;
       for (std::size_t i : compared_particles)
-        points->InsertNextPoint(meshfree.points[i][0], meshfree.points[i][1], meshfree.points[i][2]);
-      poly->SetPoints(points);
+        points.push_back(meshfree.points[i]);
+      for (const Result &r : results)
+        for (const char *kind : {"meshfree", "fem", "difference"})
+          arrays.push_back({std::string(kind) + " " + r.fem, r.n_components,
+                            kind[0] == 'm' ? &r.meshfree_values : kind[0] == 'f' ? &r.fem_values : &r.difference_values});
+      write_point_arrays(context.output_path("difference.vtp"), points, arrays);
       std::ofstream csv(context.output_path("particles.csv"));
       csv << std::setprecision(10) << "x,y,z";
       for (const Result &r : results)
         for (const char *kind : {"meshfree", "fem", "difference"})
-          {
-            auto array = vtkSmartPointer<vtkDoubleArray>::New();
-            array->SetName((std::string(kind) + " " + r.fem).c_str());
-            array->SetNumberOfComponents(r.n_components);
-            const std::vector<double> &v = kind[0] == 'm' ? r.meshfree_values :
-                                           kind[0] == 'f' ? r.fem_values :
-                                                            r.difference_values;
-            for (std::size_t j = 0; j < compared_particles.size(); ++j)
-              array->InsertNextTuple(&v[j * r.n_components]);
-            poly->GetPointData()->AddArray(array);
-            for (unsigned int c = 0; c < r.n_components; ++c)
-              csv << "," << kind << ":" << r.fem << ":" << c;
-          }
+          for (unsigned int c = 0; c < r.n_components; ++c)
+            csv << "," << kind << ":" << r.fem << ":" << c;
       csv << "\n";
       for (std::size_t j = 0; j < compared_particles.size(); ++j)
         {
@@ -676,14 +870,156 @@ namespace topofem::compare
           csv << "\n";
         }
       csv.close();
-      auto writer = vtkSmartPointer<vtkXMLPolyDataWriter>::New();
-      writer->SetFileName(context.output_path("difference.vtp").c_str());
-      writer->SetInputData(poly);
-      writer->SetDataModeToBinary();
-      if (writer->Write() != 1)
-        throw std::runtime_error("cannot write " + context.output_path("difference.vtp").string());
+      draw_maps(context);
+    }
 
-      if (!maps || dim != 2)
+    template <int dim>
+    void
+    CompareModel<dim>::run_cell_statistics(RunContext &context)
+    {
+      if (source == "scene")
+        run_scene(context);
+      ParticleData        other;
+      CellFrameStatistics fem_cells;
+      try
+        {
+          other     = read_cell_frame(fem_file);
+          fem_cells = cell_statistics(other, cell_options);
+        }
+      catch (const DataError &e)
+        {
+          throw InputError(section + "/FEM/File", e.what());
+        }
+      const CellFrameStatistics &mf = meshfree_cells;
+      context.log() << "Compare: cell statistics of " << meshfree.source << " (" << meshfree.polygons.size()
+                    << " cells, " << meshfree.size() << " junctions, t = " << time << ") against " << other.source
+                    << " (" << other.polygons.size() << " cells, " << other.size() << " junctions)" << std::endl;
+
+      Statistics &stats = context.statistics();
+      context.log() << "  statistic          cells   relative diff   max |diff|      meshfree         FEM" << std::endl;
+      auto row = [&](const std::string &name, std::size_t n, double relative, double max_abs, double max_relative,
+                     double mean_a, double mean_b, std::optional<double> std_a, std::optional<double> std_b) {
+        stats.add("Field", name);
+        stats.add("Meshfree field", "cells");
+        stats.add("Time", time);
+        stats.add("Particles", double(n));
+        stats.add("Relative L2 difference", relative);
+        stats.add("Max difference", max_abs);
+        stats.add("Max relative difference", max_relative);
+        stats.add("Meshfree mean", mean_a);
+        stats.add("FEM mean", mean_b);
+        if (std_a)
+          {
+            stats.add("Meshfree std", *std_a);
+            stats.add("FEM std", *std_b);
+          }
+        stats.add("Meshfree cells", double(meshfree.polygons.size()));
+        stats.add("FEM cells", double(other.polygons.size()));
+        context.log() << "  " << std::left << std::setw(16) << name << std::right << std::setw(8) << n
+                      << std::setw(16) << std::setprecision(5) << relative << std::setw(13) << max_abs
+                      << std::setw(14) << mean_a << std::setw(12) << mean_b << std::endl;
+      };
+      auto number = [&](const std::string &name, double a, double b) {
+        const double d = std::abs(a - b), relative = b != 0 ? d / std::abs(b) : (d > 0 ? INFINITY : 0.0);
+        row(name, meshfree.polygons.size(), relative, d, relative, a, b, std::nullopt, std::nullopt);
+        stats.end_row();
+      };
+      const std::map<std::string, std::pair<const std::vector<double> *, const std::vector<double> *>> samples = {
+        {"area", {&mf.area, &fem_cells.area}},
+        {"perimeter", {&mf.perimeter, &fem_cells.perimeter}},
+        {"shape index", {&mf.shape_index, &fem_cells.shape_index}},
+        {"neighbours", {&mf.neighbours, &fem_cells.neighbours}}};
+      for (const std::string &q : cell_quantities)
+        if (const auto it = samples.find(q); it != samples.end())
+          {
+            const DistributionDifference d = compare_distributions(*it->second.first, *it->second.second);
+            row(q, meshfree.polygons.size(), d.relative_l2, d.max_abs, d.max_relative, d.mean_a, d.mean_b, d.std_a,
+                d.std_b);
+            stats.end_row();
+          }
+        else if (q == "polarity order" || q == "rotational order")
+          {
+            const bool polarity = q == "polarity order";
+            const auto a = polarity ? mf.polarity_order : mf.rotational_order,
+                       b = polarity ? fem_cells.polarity_order : fem_cells.rotational_order;
+            if (!b)
+              throw InputError(section + "/FEM/File",
+                               other.source + ": no polarity cell field (see 'Cell statistics/Polarity field')");
+            number(q, *a, *b);
+          }
+        else if (q == "radius")
+          {
+            row(q, meshfree.size(), std::abs(mf.radius - fem_cells.radius) / fem_cells.radius,
+                std::abs(mf.radius - fem_cells.radius), std::abs(mf.radius - fem_cells.radius) / fem_cells.radius,
+                mf.radius, fem_cells.radius, mf.radius_std, fem_cells.radius_std);
+            stats.end_row();
+          }
+        else if (q == "energy")
+          number(q, mf.energy, fem_cells.energy);
+
+      // Shapes node by node, after the best rigid motion of the meshfree points onto the FEM ones.
+      std::vector<dealii::Point<3>> aligned, fixed;
+      std::vector<double>           a_values, b_values, difference;
+      if (shapes != "none")
+        {
+          const bool by_cell = shapes == "cell centres by index";
+          aligned            = by_cell ? mf.cell_centres : meshfree.points;
+          fixed              = by_cell ? fem_cells.cell_centres : other.points;
+          if (aligned.size() != fixed.size())
+            throw InputError(section + "/Cell statistics/Shapes",
+                             "the frames have " + std::to_string(aligned.size()) + " and " +
+                               std::to_string(fixed.size()) + (by_cell ? " cells" : " junctions") +
+                               "; comparing them by index needs the same number");
+          const RigidMotion motion = remove_rigid_motion(aligned, fixed);
+          for (std::size_t i = 0; i < aligned.size(); ++i)
+            for (unsigned int c = 0; c < 3; ++c)
+              {
+                a_values.push_back(aligned[i][c]);
+                b_values.push_back(fixed[i][c]);
+              }
+          // Up to a constant: the norm is about the centroid (equal after the motion), not the origin.
+          const FieldDifference d = compare_fields(a_values, b_values, 3, {true, false}, &difference);
+          const dealii::Tensor<2, 3> &R     = motion.rotation;
+          const double                angle = std::acos(std::clamp((trace(R) - 1) / 2, -1.0, 1.0));
+          const dealii::Tensor<1, 3>  axis({R[2][1] - R[1][2], R[0][2] - R[2][0], R[1][0] - R[0][1]});
+          const std::string           name = by_cell ? "cell centres" : "junctions";
+          row(name, aligned.size(), d.relative_l2, d.max_abs, d.max_relative, 0, 0, std::nullopt, std::nullopt);
+          stats.add("Rotation angle", angle);
+          for (unsigned int c = 0; c < 3; ++c)
+            stats.add(std::string("Rotation axis ") + "xyz"[c], axis.norm() > 0 ? axis[c] / axis.norm() : 0.0);
+          for (unsigned int c = 0; c < 3; ++c)
+            stats.add(std::string("Translation ") + "xyz"[c], motion.translation[c]);
+          stats.end_row();
+          context.log() << "Compare: rigid motion removed: rotation by " << angle << " about " << axis
+                        << ", translation " << motion.translation << std::endl;
+        }
+      stats.flush();
+      if (!context.is_root())
+        return;
+      stats.write_csv(context.output_directory() / "statistics.csv");
+      std::ofstream cells(context.output_path("cells.csv"));
+      cells << std::setprecision(10) << "frame,cell,area,perimeter,shape index,neighbours\n";
+      for (const CellFrameStatistics *frame : {&mf, static_cast<const CellFrameStatistics *>(&fem_cells)})
+        for (std::size_t a = 0; a < frame->area.size(); ++a)
+          cells << (frame == &mf ? "meshfree" : "fem") << "," << a << "," << frame->area[a] << ","
+                << frame->perimeter[a] << "," << frame->shape_index[a] << "," << frame->neighbours[a] << "\n";
+      cells.close();
+      if (shapes != "none")
+        {
+          write_point_arrays(context.output_path("difference.vtp"), fixed,
+                             {{"meshfree positions", 3, &a_values},
+                              {"fem positions", 3, &b_values},
+                              {"difference positions", 3, &difference}});
+          context.set_main_result("difference.vtp");
+        }
+      draw_maps(context);
+    }
+
+    template <int dim>
+    void
+    CompareModel<dim>::draw_maps(RunContext &context) const
+    {
+      if (!maps)
         return;
       const std::filesystem::path script = context.output_path("compare_maps.py");
       std::filesystem::copy_file(std::filesystem::path(TOPOFEM_SOURCE_DIR) / "source/compare/compare_maps.py",
@@ -696,7 +1032,8 @@ namespace topofem::compare
           return;
         }
       const std::string command = "/usr/bin/python3 '" + script.string() + "' '" +
-                                  context.output_directory().string() + "' > '" +
+                                  context.output_directory().string() + "' " + map_slice[0] + " " + map_slice[1] +
+                                  " " + map_slice[2] + " > '" +
                                   context.output_path("maps.log").string() + "' 2>&1";
       if (std::system(command.c_str()) == 0)
         context.log() << "Compare: maps in " << context.output_path("maps").string() << "/" << std::endl;

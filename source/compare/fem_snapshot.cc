@@ -48,6 +48,28 @@ namespace topofem::compare
     return frames;
   }
 
+  std::pair<double, std::filesystem::path>
+  pvd_frame(const std::filesystem::path &file, const std::optional<double> time, const double time_tolerance)
+  {
+    const auto frames = read_pvd(file);
+    if (!time)
+      return frames.back();
+    auto chosen = frames.end();
+    for (auto f = frames.begin(); f != frames.end(); ++f)
+      if (std::abs(f->first - *time) <= time_tolerance &&
+          (chosen == frames.end() || std::abs(f->first - *time) < std::abs(chosen->first - *time)))
+        chosen = f;
+    if (chosen == frames.end())
+      {
+        std::string times;
+        for (const auto &f : frames)
+          times += (times.empty() ? "" : ", ") + std::to_string(f.first);
+        throw DataError(file.string() + ": no frame at t = " + std::to_string(*time) + " (within " +
+                        std::to_string(time_tolerance) + "); its frames are at t = " + times);
+      }
+    return *chosen;
+  }
+
   template <int dim>
   struct FemSnapshot<dim>::Tree
   {
@@ -87,26 +109,9 @@ namespace topofem::compare
     frame_file = file;
     if (lower_extension(file) == ".pvd")
       {
-        const auto frames = read_pvd(file);
-        auto       chosen = frames.end() - 1;
-        if (time)
-          {
-            chosen = frames.end();
-            for (auto f = frames.begin(); f != frames.end(); ++f)
-              if (std::abs(f->first - *time) <= time_tolerance &&
-                  (chosen == frames.end() || std::abs(f->first - *time) < std::abs(chosen->first - *time)))
-                chosen = f;
-            if (chosen == frames.end())
-              {
-                std::string times;
-                for (const auto &f : frames)
-                  times += (times.empty() ? "" : ", ") + std::to_string(f.first);
-                throw DataError(file.string() + ": no frame at t = " + std::to_string(*time) + " (within " +
-                                std::to_string(time_tolerance) + "); its frames are at t = " + times);
-              }
-          }
-        frame_file = chosen->second;
-        frame_time = chosen->first;
+        const auto chosen = pvd_frame(file, time, time_tolerance);
+        frame_file        = chosen.second;
+        frame_time        = chosen.first;
       }
 
     const std::string ext = lower_extension(frame_file);
@@ -162,7 +167,7 @@ namespace topofem::compare
         for (int d = 0; d < dim; ++d)
           nodes[i][d] = x[d];
       }
-    node_fields = internal::point_fields(grid->GetPointData(), n_points);
+    node_fields = internal::numeric_arrays(grid->GetPointData(), n_points);
 
     // Equidistant Lagrange basis of degree n, numbered lexicographically as
     // DataOut numbers a patch's nodes.

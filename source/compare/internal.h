@@ -4,6 +4,7 @@
 #include <vtkFieldData.h>
 #include <vtkLogger.h>
 #include <vtkOutputWindow.h>
+#include <vtkDataSetAttributes.h>
 #include <vtkPointData.h>
 #include <vtkSmartPointer.h>
 #include <vtkStringOutputWindow.h>
@@ -76,9 +77,9 @@ namespace topofem::compare::internal
     return text.str();
   }
 
-  // Every numeric point array of a VTK data set, by name.
+  // Every numeric array of a VTK data set's point (or cell) data, by name.
   inline std::map<std::string, PointField>
-  point_fields(vtkPointData *data, const std::size_t n_points)
+  numeric_arrays(vtkDataSetAttributes *data, const std::size_t n_points)
   {
     std::map<std::string, PointField> fields;
     for (int a = 0; a < data->GetNumberOfArrays(); ++a)

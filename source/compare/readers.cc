@@ -5,7 +5,11 @@
 #include <nlohmann/json.hpp>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkIdList.h>
 #include <vtkPointSet.h>
+#include <vtkPolyData.h>
 #include <vtkXMLPPolyDataReader.h>
 #include <vtkXMLPUnstructuredGridReader.h>
 #include <vtkXMLPolyDataReader.h>
@@ -113,7 +117,22 @@ namespace topofem::compare
         poly->GetPoint(i, x);
         data.points[i] = dealii::Point<3>(x[0], x[1], x[2]);
       }
-    data.fields = internal::point_fields(poly->GetPointData(), n);
+    data.fields = internal::numeric_arrays(poly->GetPointData(), n);
+    // The polygons of a PolyData (a vertex-model frame: cells of junctions) with their cell fields.
+    if (vtkPolyData *polygons = vtkPolyData::SafeDownCast(poly); polygons && polygons->GetNumberOfPolys() > 0)
+      {
+        vtkCellArray *cells = polygons->GetPolys();
+        auto          ids   = vtkSmartPointer<vtkIdList>::New();
+        for (cells->InitTraversal(); cells->GetNextCell(ids);)
+          {
+            std::vector<unsigned int> cell(ids->GetNumberOfIds());
+            for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k)
+              cell[k] = ids->GetId(k);
+            data.polygons.push_back(std::move(cell));
+          }
+        if (polygons->GetNumberOfCells() == polygons->GetNumberOfPolys())
+          data.cell_fields = internal::numeric_arrays(polygons->GetCellData(), data.polygons.size());
+      }
     data.time = internal::time_from_field_data(poly->GetFieldData());
     if (!data.time)
       data.time = time_from_xml(file);

@@ -13,6 +13,14 @@
       of a method of order q is DELTA / (1.5^q - 1): at most DELTA for q >= 1.71, 2 DELTA for
       q >= 1. Prints the observed order q = log(e36/e54)/log(1.5).
   check_compare.py files NAME...              the files exist and are not empty
+  check_compare.py all-max VALUE              every row's relative L2 difference and max difference <= VALUE
+  check_compare.py value FIELD COLUMN EXPR TOL
+      |column COLUMN of row FIELD - EXPR| <= TOL; EXPR is a Python expression with pi, sqrt and
+      row(FIELD, COLUMN) (another cell of statistics.csv), e.g. '4*pi*row("radius","FEM mean")**2/200'
+  check_compare.py run-statistics STATISTICS TIME TOL FIELD:COLUMN=RUN_COLUMN...
+      the comparison's number equals the run's own statistics column (its `statistics` file) at
+      TIME, within TOL relative: the compare code's definitions are the model's
+  check_compare.py slice FIELD N              maps/slice.csv: the map of FIELD shows N particles
 Several checks may be chained with '--'."""
 import csv
 import math
@@ -76,6 +84,39 @@ def run(args):
             good = os.path.isfile(name) and os.path.getsize(name) > 0
             ok = ok and good
             print(f"{'ok' if good else 'FAIL'}: {name} written")
+    elif kind == "all-max":
+        for field, row in rows.items():
+            values = (float(row["Relative L2 difference"]), float(row["Max difference"]))
+            good = max(values) <= float(args[1])
+            ok = ok and good
+            print(f"{'ok' if good else 'FAIL'}: {field}: relative {values[0]:.3g}, max {values[1]:.3g} <= {args[1]}")
+    elif kind == "value":
+        field, column, expression, tol = args[1], args[2], args[3], float(args[4])
+        cell = lambda f, c: float(rows[f][c])  # noqa: E731
+        expected = eval(expression, {"pi": math.pi, "sqrt": math.sqrt, "row": cell})
+        value = cell(field, column)
+        ok = abs(value - expected) <= tol
+        print(f"{'ok' if ok else 'FAIL'}: {field} / {column} = {value:.15g}, expected {expression} = "
+              f"{expected:.15g} +- {tol:g}")
+    elif kind == "run-statistics":
+        sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "scripts"))
+        from topofem_statistics import read_statistics
+        run_rows, t, tol = read_statistics(args[1]), float(args[2]), float(args[3])
+        i = min(range(len(run_rows["time"])), key=lambda k: abs(run_rows["time"][k] - t))
+        for pair in args[4:]:
+            ours, theirs = pair.split("=")
+            field, column = ours.split(":")
+            here, there = float(rows[field][column]), float(run_rows[theirs][i])
+            good = abs(here - there) <= tol * abs(there)
+            ok = ok and good
+            print(f"{'ok' if good else 'FAIL'}: {field} / {column} = {here:.12g}, the run's '{theirs}' at t = "
+                  f"{run_rows['time'][i]:g}: {there:.12g} (relative tolerance {tol:g})")
+    elif kind == "slice":
+        with open(os.path.join("maps", "slice.csv")) as f:
+            counts = {row["field"]: int(row["particles"]) for row in csv.DictReader(f)}
+        ok = counts.get(args[1]) == int(args[2])
+        print(f"{'ok' if ok else 'FAIL'}: the map of {args[1]} shows {counts.get(args[1])} particles "
+              f"(expected {args[2]})")
     else:
         sys.exit(f"unknown check '{kind}'")
     return ok

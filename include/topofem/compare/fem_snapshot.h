@@ -124,4 +124,10 @@ namespace topofem::compare
   // Frames of a .pvd series: (time, file) in file order.
   std::vector<std::pair<double, std::filesystem::path>>
   read_pvd(const std::filesystem::path &file);
+
+  // The frame of a .pvd series within `time_tolerance` of `time` (the closest;
+  // the last frame if no time is given); a DataError listing the frames' times
+  // if there is none.
+  std::pair<double, std::filesystem::path>
+  pvd_frame(const std::filesystem::path &file, std::optional<double> time, double time_tolerance);
 } // namespace topofem::compare
