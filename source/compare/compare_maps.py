@@ -68,10 +68,13 @@ def field_maps():
         if selected.sum() < 3:
             sys.exit(f"compare_maps.py: the slice {normal_name} = {position:g}, thickness {thickness:g}, "
                      f"holds {selected.sum()} particles (the cloud spans {c.min():g} .. {c.max():g})")
-    # Output nodes repeat on the faces of their patches: one of each for the triangulation.
-    u = xyz[selected][:, in_plane]
-    _, first = np.unique(np.round(u / (1e-9 * extent)), axis=0, return_index=True)
-    rows = np.flatnonzero(selected)[np.sort(first)]
+    # One particle per in-plane position for the triangulation (output nodes repeat on the faces
+    # of their patches; a thick slab stacks layers): the one closest to the plane.
+    rows = np.flatnonzero(selected)
+    if slice_text:
+        rows = rows[np.argsort(np.abs(c[rows] - position), kind="stable")]
+    _, first = np.unique(np.round(xyz[rows][:, in_plane] / (1e-9 * extent)), axis=0, return_index=True)
+    rows = rows[np.sort(first)]
     x, y = xyz[rows, in_plane[0]], xyz[rows, in_plane[1]]
     axis_names = ["xyz"[in_plane[0]], "xyz"[in_plane[1]]]
 
@@ -81,6 +84,10 @@ def field_maps():
         if field not in fields:
             fields.append(field)
     triangulation = mtri.Triangulation(x, y)
+    if slice_text:  # a slice need not be convex (a shell, a ring): no triangles across its holes
+        corners = np.stack([x[triangulation.triangles], y[triangulation.triangles]], axis=2)
+        edges = np.linalg.norm(corners - np.roll(corners, 1, axis=1), axis=2).max(axis=1)
+        triangulation.set_mask(edges > 3 * np.median(edges))
     counts = []
     for field in fields:
         panels = []

@@ -68,3 +68,59 @@ add_test(NAME compare_rigid_motion_copy
                  ${CMAKE_SOURCE_DIR}/../shared/reference/topospam/spring_lattice_dome/nodes_final_topospam.csv ${B}/moved.csv)
 topofem_add_scene_test(compare_rigid_motion ${B}/rigid_motion.prm CHECK ${CHECK} max positions 1e-12)
 set_tests_properties(compare_rigid_motion PROPERTIES DEPENDS compare_rigid_motion_copy)
+
+# Vertex-model frames compared by cell statistics. A frame against itself: zero.
+set(ORGANOID ${CMAKE_SOURCE_DIR}/../shared/reference/topospam/vertex_model/organoid_run)
+topofem_add_scene_test(compare_cells_self ${S}/cells_self.prm
+  CHECK ${CHECK} all-max 1e-12 -- value junctions "Rotation angle" 0 1e-6)
+# A frame against a copy moved by rotation 0.4 about (1, -2, 0.5) and translation (0.3, -1.2, 2):
+# every statistic equal (to round-off), the junctions equal after the removal, the motion
+# recovered; the spherical areas of either frame sum to 4 pi R^2 (10 digits, as statistics.csv).
+add_test(NAME compare_cells_rigid_motion_copy
+         COMMAND ${TOPOFEM_PYTHON} ${S}/rigid_copy.py ${ORGANOID}/frame_100.json ${B}/moved_frame_100.json)
+configure_file(${S}/cells_rigid_motion.prm.in ${B}/cells_rigid_motion.prm @ONLY)
+topofem_add_scene_test(compare_cells_rigid_motion ${B}/cells_rigid_motion.prm
+  CHECK ${CHECK} all-max 1e-12
+        -- value junctions "Rotation angle" 0.4 1e-12
+        -- value junctions "Rotation axis x" "1/sqrt(5.25)" 1e-9 -- value junctions "Rotation axis y" "-2/sqrt(5.25)" 1e-9
+        -- value junctions "Rotation axis z" "0.5/sqrt(5.25)" 1e-9
+        -- value junctions "Translation x" 0.3 1e-9 -- value junctions "Translation y" -1.2 1e-9
+        -- value junctions "Translation z" 2 1e-9
+        -- value area "Meshfree mean" "4*pi*row('radius','Meshfree mean')**2/200" 1e-9
+        -- value area "FEM mean" "4*pi*row('radius','FEM mean')**2/200" 1e-9
+        -- files cells.csv difference.vtp maps/cell_statistics.png)
+set_tests_properties(compare_cells_rigid_motion PROPERTIES DEPENDS compare_cells_rigid_motion_copy)
+
+# TopoSPAM's organoid at t = 200 against TopoFEM's run of the same runcard (the vertex model
+# runs first). Asserted are identities only: the mean neighbour count of a closed trivalent
+# network, 6 - 12/Nc (Euler); the radius of both, sqrt(Nc A0 / 4 pi) (the sphere constraint);
+# and TopoFEM's frame evaluated by the comparison gives TopoFEM's own statistics at t = 200
+# (W, polarity and rotational order, shape index mean and std, mean area; 10 digits).
+if(TARGET topofem_vertex_model)
+  topofem_add_scene_test(compare_organoid_topospam ${CMAKE_SOURCE_DIR}/prm/compare_organoid_topospam.prm
+    CHECK ${CHECK} value neighbours "Meshfree mean" "6-12/200" 1e-12 -- value neighbours "FEM mean" "6-12/200" 1e-12
+          -- value radius "Meshfree mean" "sqrt(200/(4*pi))" 1e-9 -- value radius "FEM mean" "sqrt(200/(4*pi))" 1e-8
+          -- run-statistics fem_run/statistics 200 1e-9 "energy:FEM mean=energy"
+             "polarity order:FEM mean=polarity order" "rotational order:FEM mean=rotational order"
+             "shape index:FEM mean=mean shape index" "shape index:FEM std=shape index std" "area:FEM mean=mean area"
+          -- files cells.csv difference.vtp maps/cell_statistics.png)
+  # The same two runs at t = 0, both relaxed from random200v1 before any noise: the spherical
+  # cell areas of either sum to 4 pi R^2, Euler's 6 - 12/Nc.
+  configure_file(${S}/organoid_start.prm.in ${B}/organoid_start.prm @ONLY)
+  topofem_add_scene_test(compare_organoid_start ${B}/organoid_start.prm
+    CHECK ${CHECK} value area "Meshfree mean" "4*pi*row('radius','Meshfree mean')**2/200" 1e-9
+          -- value area "FEM mean" "4*pi*row('radius','FEM mean')**2/200" 1e-9
+          -- value neighbours "Meshfree mean" "6-12/200" 1e-12 -- value neighbours "FEM mean" "6-12/200" 1e-12)
+  set_tests_properties(compare_organoid_start PROPERTIES DEPENDS compare_organoid_topospam)
+endif()
+
+# 3D maps: slices of a 9^3 lattice (lattice_3d.py). The mid-plane with the 'auto' thickness
+# (the lattice spacing) holds one layer, 81 particles; the plane x = 0.25 of thickness 0.3 three.
+add_test(NAME compare_maps_3d_lattice COMMAND ${TOPOFEM_PYTHON} ${S}/lattice_3d.py ${B})
+configure_file(${S}/maps_3d.prm.in ${B}/maps_3d.prm @ONLY)
+configure_file(${S}/maps_3d_plane.prm.in ${B}/maps_3d_plane.prm @ONLY)
+topofem_add_scene_test(compare_maps_3d ${B}/maps_3d.prm
+  CHECK ${CHECK} particles 729 -- files maps/density.png maps/velocity.png -- slice density 81 -- slice velocity 81)
+topofem_add_scene_test(compare_maps_3d_plane ${B}/maps_3d_plane.prm
+  CHECK ${CHECK} files maps/density.png maps/velocity.png -- slice density 243 -- slice velocity 243)
+set_tests_properties(compare_maps_3d compare_maps_3d_plane PROPERTIES DEPENDS compare_maps_3d_lattice)

@@ -47,6 +47,10 @@ printf 'set Model = active fluid\nset Output directory = out_sub\nsubsection Act
 expect bad_scene "$frame\n  subsection FEM\n    set Source = scene\n    set File = bad_sub_scene.prm\n  end" \
   "bad_scene.prm:9" "entry 'Compare/FEM/File'" "in the scene it names" "bad_sub_scene.prm, line 5" "'etta'"
 [ ! -e out_sub ] || { echo "FAIL bad_scene: the sub-scene wrote its output"; failures=$((failures + 1)); }
+expect cells_no_polygons "  set Mode = cell statistics\n$frame\n$fem" \
+  "cells_no_polygons.prm:6" "entry 'Compare/Meshfree/File'" "Polar_3.pvtp: the frame has no cells (polygons)"
+expect map_thickness "$frame\n$fem\n  set Fields = polarity: 00-Polarization\n  set Map slice thickness = -1" \
+  "map_thickness.prm:12" "entry 'Compare/Map slice thickness'" "'-1' is neither 'auto' nor a positive number"
 
 echo "$failures failure(s)"
 [ $failures -eq 0 ]
