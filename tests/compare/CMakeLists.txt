@@ -8,6 +8,7 @@ set(LIBS topofem_compare topofem_fem topofem_core VTK::IOXML VTK::CommonCore VTK
 
 topofem_add_unit_test(compare_readers readers.cc LIBRARIES ${LIBS})
 topofem_add_unit_test(compare_metrics metrics.cc LIBRARIES ${LIBS})
+topofem_add_unit_test(compare_cell_statistics cell_statistics.cc LIBRARIES ${LIBS})
 topofem_add_unit_test(compare_fem_evaluation fem_evaluation.cc LIBRARIES ${LIBS})
 # The same on 2 processes: each writes its piece of the mesh, both evaluate all of it.
 add_test(NAME compare_fem_evaluation_mpi2
