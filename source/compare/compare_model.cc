@@ -1056,6 +1056,7 @@ TOPOFEM_REGISTER_MODEL("compare",
                        ".json) against a TopoFEM result at the same time (a field output, a scene run first, or "
                        "another particle frame): FEM fields evaluated at the particles (exact for the output "
                        "degree, periodic wrap), relative L2 and max differences per field (up to a constant or "
-                       "sign where asked), difference.vtp and PNG maps.",
+                       "sign where asked), difference.vtp and PNG maps (3D: planar slices); or two vertex-model "
+                       "frames by their cell statistics and shapes after the rigid motion.",
                        &topofem::compare::create_model,
                        &topofem::compare::declare_parameters)

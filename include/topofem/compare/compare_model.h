@@ -6,7 +6,10 @@
 // the output degree, periodic wrap); each mapped field is reported as
 // relative L2 and max differences (up to a constant or a sign where asked),
 // the differences are written as difference.vtp and drawn as PNG maps
-// (meshfree, FEM, difference) by Debian's /usr/bin/python3 + matplotlib.
+// (meshfree, FEM, difference; 3D frames on a planar slice) by Debian's
+// /usr/bin/python3 + matplotlib. 'Mode = cell statistics' compares two
+// vertex-model frames by their cell statistics (cell_statistics.h) and,
+// optionally, their cell centres or junctions as shapes after the rigid motion.
 #include <deal.II/base/parameter_handler.h>
 
 #include <topofem/core/model.h>
