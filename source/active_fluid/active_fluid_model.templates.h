@@ -889,7 +889,10 @@ namespace topofem
               // force -(grad p)^T h_perp (exact discrete energy balance).
               const Tensor<1, dim>  advection = prm.ericksen_as_body_force ? projector * (p_gradients[q] * v)
                                                                           : p_gradients[q] * v;
-              Tensor<1, dim>        rate      = -advection - vorticity * p + weight * h_perp / physics.gamma;
+              // Co-rotation weighted like the antisymmetric stress it pairs with
+              // ((h, w.p) = (h_perp, w.p) is its power), as are the relaxation and
+              // flow alignment: inside a melted core all three are damped alike.
+              Tensor<1, dim>        rate      = -advection - weight * (vorticity * p) + weight * h_perp / physics.gamma;
               if (physics.nu != 0)
                 rate -= weight * physics.nu * (projector * (strain * p));
               const double JxW = values.JxW(q);
@@ -1559,6 +1562,10 @@ namespace topofem
       stats.add("Elastic dissipation", d.elastic_dissipation);
       stats.add("Viscous dissipation", d.viscous_dissipation);
       stats.add("Active power", d.active_power);
+      if (prm.physics.external_force)
+        stats.add("External power", d.external_power);
+      if (prm.physics.polarity_source)
+        stats.add("Polarity source power", d.source_power);
       // Energy balance over the step: measured dF/dt against the trapezoidal
       // mean of the predicted rates, relative to the largest term.
       double residual = 0;

@@ -177,6 +177,7 @@ namespace topofem
         pressure_nullspace = false;
 
     find_translation_modes();
+    pinned_velocity_dofs.clear();
     for (const unsigned int d : translation_directions)
         {
           // Pin one unconstrained velocity DoF of component d (the mean is
@@ -193,6 +194,7 @@ namespace topofem
           pin = Utilities::MPI::broadcast(communicator, pin, 0);
           if (relevant_dofs.is_element(pin) && !constraints.is_constrained(pin))
             constraints.add_line(pin);
+          pinned_velocity_dofs.push_back(pin);
         }
 
     // A direct solver needs a nonsingular matrix: pin the first pressure DoF
@@ -249,19 +251,15 @@ namespace topofem
   {
     // Velocity DoFs come first, so block 0 and the monolithic vector share
     // their indices.
+    // The net force is int f (sum_i phi_i = e_d, and the stresses do no net
+    // work on a translation), not the sum of the assembled entries: the
+    // pinned DoF's entry is not assembled.
     for (unsigned int k = 0; k < translation_directions.size(); ++k)
       {
-        const unsigned int d     = translation_directions[k];
-        double             force = 0, volume = 0;
-        for (const auto i : velocity_component_dofs[d])
-          {
-            force += rhs[i];
-            volume += translation_weights[k][i];
-          }
-        force  = Utilities::MPI::sum(force, communicator);
-        volume = Utilities::MPI::sum(volume, communicator);
+        const double mean_force = net_body_force[translation_directions[k]] / domain_volume;
         for (const auto i : owned[0])
-          rhs[i] -= force / volume * translation_weights[k][i];
+          if (i != pinned_velocity_dofs[k])
+            rhs[i] -= mean_force * translation_weights[k][i];
         rhs.compress(VectorOperation::insert);
       }
   }
@@ -272,10 +270,8 @@ namespace topofem
   {
     for (unsigned int k = 0; k < translation_directions.size(); ++k)
       {
-        const unsigned int d      = translation_directions[k];
-        const double       volume = Utilities::MPI::sum(
-          std::accumulate(translation_weights[k].begin(), translation_weights[k].end(), 0.0), communicator);
-        const double mean = (translation_weights[k] * solution.block(0)) / volume;
+        const unsigned int d    = translation_directions[k];
+        const double       mean = (translation_weights[k] * solution.block(0)) / domain_volume;
         for (const auto i : velocity_component_dofs[d])
           solution.block(0)[i] -= mean;
         solution.compress(VectorOperation::insert);
@@ -317,9 +313,19 @@ namespace topofem
         FEValues<dim>      fe_values(mapping, fe, quadrature, update_values | update_JxW_values);
         Vector<double>     cell_vector(fe.n_dofs_per_cell());
         std::vector<types::global_dof_index> dofs(fe.n_dofs_per_cell());
-        for (const unsigned int d : translation_directions)
+        domain_volume = 0;
+        for (const auto &cell : dof_handler.active_cell_iterators())
+          if (cell->is_locally_owned())
+            {
+              fe_values.reinit(cell);
+              for (unsigned int q = 0; q < quadrature.size(); ++q)
+                domain_volume += fe_values.JxW(q);
+            }
+        domain_volume = Utilities::MPI::sum(domain_volume, communicator);
+        for (unsigned int k = 0; k < translation_directions.size(); ++k)
           {
-            weights = 0;
+            const unsigned int d = translation_directions[k];
+            weights              = 0;
             for (const auto &cell : dof_handler.active_cell_iterators())
               if (cell->is_locally_owned())
                 {
@@ -333,6 +339,12 @@ namespace topofem
                   constraints.distribute_local_to_global(cell_vector, dofs, weights);
                 }
             weights.compress(VectorOperation::add);
+            // The pinned DoF's weight is not assembled; the weights of
+            // component d sum to |Omega| (sum_i phi_i = e_d).
+            const double pinned_weight = domain_volume - weights.block(0).mean_value() * weights.block(0).size();
+            if (owned[0].is_element(pinned_velocity_dofs[k]))
+              weights.block(0)[pinned_velocity_dofs[k]] = pinned_weight;
+            weights.compress(VectorOperation::insert);
             translation_weights.push_back(weights.block(0));
           }
       }
@@ -422,6 +434,7 @@ namespace topofem
     const bool extra_stress = data.cell_coefficients ? data.cell_extra_stress : bool(data.extra_stress);
     const bool component_blocks = parameters.amg_on_component_blocks;
     std::vector<typename Data::PointCoefficients> coefficients(n_q);
+    net_body_force = Tensor<1, dim>();
 
     for (const auto &cell : dof_handler.active_cell_iterators())
       if (cell->is_locally_owned())
@@ -454,6 +467,7 @@ namespace topofem
               const double JxW         = fe_values.JxW(q);
               const double eta_JxW     = coefficient.viscosity * JxW;
               const double c_JxW       = anisotropic ? coefficient.anisotropic_viscosity * JxW : 0.0;
+              net_body_force += coefficient.body_force * JxW;
               for (unsigned int k = 0; k < dofs_per_cell; ++k)
                 {
                   value[k] = fe_values.shape_value(k, q);
@@ -548,6 +562,7 @@ namespace topofem
     if (matrix_too)
       matrix.compress(VectorOperation::add);
     rhs.compress(VectorOperation::add);
+    net_body_force = Utilities::MPI::sum(net_body_force, communicator);
     if (with_preconditioner_matrix)
       preconditioner_matrix.compress(VectorOperation::add);
   }

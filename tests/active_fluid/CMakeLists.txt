@@ -43,14 +43,21 @@ topofem_add_scene_test(active_fluid_a3_parallel_flow_aligning_extensile ${S}/a3_
 topofem_add_scene_test(active_fluid_a3_parallel_nu_minus_one ${S}/a3_parallel_nu_minus_one.prm
   CHECK ${CHECK} decays --source kinetic --skip 0.2)
 
-# A5: energy balance every step; passive runs never raise F.
+# A5: energy balance every step; passive runs never raise F. The residual is
+# the nodal renormalisation of |p| (a spatial error, the same at any dt and with
+# either integrator, falling under refinement: active 1.17e-3 at level 4,
+# 2.2e-4 at level 5), so both runs use level 5. -(h, d_t p_h) equals the
+# physical powers to the Stokes tolerance (1e-10; measured 2.5e-10).
 topofem_add_scene_test(active_fluid_a5_energy_balance_active ${S}/a5_energy_balance_active.prm
-  CHECK ${CHECK} energy-balance --max 1e-3)
-# The residual is a spatial discretisation error (constant in dt, falling under
-# refinement: 1.08e-3 at level 4, 2.4e-4 at level 5 on the first step), so the
-# passive run uses level 5.
+  CHECK sh -c "${CHECK_SH} energy-balance --max 1e-3 && ${CHECK_SH} power-identity --max 1e-7")
 topofem_add_scene_test(active_fluid_a5_energy_balance_passive ${S}/a5_energy_balance_passive.prm
-  CHECK sh -c "${CHECK_SH} energy-balance --max 1e-3 && ${CHECK_SH} monotone-energy")
+  CHECK sh -c "${CHECK_SH} energy-balance --max 1e-3 && ${CHECK_SH} monotone-energy && ${CHECK_SH} power-identity --max 1e-7")
+# The same identity with every pair of it (defect cores, lambda, an external
+# force with a nonzero mean): 1e-7 is 1000 x the Stokes tolerance, below the
+# smallest defect it has caught (2.7e-6: co-rotation not damped in the cores;
+# 4.1e-4: the pinned velocity DoF's load left out of the net force).
+topofem_add_scene_test(active_fluid_a5_power_identity_periodic ${S}/a5_power_identity_periodic.prm
+  CHECK ${CHECK} power-identity --max 1e-7)
 
 # A6: lambda-zeta equivalence.
 topofem_add_scene_test(active_fluid_a6_zeta ${S}/a6_zeta.prm)

@@ -10,8 +10,9 @@ so a scene's parameters can change without touching the check.
   threshold OTHER_RUN       the threshold interpolated from this and another run (A3, 1%)
   energy-balance --max r    the per-step energy residual (A5)
   power-identity --max r    -(h, d_t p_h) (the exact dF_h/dt) against the sum of the physical powers
-                            (-elastic - viscous dissipation + active power) at every state, relative
-                            to the largest term: an identity without strongly anchored boundaries
+                            (-elastic - viscous dissipation + active power, + external and polarity
+                            source power where the scene has them) at every state, relative to the
+                            largest term: an identity without strongly anchored boundaries
   stable --max r            E1: finite, |p| = 1 at the nodes, dt adapted by > 10x, residual <= r
   monotone-energy           passive runs: F never increases (A2, A5)
   same-as OTHER_RUN         identical statistics (A6)
@@ -188,9 +189,10 @@ def main():
         ok = worst <= a.max
     elif a.check == "power-identity":
         s = read_statistics(os.path.join(a.run, "statistics"))
-        terms = -s["Elastic dissipation"] - s["Viscous dissipation"] + s["Active power"]
+        supplied = [s[c] for c in ("External power", "Polarity source power") if c in s]
+        terms = -s["Elastic dissipation"] - s["Viscous dissipation"] + s["Active power"] + sum(supplied)
         scale = np.maximum.reduce([np.abs(terms), s["Elastic dissipation"], s["Viscous dissipation"],
-                                   np.abs(s["Active power"]), np.full(len(terms), 1e-300)])
+                                   np.abs(s["Active power"]), *map(np.abs, supplied), np.full(len(terms), 1e-300)])
         worst = np.max(np.abs(s["Polarity power"] - terms) / scale)
         print(f"largest |-(h, d_t p) - (physical powers)| / scale over {len(terms)} states: {worst:.3g} "
               f"(allowed {a.max})")

@@ -229,9 +229,16 @@ namespace topofem
     // Directions d in which a uniform translation is a null mode (periodic or
     // free-slip walls parallel to e_d only); the net force along them is
     // removed from the right-hand side and the mean velocity from the solution.
+    // One velocity DoF per direction is pinned (its row dropped): the removed
+    // force is the uniform int f / |Omega| at every other DoF and the pinned
+    // row follows from the rest, so that v_h solves the full system with the
+    // uniform force removed and (f, v_h) is the power of the whole load.
     std::vector<unsigned int>                       translation_directions;
+    std::vector<dealii::types::global_dof_index>    pinned_velocity_dofs;    // per direction
     std::vector<dealii::IndexSet>                   velocity_component_dofs; // owned, per component
-    std::vector<dealii::TrilinosWrappers::MPI::Vector> translation_weights;  // int phi_i, per direction
+    std::vector<dealii::TrilinosWrappers::MPI::Vector> translation_weights;  // int phi_i, per direction (pinned DoF included)
+    double                                          domain_volume = 0;
+    dealii::Tensor<1, dim>                          net_body_force; // int f of the last assembly
     void
     find_translation_modes();
     template <typename VectorType>
