@@ -58,6 +58,9 @@ topofem_add_scene_test(active_fluid_a5_energy_balance_passive ${S}/a5_energy_bal
 # 4.1e-4: the pinned velocity DoF's load left out of the net force).
 topofem_add_scene_test(active_fluid_a5_power_identity_periodic ${S}/a5_power_identity_periodic.prm
   CHECK ${CHECK} power-identity --max 1e-7)
+# The free-slip channel's translation mode (old net force: 5.7e-3).
+topofem_add_scene_test(active_fluid_a5_power_identity_free_slip ${S}/a5_power_identity_free_slip.prm
+  CHECK ${CHECK} power-identity --max 1e-7)
 
 # A6: lambda-zeta equivalence.
 topofem_add_scene_test(active_fluid_a6_zeta ${S}/a6_zeta.prm)
