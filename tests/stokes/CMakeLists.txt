@@ -28,6 +28,12 @@ foreach(case poiseuille poiseuille_traction couette_3d periodic_free_slip cylind
   topofem_add_scene_test(stokes_${case} ${S}/${case}.prm CHECK ${ROUND_OFF})
 endforeach()
 
+# Periodic with a body force of nonzero mean: the uniform part is removed at
+# every DoF (the pinned one's load included), so the rates stay optimal and
+# p_h = 0 (with the pinned node's load dropped: u L2 rate 2.1, p error 3e-3).
+topofem_add_scene_test(stokes_periodic_mean_force ${S}/periodic_mean_force.prm
+  CHECK sh -c "${CHECK_SH} 'u L2 rate' --min 2.8 --rows 2 && ${CHECK_SH} 'u H1 rate' --min 1.8 --rows 2 && ${CHECK_SH} 'p L2 error' --max 1e-9")
+
 # Corner singularity: uniform refinement converges at the singular rate alpha = 0.54
 # in H1; adaptive refinement reaches the finest uniform error with >= 3x fewer DoFs.
 topofem_add_scene_test(stokes_l_shape_uniform ${S}/l_shape_uniform.prm
