@@ -93,6 +93,30 @@ set_tests_properties(active_fluid_a3_3d_slab_above PROPERTIES DEPENDS active_flu
 topofem_add_scene_test(active_fluid_a3_3d_slab_twist ${S}/a3_3d_slab_twist.prm
   CHECK ${CHECK} growth-rate --theory twist --skip 0.2 --tolerance 0.005)
 
+# Out-of-plane buckling between no-slip plates (issue 7): the mode delta p_z =
+# theta(z) cos(2 pi x) against the linearised eigenproblem (slab_linear_modes.py):
+# threshold bracketed at 0.99 / 1.01 (1%), rate at 1.5 x threshold (0.5%, as A1/A3),
+# and the in-plane delta p_y branch decaying at its rate there (1%: the coarse mesh and
+# the explicit part of the bend cost 0.63%, measured by halving h and dt).
+# The eigenproblem solver against its closed forms (free-slip A1, z-only no-slip A3, twist).
+add_test(NAME active_fluid_slab_linear_modes COMMAND ${TOPOFEM_PYTHON} ${S}/slab_linear_modes.py)
+set(SLAB --theory slab --skip 0.3)
+topofem_shell_words(SLAB_SH ${SLAB})
+topofem_add_scene_test(active_fluid_a3_3d_slab_bend_below ${S}/a3_3d_slab_bend_below.prm
+  CHECK ${CHECK} decays ${SLAB})
+topofem_add_scene_test(active_fluid_a3_3d_slab_bend_above ${S}/a3_3d_slab_bend_above.prm
+  CHECK sh -c "${CHECK_SH} grows ${SLAB_SH} && ${CHECK_SH} threshold ${B}/active_fluid_a3_3d_slab_bend_below ${SLAB_SH}")
+set_tests_properties(active_fluid_a3_3d_slab_bend_above PROPERTIES DEPENDS active_fluid_a3_3d_slab_bend_below)
+topofem_add_scene_test(active_fluid_a3_3d_slab_bend_growth ${S}/a3_3d_slab_bend_growth.prm
+  CHECK ${CHECK} growth-rate ${SLAB} --tolerance 0.005)
+topofem_add_scene_test(active_fluid_a3_3d_slab_bend_in_plane ${S}/a3_3d_slab_bend_in_plane.prm
+  CHECK ${CHECK} growth-rate ${SLAB} --tolerance 0.01)
+# Both on 16 x 1 x 16 cells at dt = 0.0025 (minutes: label benchmark), 0.2%.
+foreach(case growth in_plane)
+  topofem_add_scene_test(active_fluid_a3_3d_slab_bend_${case}_fine ${S}/a3_3d_slab_bend_${case}_fine.prm
+    CHECK ${CHECK} growth-rate ${SLAB} --tolerance 0.002 LABELS benchmark)
+endforeach()
+
 # Adaptive refinement on p: the pair keeps its two winding cells, cells gather
 # at the cores, |p| = 1 at every independent node.
 set(TABLE ${TOPOFEM_PYTHON} ${CMAKE_SOURCE_DIR}/tests/check_table.py statistics.csv)

@@ -4,10 +4,12 @@
 Every theoretical number is computed here from the run's own parameters.json,
 so a scene's parameters can change without touching the check.
 
-  growth-rate [--tolerance r] [--source mode|kinetic] [--theory bulk|channel]
-      measured d ln(amplitude)/dt against sigma(k) (A1) or the channel formula (A3)
-  decays | grows            sign of the measured rate (A3 brackets, sign flips)
-  threshold OTHER_RUN       the threshold interpolated from this and another run (A3, 1%)
+  growth-rate [--tolerance r] [--source mode|kinetic] [--theory bulk|channel|twist|slab]
+      measured d ln(amplitude)/dt against sigma(k) (A1), the channel formula (A3), the twist
+      rate, or (slab) the slowest even mode cos(k x) theta(z) between plates from the linearised
+      eigenproblem of slab_linear_modes.py (Mode component 2: delta p_z, 1: delta p_y)
+  decays | grows            sign of the measured rate (A3 brackets, sign flips; --theory slab too)
+  threshold OTHER_RUN       the threshold interpolated from this and another run (A3, 1%; --theory slab too)
   energy-balance --max r    the per-step energy residual (A5)
   power-identity --max r    -(h, d_t p_h) (the exact dF_h/dt) against the sum of the physical powers
                             (-elastic - viscous dissipation + active power) at every state, relative
@@ -47,6 +49,7 @@ import numpy as np
 
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "..", "scripts"))
 from topofem_statistics import read_statistics  # noqa: E402
+import slab_linear_modes  # noqa: E402
 
 
 def parameters(run):
@@ -70,6 +73,7 @@ def parameters(run):
     # Perpendicular anchoring: the base state p = e_y (initial angle pi/2 + ...).
     physics["perpendicular"] = get("Active fluid/Initial polarity/Angle").replace(" ", "").startswith("pi/2")
     physics["free_slip"] = get("Boundary conditions/Free-slip boundaries").strip() != ""
+    physics["mode component"] = int(get("Active fluid/Postprocessors/Mode component"))
     # Channel height: the box's extent along the last coordinate (y in 2D, z in 3D).
     wall = int(raw["Dimension"]["value"]) - 1
     physics["height"] = [float(v) for v in get("Mesh/Box/Upper corner").split(",")][wall] - \
@@ -123,6 +127,24 @@ def channel(P):
     return rate, threshold
 
 
+def slab(P):
+    """Plates normal to z, p0 = e_x, lateral wave vector (k, 0, 0): (rate of the slowest even
+    mode, threshold |zeta_eff dmu_c| of that mode family). The Fourier amplitude along x, summed
+    over z, sees only modes even about the mid-plane."""
+    k = P["k"]
+    if P["dim"] != 3 or k[1] != 0 or k[2] != 0:
+        raise SystemExit("slab theory: a 3D run with Mode wave vector = k, 0, 0")
+    branch = {2: "out-of-plane", 1: "in-plane"}[P["mode component"]]
+    walls = "free-slip" if P["free_slip"] else "no-slip"
+    args = (P, k[0], P["height"], walls, True, branch)
+    return slab_linear_modes.growth_rate(*args), slab_linear_modes.threshold(*args)
+
+
+def linear_theory(P, theory):
+    """(rate, threshold) of the channel (A3) or of a slab mode."""
+    return slab(P) if theory == "slab" else channel(P)
+
+
 def measured_rate(run, source, skip):
     s = read_statistics(os.path.join(run, "statistics"))
     t = s["Time"]
@@ -141,7 +163,7 @@ def main():
     parser.add_argument("--run", default=".")
     parser.add_argument("--tolerance", type=float, default=0.005)
     parser.add_argument("--source", default="mode", choices=["mode", "kinetic"])
-    parser.add_argument("--theory", default="bulk", choices=["bulk", "channel", "twist"])
+    parser.add_argument("--theory", default="bulk", choices=["bulk", "channel", "twist", "slab"])
     parser.add_argument("--skip", type=float, default=0.0, help="fit only t >= skip * t_end")
     parser.add_argument("--max", type=float)
     parser.add_argument("--reference", help="time-order: the run with the smallest dt")
@@ -159,14 +181,14 @@ def main():
         if a.theory == "twist":  # 3D: delta p_z with k normal to p0
             theory = -P["Kt"] * sum(k * k for k in P["k"]) / P["gamma"]
         else:
-            theory = bulk_rate(P) if a.theory == "bulk" else channel(P)[0]
+            theory = bulk_rate(P) if a.theory == "bulk" else linear_theory(P, a.theory)[0]
         error = abs(sigma / theory - 1)
         print(f"growth rate: measured {sigma:.6g}, theory {theory:.6g}, relative difference {error:.3g} "
               f"(allowed {a.tolerance})")
         ok = error <= a.tolerance
     elif a.check in ("decays", "grows"):
         sigma = measured_rate(a.run, a.source, a.skip)
-        rate, threshold = channel(P)
+        rate, threshold = linear_theory(P, a.theory)
         print(f"rate {sigma:.4g} (theory {rate:.4g}); |zeta_eff dmu| = {abs(P['zeta_eff_dmu']):.5g}, "
               f"threshold {threshold:.5g}")
         ok = sigma < 0 if a.check == "decays" else sigma > 0
@@ -176,7 +198,7 @@ def main():
         s1, s2 = measured_rate(a.other, a.source, a.skip), measured_rate(a.run, a.source, a.skip)
         z1, z2 = abs(Q["zeta_eff_dmu"]), abs(P["zeta_eff_dmu"])
         measured = z1 + (z2 - z1) * s1 / (s1 - s2)
-        theory = channel(P)[1]
+        theory = linear_theory(P, a.theory)[1]
         error = abs(measured / theory - 1)
         print(f"threshold |zeta_eff dmu_c|: bracketed by {z1:.5g} (rate {s1:.3g}) and {z2:.5g} (rate {s2:.3g}), "
               f"interpolated {measured:.6g}, theory {theory:.6g}, relative difference {error:.2g}")
