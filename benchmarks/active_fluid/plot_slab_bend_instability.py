@@ -68,7 +68,7 @@ def main():
     ax.set_aspect("equal")
     ax.set_xlabel("x")
     ax.set_ylabel("z (plates at 0 and 1)")
-    ax.set_title(f"p_z at y = 0, last frame ({os.path.basename(frames[-1])})")
+    ax.set_title("scene: p_z on the plane y = 0, final state")
     fig.tight_layout()
     fig.savefig(out, dpi=110)
     print("wrote", out)
