@@ -217,6 +217,9 @@ add_test(NAME active_fluid_bad_input COMMAND ${S}/bad_input.sh $<TARGET_FILE:top
 # Checkpoint/restart: 16 steps at once and 8 + 8 with a restart give identical
 # statistics and final state; changed parameters and a missing checkpoint refused.
 add_test(NAME active_fluid_restart COMMAND ${S}/restart.sh $<TARGET_FILE:topofem> ${B}/restart ${S})
+# SIGKILL at arbitrary phases of a run (5 kills), resumed with Resume = auto:
+# the uninterrupted statistics to solver tolerance, every indexed frame complete.
+add_test(NAME active_fluid_sigkill_resume COMMAND ${S}/sigkill_resume.sh $<TARGET_FILE:topofem> ${B}/sigkill_resume ${S})
 add_test(NAME active_fluid_restart_mpi2
          COMMAND ${S}/restart.sh $<TARGET_FILE:topofem> ${B}/restart_mpi2 ${S} mpirun --allow-run-as-root --oversubscribe -np 2)
 
