@@ -21,6 +21,8 @@ endforeach()
 
 find_package(CGAL 5.5 REQUIRED)
 find_package(VTK 9 COMPONENTS IOXML CommonCore CommonDataModel REQUIRED)
+# TopoSPAM's vertex-model frames are JSON (Debian: nlohmann-json3-dev, installed by scripts/setup).
+find_package(nlohmann_json 3 REQUIRED)
 
 # One shared library per area; parts register themselves at load time, so the
 # executable links every area whether or not it calls into it directly.
@@ -55,7 +57,8 @@ if("fem" IN_LIST TOPOFEM_LIBRARIES)
   # evaluation, scattered-data interpolation. It does not link the active fluid
   # (models are found through the registry), so the active fluid can use it.
   topofem_area_library(compare compare)
-  target_link_libraries(topofem_compare topofem_fem VTK::IOXML VTK::CommonCore VTK::CommonDataModel)
+  target_link_libraries(topofem_compare topofem_fem VTK::IOXML VTK::CommonCore VTK::CommonDataModel
+                        nlohmann_json::nlohmann_json)
   # The active polar fluid, on the Stokes core; its initial polarity may be
   # read from a TopoFEM output or meshfree data (the compare area's readers).
   topofem_area_library(active_fluid active_fluid)
