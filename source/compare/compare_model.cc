@@ -2,6 +2,7 @@
 
 #include <topofem/compare/cell_statistics.h>
 #include <topofem/compare/compare_model.h>
+#include <topofem/compare/distributed_evaluation.h>
 #include <topofem/compare/fem_snapshot.h>
 #include <topofem/compare/metrics.h>
 #include <topofem/compare/readers.h>
@@ -604,64 +605,35 @@ namespace topofem::compare
     typename CompareModel<dim>::Sampled
     CompareModel<dim>::sample_fem_output(const std::filesystem::path &file, RunContext &context) const
     {
-      // Every process reads the frame; a problem on one stops all of them (no
-      // process may be left waiting in the sums below).
-      std::unique_ptr<FemSnapshot<dim>> snapshot;
-      std::string                       error;
-      try
-        {
-          snapshot = std::make_unique<FemSnapshot<dim>>(file, time, time_tolerance);
-          if (snapshot->time() && std::abs(*snapshot->time() - time) > time_tolerance)
-            throw DataError(snapshot->file().string() + ": the frame is at t = " + std::to_string(*snapshot->time()) +
-                            ", the meshfree frame at t = " + std::to_string(time));
-          for (const auto &f : fields)
-            snapshot->field(f.fem);
-        }
-      catch (const DataError &e)
-        {
-          error = e.what();
-        }
-      if (dealii::Utilities::MPI::max(int(!error.empty()), context.communicator()) != 0)
-        throw DataError(error.empty() ? file.string() + ": could not be read on another process" : error);
-      FemSnapshot<dim>     &fem = *snapshot;
+      // Each process reads its share of the frame (its pieces) and evaluates
+      // the particles that lie in it.
       std::array<bool, dim> directions;
       directions.fill(periodic);
-      fem.set_periodic(directions);
-
-      Sampled           s;
-      const std::size_t n = meshfree.size();
-      std::vector<int>  found(n, 0);
+      const DistributedFemEvaluation<dim> fem(context.communicator(), file, time, time_tolerance, directions);
+      if (fem.time() && std::abs(*fem.time() - time) > time_tolerance)
+        throw DataError(fem.file().string() + ": the frame is at t = " + std::to_string(*fem.time()) +
+                        ", the meshfree frame at t = " + std::to_string(time));
+      std::vector<std::string> names;
+      Sampled                  s;
       for (const auto &f : fields)
         {
-          s.n_components[f.fem] = fem.field(f.fem).n_components;
-          s.fem[f.fem].assign(n * s.n_components[f.fem], 0.0);
+          names.push_back(f.fem);
+          s.n_components[f.fem] = fem.n_components(f.fem);
         }
-      // Each process evaluates every n_ranks-th particle; the sums assemble all.
-      const unsigned int rank = dealii::Utilities::MPI::this_mpi_process(context.communicator()),
-                         size = dealii::Utilities::MPI::n_mpi_processes(context.communicator());
-      for (std::size_t i = rank; i < n; i += size)
-        {
-          dealii::Point<dim> x;
-          for (int d = 0; d < dim; ++d)
-            x[d] = meshfree.points[i][d];
-          const auto where = fem.locate(x);
-          if (!where)
-            continue;
-          found[i] = 1;
-          for (const auto &f : fields)
-            {
-              const auto v = fem.value(*where, f.fem);
-              std::copy(v.begin(), v.end(), s.fem[f.fem].begin() + i * v.size());
-            }
-        }
-      MPI_Allreduce(MPI_IN_PLACE, found.data(), n, MPI_INT, MPI_SUM, context.communicator());
-      s.compared.assign(found.begin(), found.end());
-      for (auto &[name, v] : s.fem)
-        MPI_Allreduce(MPI_IN_PLACE, v.data(), v.size(), MPI_DOUBLE, MPI_SUM, context.communicator());
+      std::vector<dealii::Point<dim>> points(meshfree.size());
+      for (std::size_t i = 0; i < points.size(); ++i)
+        for (int d = 0; d < dim; ++d)
+          points[i][d] = meshfree.points[i][d];
+      auto values = fem.evaluate(points, names);
+      s.compared  = std::move(values.found);
+      s.fem       = std::move(values.values);
 
       std::ostringstream d;
       d << fem.file().string() << " (t = " << (fem.time() ? std::to_string(*fem.time()) : "?") << ", "
-        << fem.n_patches() << " cells of degree " << fem.degree() << (periodic ? ", periodic" : "") << ")";
+        << fem.n_patches() << " cells of degree " << fem.degree() << (periodic ? ", periodic" : "");
+      if (const unsigned int n = dealii::Utilities::MPI::n_mpi_processes(context.communicator()); n > 1)
+        d << ", evaluated in " << n << " shares";
+      d << ")";
       s.description = d.str();
       return s;
     }

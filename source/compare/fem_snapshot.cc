@@ -104,7 +104,8 @@ namespace topofem::compare
   template <int dim>
   FemSnapshot<dim>::FemSnapshot(const std::filesystem::path &file,
                                 const std::optional<double>  time,
-                                const double                 time_tolerance)
+                                const double                 time_tolerance,
+                                const Share                  share)
   {
     frame_file = file;
     if (lower_extension(file) == ".pvd")
@@ -119,55 +120,58 @@ namespace topofem::compare
       throw DataError(frame_file.string() + ": a TopoFEM frame is a .vtu, .pvtu or .pvd file");
     if (!std::ifstream(frame_file))
       throw DataError(frame_file.string() + ": cannot open the file");
+    if (share.count == 0 || share.index >= share.count)
+      throw DataError(frame_file.string() + ": share " + std::to_string(share.index) + " of " +
+                      std::to_string(share.count) + " does not exist");
 
-    internal::CapturedVtkMessages messages;
-    vtkSmartPointer<vtkXMLReader> reader;
+    // A share of a parallel record's pieces, if there are enough of them.
+    std::vector<std::filesystem::path> pieces;
     if (ext == ".pvtu")
-      reader = vtkSmartPointer<vtkXMLPUnstructuredGridReader>::New();
+      {
+        static const std::regex piece(R"re(<Piece\s+Source="([^"]+)")re");
+        const std::string       record = internal::read_text(frame_file);
+        for (auto it = std::sregex_iterator(record.begin(), record.end(), piece); it != std::sregex_iterator(); ++it)
+          pieces.push_back(frame_file.parent_path() / std::string((*it)[1]));
+      }
+    const bool by_piece = share.count > 1 && pieces.size() >= share.count;
+
+    // Reads a .vtu or (whole) .pvtu file.
+    auto read = [&](const std::filesystem::path &f, bool parallel_record) {
+      internal::CapturedVtkMessages messages;
+      vtkSmartPointer<vtkXMLReader> reader;
+      if (parallel_record)
+        reader = vtkSmartPointer<vtkXMLPUnstructuredGridReader>::New();
+      else
+        reader = vtkSmartPointer<vtkXMLUnstructuredGridReader>::New();
+      reader->SetFileName(f.c_str());
+      reader->Update();
+      vtkSmartPointer<vtkUnstructuredGrid> grid = vtkUnstructuredGrid::SafeDownCast(reader->GetOutputDataObject(0));
+      if (!messages.text().empty() || grid == nullptr)
+        throw DataError(f.string() + ": not a readable VTK unstructured grid" +
+                        (messages.text().empty() ? std::string() : ":\n" + messages.text()));
+      return grid;
+    };
+
+    std::size_t n_cells_read = 0;
+    if (by_piece)
+      for (std::size_t k = share.index; k < pieces.size(); k += share.count)
+        {
+          if (!std::ifstream(pieces[k]))
+            throw DataError(frame_file.string() + ": cannot open its piece " + pieces[k].string());
+          const auto grid = read(pieces[k], false);
+          n_cells_read += grid->GetNumberOfCells();
+          add_patches(grid, pieces[k].string(), Share());
+        }
     else
-      reader = vtkSmartPointer<vtkXMLUnstructuredGridReader>::New();
-    reader->SetFileName(frame_file.c_str());
-    reader->Update();
-    vtkUnstructuredGrid *grid = vtkUnstructuredGrid::SafeDownCast(reader->GetOutputDataObject(0));
-    if (!messages.text().empty() || grid == nullptr || grid->GetNumberOfCells() == 0)
-      throw DataError(frame_file.string() + ": not a readable VTK unstructured grid with cells" +
-                      (messages.text().empty() ? std::string() : ":\n" + messages.text()));
-    if (!frame_time)
-      frame_time = internal::time_from_field_data(grid->GetFieldData());
-
-    // The patch structure of deal.II's output (see the header).
-    const std::size_t n_points = grid->GetNumberOfPoints(), n_cells = grid->GetNumberOfCells();
-    n_subdivisions             = patch_subdivisions(n_points, n_cells, dim);
-    const int cell_type        = dim == 2 ? VTK_QUAD : VTK_HEXAHEDRON;
-    if (n_subdivisions == 0 || grid->GetCellType(0) != cell_type)
-      throw DataError(frame_file.string() + ": " + std::to_string(n_points) + " points and " +
-                      std::to_string(n_cells) + " cells of type " + std::to_string(grid->GetCellType(0)) +
-                      " are not deal.II patches of linear " + (dim == 2 ? "quadrilaterals" : "hexahedra") +
-                      " in " + std::to_string(dim) +
-                      "D (written by TopoFEM with 'Dimension = " + std::to_string(dim) + "'?)");
-    nodes_per_patch = std::pow(n_subdivisions + 1, dim);
-    const std::size_t cells_per_patch = std::pow(n_subdivisions, dim);
-    for (vtkIdType c = 0; c < static_cast<vtkIdType>(n_cells); ++c)
       {
-        vtkIdType        n_ids;
-        const vtkIdType *ids;
-        grid->GetCellPoints(c, n_ids, ids);
-        const std::size_t patch = c / cells_per_patch;
-        for (vtkIdType k = 0; k < n_ids; ++k)
-          if (static_cast<std::size_t>(ids[k]) / nodes_per_patch != patch || grid->GetCellType(c) != cell_type)
-            throw DataError(frame_file.string() + ": cell " + std::to_string(c) +
-                            " does not belong to one deal.II patch (not a TopoFEM output?)");
+        const auto grid = read(frame_file, ext == ".pvtu");
+        n_cells_read    = grid->GetNumberOfCells();
+        add_patches(grid, frame_file.string(), share);
       }
-
-    nodes.resize(n_points);
-    for (std::size_t i = 0; i < n_points; ++i)
-      {
-        double x[3];
-        grid->GetPoint(i, x);
-        for (int d = 0; d < dim; ++d)
-          nodes[i][d] = x[d];
-      }
-    node_fields = internal::numeric_arrays(grid->GetPointData(), n_points);
+    // (One share of a frame may hold nothing: a process that owned no cells.)
+    if (n_cells_read == 0 && share.count == 1)
+      throw DataError(frame_file.string() + ": not a readable VTK unstructured grid with cells");
+    box = local_box;
 
     // Equidistant Lagrange basis of degree n, numbered lexicographically as
     // DataOut numbers a patch's nodes.
@@ -177,9 +181,84 @@ namespace topofem::compare
     basis = std::make_unique<dealii::TensorProductPolynomials<dim>>(
       dealii::Polynomials::generate_complete_Lagrange_basis(support));
 
-    const std::size_t n_patch = n_points / nodes_per_patch;
     std::vector<std::pair<dealii::BoundingBox<dim>, unsigned int>> leaves;
-    for (std::size_t p = 0; p < n_patch; ++p)
+    for (std::size_t p = 0; p < patch_boxes.size(); ++p)
+      leaves.emplace_back(patch_boxes[p], p);
+    tree        = std::make_unique<Tree>();
+    tree->rtree = dealii::pack_rtree(leaves);
+  }
+
+  template <int dim>
+  void
+  FemSnapshot<dim>::add_patches(vtkUnstructuredGrid *grid,
+                                const std::string   &source,
+                                const Share          part)
+  {
+    if (!frame_time)
+      frame_time = internal::time_from_field_data(grid->GetFieldData());
+
+    // The patch structure of deal.II's output (see the header).
+    const std::size_t  n_points = grid->GetNumberOfPoints(), n_cells = grid->GetNumberOfCells();
+    if (n_cells == 0)
+      return; // an empty piece (a process that owned no cells)
+    const unsigned int n   = patch_subdivisions(n_points, n_cells, dim);
+    const int cell_type    = dim == 2 ? VTK_QUAD : VTK_HEXAHEDRON;
+    if (n == 0 || grid->GetCellType(0) != cell_type)
+      throw DataError(source + ": " + std::to_string(n_points) + " points and " + std::to_string(n_cells) +
+                      " cells of type " + std::to_string(grid->GetCellType(0)) +
+                      " are not deal.II patches of linear " + (dim == 2 ? "quadrilaterals" : "hexahedra") + " in " +
+                      std::to_string(dim) + "D (written by TopoFEM with 'Dimension = " + std::to_string(dim) + "'?)");
+    if (!nodes.empty() && n != n_subdivisions)
+      throw DataError(source + ": patches of " + std::to_string(n) + " subdivisions, the frame's other pieces " +
+                      std::to_string(n_subdivisions));
+    n_subdivisions                    = n;
+    nodes_per_patch                   = std::pow(n + 1, dim);
+    const std::size_t cells_per_patch = std::pow(n, dim);
+    for (vtkIdType c = 0; c < static_cast<vtkIdType>(n_cells); ++c)
+      {
+        vtkIdType        n_ids;
+        const vtkIdType *ids;
+        grid->GetCellPoints(c, n_ids, ids);
+        const std::size_t patch = c / cells_per_patch;
+        for (vtkIdType k = 0; k < n_ids; ++k)
+          if (static_cast<std::size_t>(ids[k]) / nodes_per_patch != patch || grid->GetCellType(c) != cell_type)
+            throw DataError(source + ": cell " + std::to_string(c) +
+                            " does not belong to one deal.II patch (not a TopoFEM output?)");
+      }
+
+    const std::size_t n_patch = n_points / nodes_per_patch, first = n_patch * part.index / part.count,
+                      end = n_patch * (part.index + 1) / part.count;
+    if (first >= end)
+      return;
+    const std::size_t node_begin = first * nodes_per_patch, node_end = end * nodes_per_patch;
+    const std::size_t previous   = nodes.size();
+    for (std::size_t i = node_begin; i < node_end; ++i)
+      {
+        double x[3];
+        grid->GetPoint(i, x);
+        dealii::Point<dim> X;
+        for (int d = 0; d < dim; ++d)
+          X[d] = x[d];
+        nodes.push_back(X);
+      }
+    const auto fields = internal::numeric_arrays(grid->GetPointData(), n_points);
+    if (previous > 0)
+      {
+        bool same = fields.size() == node_fields.size();
+        for (const auto &[name, f] : fields)
+          same = same && node_fields.count(name) && node_fields[name].n_components == f.n_components;
+        if (!same)
+          throw DataError(source + ": its fields differ from those of the frame's other pieces");
+      }
+    for (const auto &[name, f] : fields)
+      {
+        PointField &kept  = node_fields[name];
+        kept.n_components = f.n_components;
+        kept.values.insert(kept.values.end(), f.values.begin() + node_begin * f.n_components,
+                           f.values.begin() + node_end * f.n_components);
+      }
+
+    for (std::size_t p = previous / nodes_per_patch; p < nodes.size() / nodes_per_patch; ++p)
       {
         std::vector<dealii::Point<dim>> corners(nodes.begin() + p * nodes_per_patch,
                                                 nodes.begin() + (p + 1) * nodes_per_patch);
@@ -189,16 +268,13 @@ namespace topofem::compare
         double size = 0;
         for (int d = 0; d < dim; ++d)
           size = std::max(size, b.side_length(d));
+        if (p == 0)
+          local_box = b;
+        else
+          local_box.merge_with(b);
         b.extend(0.05 * size + 1e-6);
         patch_boxes.push_back(b);
-        leaves.emplace_back(b, p);
-        if (p == 0)
-          box = dealii::BoundingBox<dim>(corners);
-        else
-          box.merge_with(dealii::BoundingBox<dim>(corners));
       }
-    tree        = std::make_unique<Tree>();
-    tree->rtree = dealii::pack_rtree(leaves);
   }
 
   template <int dim>
@@ -213,13 +289,7 @@ namespace topofem::compare
   {
     const auto it = node_fields.find(name);
     if (it == node_fields.end())
-      {
-        std::string names;
-        for (const auto &[n, f] : node_fields)
-          names += (names.empty() ? "" : ", ") + n;
-        throw DataError(frame_file.string() + ": no field '" + name + "'; the file has: " + names +
-                        " (the FEM run writes the fields its 'Output/Fields' lists)");
-      }
+      throw internal::missing_fem_field(frame_file, name, node_fields);
     return it->second;
   }
 
@@ -284,11 +354,11 @@ namespace topofem::compare
         for (int d = 0; d < dim; ++d)
           violation = std::max({violation, -xi[d], xi[d] - 1});
         if (violation <= 1e-9)
-          return Location{patch, xi};
+          return Location{patch, xi, 0.0};
         if (violation < best_violation)
           {
             best_violation = violation;
-            best           = Location{patch, xi};
+            best           = Location{patch, xi, violation};
           }
       }
     // Points on a patch boundary that single-precision nodes put just outside.

@@ -95,4 +95,15 @@ namespace topofem::compare::internal
         }
     return fields;
   }
+  // A TopoFEM frame without the field `name`, with the names it has (the keys of `fields`).
+  template <typename Map>
+  DataError
+  missing_fem_field(const std::filesystem::path &file, const std::string &name, const Map &fields)
+  {
+    std::string names;
+    for (const auto &entry : fields)
+      names += (names.empty() ? "" : ", ") + entry.first;
+    return DataError(file.string() + ": no field '" + name + "'; the file has: " + names +
+                     " (the FEM run writes the fields its 'Output/Fields' lists)");
+  }
 } // namespace topofem::compare::internal

@@ -13,6 +13,9 @@ topofem_add_unit_test(compare_fem_evaluation fem_evaluation.cc LIBRARIES ${LIBS}
 # The same on 2 processes: each writes its piece of the mesh, both evaluate all of it.
 add_test(NAME compare_fem_evaluation_mpi2
          COMMAND mpirun --allow-run-as-root --oversubscribe -np 2 $<TARGET_FILE:test_compare_fem_evaluation>)
+# 3 pieces, read by 3 processes and by 2 (one of them reads two pieces).
+add_test(NAME compare_fem_evaluation_mpi3
+         COMMAND mpirun --allow-run-as-root --oversubscribe -np 3 $<TARGET_FILE:test_compare_fem_evaluation>)
 
 # TopoSPAM's own resolution change (M1, Gd 36 -> 54 at their 18^2 common
 # particles): the reference README's 1.3% (p) and 3.3% (v, as is); and, with

@@ -9,7 +9,9 @@
 // VectorTools::point_value. Periodic wrap: x + L and x are the same location;
 // points outside a non-periodic mesh are reported as outside. A .pvd picks the
 // frame at the requested time; a frame written with higher-order VTK cells
-// is rejected with a message.
+// is rejected with a message. DistributedFemEvaluation, with each process
+// holding only its pieces, gives the same exact values on every process (on 3
+// processes also 2 of them reading the 3 pieces).
 
 #include <deal.II/base/function.h>
 #include <deal.II/base/mpi.h>
@@ -23,6 +25,7 @@
 #include <deal.II/numerics/data_out.h>
 #include <deal.II/numerics/vector_tools.h>
 
+#include <topofem/compare/distributed_evaluation.h>
 #include <topofem/compare/fem_snapshot.h>
 
 #include "check.h"
@@ -186,6 +189,80 @@ namespace
                  "a missing field is named with the fields the file has");
   }
 
+  // The same frames, evaluated by DistributedFemEvaluation: each process holds
+  // only its pieces (or, for a single-piece frame, its share of the patches),
+  // and every process gets the exact values at every point, across the
+  // periodic boundaries too.
+  void
+  distributed_evaluation(MPI_Comm comm, const fs::path &dir)
+  {
+    const unsigned int n_ranks = Utilities::MPI::n_mpi_processes(comm);
+    parallel::distributed::Triangulation<2> tria(comm);
+    GridGenerator::subdivided_hyper_rectangle(tria, {8, 5}, Point<2>(), Point<2>(Lx, Ly));
+    const std::string pieces = write_frame(tria, dir, 7, 1.0, 0.25, comm);
+    std::string       single;
+    if (Utilities::MPI::this_mpi_process(comm) == 0)
+      {
+        Triangulation<2> serial;
+        GridGenerator::subdivided_hyper_rectangle(serial, {8, 5}, Point<2>(), Point<2>(Lx, Ly));
+        fs::create_directories(dir / "single");
+        single = "single/" + write_frame(serial, dir / "single", 0, 1.0, 0.25, MPI_COMM_SELF);
+      }
+    single = Utilities::MPI::broadcast(comm, single, 0);
+
+    const std::vector<Point<2>> inside = random_points(2000);
+    std::vector<Point<2>>       beyond; // inside + (L, 0), (-2L, 3H), and just across the corners
+    for (std::size_t i = 0; i < inside.size(); ++i)
+      beyond.push_back(inside[i] + (i % 2 ? Point<2>(Lx, 0) : Point<2>(-2 * Lx, 3 * Ly)));
+    std::vector<Point<2>> outside = {Point<2>(-0.01, 3), Point<2>(Lx + 0.01, 3), Point<2>(5, Ly + 1e-3)};
+
+    // On 3 processes, also 2 of them reading the 3 pieces (one reads two).
+    MPI_Comm           pair     = MPI_COMM_NULL;
+    const unsigned int rank     = Utilities::MPI::this_mpi_process(comm);
+    if (n_ranks == 3)
+      MPI_Comm_split(comm, rank < 2 ? 0 : MPI_UNDEFINED, rank, &pair);
+    std::vector<std::pair<std::string, MPI_Comm>> cases = {{pieces, comm}, {single, comm}};
+    if (pair != MPI_COMM_NULL)
+      cases.emplace_back(pieces, pair);
+
+    for (const auto &[frame, readers] : cases)
+      {
+        const unsigned int                n_readers = Utilities::MPI::n_mpi_processes(readers);
+        const DistributedFemEvaluation<2> fem(readers, dir / frame);
+        const DistributedFemEvaluation<2> periodic(readers, dir / frame, std::nullopt, 1e-6, {true, true});
+        const std::size_t held = fem.local().n_patches(), total = Utilities::MPI::sum(held, readers);
+        check(fem.n_patches() == 40 && total == 40 && (n_readers == 1 || Utilities::MPI::max(held, readers) < 40) &&
+                fem.degree() == 2 && fem.time() == 0.25 && fem.n_components("q") == 3 && fem.n_components("r") == 1,
+              frame + ": 40 patches of degree 2 at t = 0.25, " + std::to_string(held) + " held here");
+
+        const auto   a = fem.evaluate(inside, {"q", "r"}), b = periodic.evaluate(beyond, {"q", "r"});
+        const auto   c = fem.evaluate(outside, {"q"});
+        double       error = 0, scale = 0;
+        unsigned int found = 0;
+        for (std::size_t i = 0; i < inside.size(); ++i)
+          {
+            const Point<2> &p = inside[i];
+            found += a.found[i] + b.found[i];
+            for (const auto *v : {&a, &b})
+              error = std::max({error, std::abs(v->values.at("q")[3 * i] - q_a(p)),
+                                std::abs(v->values.at("q")[3 * i + 1] - q_b(p)),
+                                std::abs(v->values.at("r")[i] - q_c(p))});
+            scale = std::max({scale, std::abs(q_a(p)), std::abs(q_b(p)), std::abs(q_c(p))});
+          }
+        check(found == 2 * inside.size() && error < 2e-6 * scale,
+              frame + " on " + std::to_string(n_readers) + " process(es): 2000 points and their periodic images, max error " +
+                std::to_string(error) + " < 2e-6 max|q| = " + std::to_string(2e-6 * scale));
+        check(!c.found[0] && !c.found[1] && !c.found[2] && c.values.at("q")[0] == 0,
+              frame + ": points just outside a non-periodic mesh are outside on every process");
+        check_throws([&] { fem.n_components("pressure"); }, {"no field 'pressure'", "q, r"},
+                     frame + ": a missing field is named with the fields the frame has");
+      }
+    check_throws([&] { DistributedFemEvaluation<2>(comm, dir / "missing.pvtu"); }, {"missing.pvtu", "cannot open"},
+                 "a missing frame: the same message on every process");
+    if (pair != MPI_COMM_NULL)
+      MPI_Comm_free(&pair);
+  }
+
   void
   distorted_mesh_against_deal_ii(const fs::path &dir)
   {
@@ -234,6 +311,7 @@ main(int argc, char **argv)
   fs::create_directories(own);
 
   exact_on_affine_mesh(comm, dir);
+  distributed_evaluation(comm, dir);
   distorted_mesh_against_deal_ii(own);
 
   const int all = Utilities::MPI::sum(failures, comm);

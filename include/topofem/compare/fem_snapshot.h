@@ -16,6 +16,11 @@
 // precision in which deal.II writes VTU files (relative 1e-7).
 //
 // Periodic directions wrap a point into the mesh's bounding box first.
+//
+// A snapshot may hold only a share of the frame (`Share`): the pieces
+// share.index, share.index + share.count, ... of a .pvtu, or, when the frame
+// has fewer pieces than shares, a contiguous share of its patches. The
+// processes of a DistributedFemEvaluation each hold one share.
 #include <deal.II/base/bounding_box.h>
 #include <deal.II/base/point.h>
 #include <deal.II/base/tensor_product_polynomials.h>
@@ -29,6 +34,8 @@
 #include <string>
 #include <vector>
 
+class vtkUnstructuredGrid;
+
 namespace topofem::compare
 {
   template <int dim>
@@ -38,9 +45,14 @@ namespace topofem::compare
     // Reads `file`: .vtu, .pvtu, or .pvd; for a .pvd the frame whose time is
     // within `time_tolerance` of `time` (the last frame if no time is given).
     // Throws DataError with the file on anything it cannot use.
+    struct Share
+    {
+      unsigned int index = 0, count = 1;
+    };
     FemSnapshot(const std::filesystem::path &file,
                 std::optional<double>        time           = std::nullopt,
-                double                       time_tolerance = 1e-6);
+                double                       time_tolerance = 1e-6,
+                Share                        share          = Share());
     ~FemSnapshot();
     FemSnapshot(FemSnapshot &&) noexcept;
 
@@ -61,15 +73,23 @@ namespace topofem::compare
     {
       return n_subdivisions;
     }
+    // The patches this snapshot holds (all of the frame's unless shared).
     std::size_t
     n_patches() const
     {
       return patch_boxes.size();
     }
+    // The box of the patches held, and the box the periodic wrap uses: the
+    // same unless set_domain_box() gave the whole frame's.
     const dealii::BoundingBox<dim> &
     bounding_box() const
     {
-      return box;
+      return local_box;
+    }
+    void
+    set_domain_box(const dealii::BoundingBox<dim> &whole)
+    {
+      box = whole;
     }
 
     // Point fields of the file with their number of components (deal.II writes
@@ -89,11 +109,15 @@ namespace topofem::compare
     }
 
     // Where a point lies: its patch and reference coordinates, or nothing if it
-    // lies outside the mesh (after the periodic wrap).
+    // lies outside the mesh (after the periodic wrap). `outside` is how far
+    // (in reference coordinates) the point lay outside the patch before it was
+    // clamped onto it: 0 inside, at most 1e-5 for a point on a patch boundary
+    // that the single-precision nodes put just outside.
     struct Location
     {
-      unsigned int      patch;
+      unsigned int       patch;
       dealii::Point<dim> reference;
+      double             outside = 0;
     };
     std::optional<Location>
     locate(const dealii::Point<dim> &x) const;
@@ -107,6 +131,10 @@ namespace topofem::compare
     wrap(const dealii::Point<dim> &x) const;
 
   private:
+    // Appends the share `part` of the patches of a grid read from `source`.
+    void
+    add_patches(vtkUnstructuredGrid *grid, const std::string &source, Share part);
+
     std::filesystem::path                frame_file;
     std::optional<double>                frame_time;
     unsigned int                         n_subdivisions = 1;
@@ -114,7 +142,7 @@ namespace topofem::compare
     std::vector<dealii::Point<dim>>      nodes; // patch-major
     std::map<std::string, PointField>    node_fields;
     std::vector<dealii::BoundingBox<dim>> patch_boxes;
-    dealii::BoundingBox<dim>             box;
+    dealii::BoundingBox<dim>             local_box, box;
     std::array<bool, dim>                periodic{};
     std::unique_ptr<dealii::TensorProductPolynomials<dim>> basis;
     struct Tree;
