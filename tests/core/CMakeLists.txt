@@ -4,3 +4,7 @@ add_test(NAME core_bad_input COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bad_input.sh $<
 # Every scene users run from prm/ is a valid scene for this build.
 add_test(NAME core_scenes_validate
          COMMAND sh -c "for f in ${CMAKE_SOURCE_DIR}/prm/*.prm; do $<TARGET_FILE:topofem> --validate \"$f\" > /dev/null || { echo \"invalid scene: $f\"; exit 1; }; done")
+
+# doc/parameters.md is what `topofem --print-parameters` prints (scripts/parameter_reference.py).
+add_test(NAME core_parameter_reference
+         COMMAND ${TOPOFEM_PYTHON} ${CMAKE_SOURCE_DIR}/scripts/parameter_reference.py $<TARGET_FILE:topofem> --check)
