@@ -1409,6 +1409,16 @@ namespace topofem
     parallel::distributed::SolutionTransfer<dim, BlockVector> flow_transfer(stokes->get_dof_handler());
     flow_transfer.deserialize(flow);
     stokes->set_solution(flow);
+    // The assembled (dual) vectors hold a periodic pair's sum at the master
+    // DoF of the constraints they were assembled with; the loaded mesh may
+    // number the DoFs so that the other copy is the master: condense them
+    // again (no change where the constraints are the same).
+    for (Vector *x : {&current.explicit_part, &current.assembled, &previous.explicit_part, &previous.assembled})
+      {
+        Vector ghosted(owned_dofs, relevant_dofs, communicator);
+        ghosted = *x;
+        increment_constraints.condense(ghosted, *x);
+      }
     stokes_matrix_current = false;
 
     std::ifstream statistics(directory / "statistics.txt"), output(directory / "output.txt");
@@ -1426,8 +1436,7 @@ namespace topofem
     std::ostream &log = context.log();
     communicator      = context.communicator();
     triangulation     = std::make_unique<parallel::distributed::Triangulation<dim>>(
-      communicator, typename Triangulation<dim>::MeshSmoothing(Triangulation<dim>::smoothing_on_refinement |
-                                                               Triangulation<dim>::smoothing_on_coarsening));
+      communicator, parallel_consistent_smoothing<dim>());
     // A checkpoint's refinement is loaded onto the coarse mesh.
     if (resume_from)
       mesh.create_coarse(*triangulation);

@@ -345,8 +345,7 @@ namespace topofem
   {
     std::ostream &log = context.log();
     parallel::distributed::Triangulation<dim> triangulation(
-      context.communicator(), typename Triangulation<dim>::MeshSmoothing(Triangulation<dim>::smoothing_on_refinement |
-                                                                         Triangulation<dim>::smoothing_on_coarsening));
+      context.communicator(), parallel_consistent_smoothing<dim>());
     mesh.create(triangulation);
     mapping = std::make_unique<MappingQ<dim>>(mesh.mapping_degree(velocity_degree));
 

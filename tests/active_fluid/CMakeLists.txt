@@ -89,6 +89,14 @@ topofem_add_scene_test(active_fluid_a8_spiral_cylinder ${S}/a8_spiral_cylinder.p
 topofem_add_scene_test(active_fluid_a6_zeta_mpi2 ${S}/a6_zeta.prm NPROC 2
   CHECK ${CHECK} same-as ${B}/active_fluid_a6_zeta --max 1e-6)
 set_tests_properties(active_fluid_a6_zeta_mpi2 PROPERTIES DEPENDS active_fluid_a6_zeta)
+# 3D, adaptive (refinement and coarsening, hanging nodes, repartitioning),
+# twist term on, adaptive IMEX: 2 processes reproduce the serial run step for
+# step (same steps, rejections and cells; F, kinetic energy, max |v| to 1e-6).
+topofem_add_scene_test(active_fluid_mpi_3d_adaptive_np1 ${S}/mpi_3d_adaptive.prm
+  CHECK ${TOPOFEM_PYTHON} ${CMAKE_SOURCE_DIR}/tests/check_table.py statistics.csv Cells --min 200 --rows 1)
+topofem_add_scene_test(active_fluid_mpi_3d_adaptive_np2 ${S}/mpi_3d_adaptive.prm NPROC 2
+  CHECK ${CHECK} same-as ${B}/active_fluid_mpi_3d_adaptive_np1 --max 1e-6)
+set_tests_properties(active_fluid_mpi_3d_adaptive_np2 PROPERTIES DEPENDS active_fluid_mpi_3d_adaptive_np1)
 
 # 3D: the delta p_y branch of A1 (bend, Kt != Kb) and the pure twist branch;
 # the slab threshold (A3, 1%) and its twist mode decaying at Kt q^2/gamma.

@@ -17,7 +17,8 @@ so a scene's parameters can change without touching the check.
                             largest term: an identity without strongly anchored boundaries
   stable --max r            E1: finite, |p| = 1 at the nodes, dt adapted by > 10x, residual <= r
   monotone-energy           passive runs: F never increases (A2, A5)
-  same-as OTHER_RUN         identical statistics (A6)
+  same-as OTHER_RUN         identical statistics (A6): the same steps, rejections and cell counts;
+                            F, kinetic energy, max |v| to --max
   velocity-error --max r    relative L2 velocity error against the exact velocity (A8)
   order OTHER_RUN --min q   ||v|| of this (finer) run against a coarser one (A8 aster)
   time-order OTHER_RUN --reference REF --min q
@@ -255,6 +256,12 @@ def main():
             worst = max(worst, np.max(np.abs(s[column] - o[column]) / np.maximum(np.abs(o[column]), 1e-300)))
         print(f"largest relative difference of F, kinetic energy, max |v|: {worst:.3g} (allowed {a.max})")
         ok = len(s["Time"]) == len(o["Time"]) and worst <= a.max
+        # The same steps on the same meshes: rejections and cell counts exactly.
+        for column in ("Rejected steps", "Cells"):
+            if ok and column in s and column in o:
+                same = np.array_equal(s[column], o[column])
+                print(f"{column}: {'identical' if same else 'different'} ({s[column][-1]:g} and {o[column][-1]:g} at the end)")
+                ok = ok and same
     elif a.check == "velocity-error":
         e = read_statistics(os.path.join(a.run, "statistics"))["Velocity error"][-1]
         print(f"relative L2 velocity error {e:.3g} (allowed {a.max})")

@@ -15,6 +15,18 @@
 
 namespace topofem
 {
+  // The smoothing of adaptive meshes: the level difference at vertices only
+  // (p4est balances it consistently). deal.II's island rules
+  // (smoothing_on_refinement/coarsening) act on each process's view of the mesh
+  // and drop different flags on different numbers of processes (deal.II issue
+  // #1655, ASPECT PR #3556), so 1 and 2 processes would refine differently.
+  template <int dim>
+  typename dealii::Triangulation<dim>::MeshSmoothing
+  parallel_consistent_smoothing()
+  {
+    return dealii::Triangulation<dim>::limit_level_difference_at_vertices;
+  }
+
   struct PeriodicPair
   {
     unsigned int boundary_1, boundary_2, direction;
