@@ -27,7 +27,7 @@ topofem_add_scene_test(compare_topospam_resolution ${CMAKE_SOURCE_DIR}/prm/compa
   CHECK ${CHECK} particles 324)
 
 # TopoFEM (16^2 Q2 cells) against TopoSPAM for M1 at t = 0.5. TopoFEM's level 4
-# is within 0.2% (v) of its level 6 (doc/performance.md), about 15x closer than
+# is within 0.1% (v) of its level 6 (doc/performance.md), about 25x closer than
 # TopoSPAM's own Gd 36 -> 54 change, so the difference is TopoSPAM's error. Its
 # Gd = 54 frame must differ less than its Gd = 36 frame (it converges towards
 # TopoFEM) and by no more than its own Gd 36 -> 54 change (the level that change
