@@ -1512,6 +1512,7 @@ namespace topofem
     Progress    progress(log, time, prm.time.end_time);
     Timer       wall;
     unsigned int &step = run_state.step, rejected_in_a_row = 0;
+    progress.set_step_budget(step, std::max(step, prm.time.maximum_steps));
     double       &dt = run_state.dt, &next_output = run_state.next_output;
     double       &previous_energy = run_state.previous_energy, &previous_rate = run_state.previous_rate;
     const double  wall_before = run_state.wall_time;

@@ -1,5 +1,6 @@
 #include <topofem/core/progress.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <iomanip>
@@ -46,7 +47,9 @@ namespace topofem
       return;
     last_line           = now;
     const double wall   = elapsed();
-    const double done   = (time - start_time) / (end_time - start_time);
+    double done = (time - start_time) / (end_time - start_time);
+    if (budget_last > budget_first)
+      done = std::max(done, double(step - budget_first) / (budget_last - budget_first));
     const double remain = done > 0 ? wall * (1 - done) / done : NAN;
     const std::streamsize precision = out.precision(); // restored below: later log lines keep theirs
     out << "  step " << std::setw(6) << step << "  t = " << std::setprecision(5) << std::setw(11)

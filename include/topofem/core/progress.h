@@ -16,6 +16,15 @@ namespace topofem
     void
     report(unsigned int step, double time, double dt, bool force = false);
 
+    // A step budget as well: the run stops at last_step if that comes first,
+    // so the progress is the larger of the time and the step fractions.
+    void
+    set_step_budget(unsigned int first_step, unsigned int last_step)
+    {
+      budget_first = first_step;
+      budget_last  = last_step;
+    }
+
     // Wall seconds since construction.
     double
     elapsed() const;
@@ -23,6 +32,7 @@ namespace topofem
   private:
     std::ostream                         &out;
     double                                start_time, end_time, interval;
+    unsigned int                          budget_first = 0, budget_last = 0; // none if equal
     std::chrono::steady_clock::time_point wall_start, last_line;
   };
 
