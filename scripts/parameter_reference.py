@@ -50,8 +50,6 @@ def sections(text):
                 allowed_text, doc = "", comment
             entries().append((name.strip(), default.strip(), doc, allowed_text))
             comment = []
-        elif not line:
-            continue
     return [(k, result[k]) for k in order]
 
 

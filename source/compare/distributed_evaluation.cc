@@ -3,8 +3,10 @@
 
 #include "internal.h"
 
+#include <boost/serialization/map.hpp>
+#include <boost/serialization/string.hpp>
+
 #include <limits>
-#include <sstream>
 
 namespace topofem::compare
 {
@@ -53,24 +55,19 @@ namespace topofem::compare
     dealii::Point<dim> lo, hi;
     for (int d = 0; d < dim; ++d)
       {
-        lo[d] = -MPI::max(holds ? -local.bounding_box().lower_bound(d) : none, communicator);
+        lo[d] = MPI::min(holds ? local.bounding_box().lower_bound(d) : -none, communicator);
         hi[d] = MPI::max(holds ? local.bounding_box().upper_bound(d) : none, communicator);
       }
     snapshot->set_domain_box(dealii::BoundingBox<dim>(std::make_pair(lo, hi)));
     snapshot->set_periodic(periodic);
 
     // Field names and components: the union of what the holding processes have.
-    std::string names;
+    std::map<std::string, unsigned int> held;
     if (holds)
       for (const auto &[name, f] : local.fields())
-        names += name + '\n' + std::to_string(f.n_components) + '\n';
-    for (const auto &part : MPI::all_gather(communicator, names))
-      {
-        std::istringstream in(part);
-        std::string        name, n;
-        while (std::getline(in, name) && std::getline(in, n))
-          components[name] = std::stoul(n);
-      }
+        held[name] = f.n_components;
+    for (const auto &part : MPI::all_gather(communicator, held))
+      components.insert(part.begin(), part.end());
   }
 
   template <int dim>

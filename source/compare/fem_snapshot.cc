@@ -125,14 +125,9 @@ namespace topofem::compare
                       std::to_string(share.count) + " does not exist");
 
     // A share of a parallel record's pieces, if there are enough of them.
-    std::vector<std::filesystem::path> pieces;
-    if (ext == ".pvtu")
-      {
-        static const std::regex piece(R"re(<Piece\s+Source="([^"]+)")re");
-        const std::string       record = internal::read_text(frame_file);
-        for (auto it = std::sregex_iterator(record.begin(), record.end(), piece); it != std::sregex_iterator(); ++it)
-          pieces.push_back(frame_file.parent_path() / std::string((*it)[1]));
-      }
+    const std::vector<std::filesystem::path> pieces =
+      ext == ".pvtu" ? internal::piece_sources(internal::read_text(frame_file), frame_file.parent_path())
+                     : std::vector<std::filesystem::path>();
     const bool by_piece = share.count > 1 && pieces.size() >= share.count;
 
     // Reads a .vtu or (whole) .pvtu file.
@@ -241,7 +236,7 @@ namespace topofem::compare
           X[d] = x[d];
         nodes.push_back(X);
       }
-    const auto fields = internal::numeric_arrays(grid->GetPointData(), n_points);
+    const auto fields = internal::numeric_arrays(grid->GetPointData(), node_end - node_begin, node_begin);
     if (previous > 0)
       {
         bool same = fields.size() == node_fields.size();
@@ -254,8 +249,7 @@ namespace topofem::compare
       {
         PointField &kept  = node_fields[name];
         kept.n_components = f.n_components;
-        kept.values.insert(kept.values.end(), f.values.begin() + node_begin * f.n_components,
-                           f.values.begin() + node_end * f.n_components);
+        kept.values.insert(kept.values.end(), f.values.begin(), f.values.end());
       }
 
     for (std::size_t p = previous / nodes_per_patch; p < nodes.size() / nodes_per_patch; ++p)

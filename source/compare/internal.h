@@ -15,8 +15,10 @@
 #include <fstream>
 #include <map>
 #include <optional>
+#include <regex>
 #include <sstream>
 #include <string>
+#include <vector>
 
 namespace topofem::compare::internal
 {
@@ -77,9 +79,10 @@ namespace topofem::compare::internal
     return text.str();
   }
 
-  // Every numeric array of a VTK data set's point (or cell) data, by name.
+  // Every numeric array of a VTK data set's point (or cell) data, by name: the
+  // entries first, ..., first + n_points - 1.
   inline std::map<std::string, PointField>
-  numeric_arrays(vtkDataSetAttributes *data, const std::size_t n_points)
+  numeric_arrays(vtkDataSetAttributes *data, const std::size_t n_points, const std::size_t first = 0)
   {
     std::map<std::string, PointField> fields;
     for (int a = 0; a < data->GetNumberOfArrays(); ++a)
@@ -90,10 +93,22 @@ namespace topofem::compare::internal
           f.values.resize(n_points * f.n_components);
           for (std::size_t i = 0; i < n_points; ++i)
             for (unsigned int c = 0; c < f.n_components; ++c)
-              f.values[i * f.n_components + c] = array->GetComponent(i, c);
+              f.values[i * f.n_components + c] = array->GetComponent(first + i, c);
           fields[array->GetName()] = std::move(f);
         }
     return fields;
+  }
+
+  // The piece files a parallel VTK record (.pvtu, .pvtp) names, in order.
+  inline std::vector<std::filesystem::path>
+  piece_sources(const std::string &record_text, const std::filesystem::path &directory)
+  {
+    static const std::regex piece(R"re(<Piece\s+Source="([^"]+)")re");
+    std::vector<std::filesystem::path> pieces;
+    for (auto it = std::sregex_iterator(record_text.begin(), record_text.end(), piece); it != std::sregex_iterator();
+         ++it)
+      pieces.push_back(directory / std::string((*it)[1]));
+    return pieces;
   }
   // A TopoFEM frame without the field `name`, with the names it has (the keys of `fields`).
   template <typename Map>

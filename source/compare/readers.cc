@@ -69,14 +69,13 @@ namespace topofem::compare
       static const std::regex time(
         R"re(<DataArray[^>]*Name="(TimeValue|TIME)"[^>]*format="ascii"[^>]*>\s*([-+0-9.eE]+))re",
         std::regex::icase);
-      static const std::regex piece(R"re(<Piece\s+Source="([^"]+)")re");
       std::smatch m;
       const std::string s = internal::read_text(file).substr(0, 65536);
       if (std::regex_search(s, m, time))
         return std::stod(m[2]);
       // A parallel record without the time: its first piece may have it.
-      if (std::regex_search(s, m, piece))
-        if (const auto first = file.parent_path() / std::string(m[1]); first != file && std::ifstream(first))
+      if (const auto pieces = internal::piece_sources(s, file.parent_path()); !pieces.empty())
+        if (const auto &first = pieces.front(); first != file && std::ifstream(first))
           return time_from_xml(first);
       return std::nullopt;
     }
