@@ -143,8 +143,9 @@ topofem_add_scene_test(active_fluid_adaptive_defect_pair ${S}/adaptive_defect_pa
   CHECK sh -c "${TABLE_SH} Defects --min 2 --max 2 && ${TABLE_SH} Cells --min 100 --rows 1 && ${TABLE_SH} 'Max nodal ||p| - 1| outside cores' --max 1e-10")
 
 # Stiff and extreme cases (verification.md §E).
-topofem_add_scene_test(active_fluid_e1_ten_times_threshold ${S}/e1_ten_times_threshold.prm
-  CHECK ${CHECK} stable --max 0.01)
+foreach(case e1_ten_times_threshold e1_hundred_times_threshold)
+  topofem_add_scene_test(active_fluid_${case} ${S}/${case}.prm CHECK ${CHECK} stable --max 0.01)
+endforeach()
 foreach(case e2_anisotropic_viscosity_dominant e2_small_rotational_viscosity e3_kb_over_ks_100 e3_kb_over_ks_0.01)
   topofem_add_scene_test(active_fluid_${case} ${S}/${case}.prm CHECK ${CHECK} growth-rate --tolerance 0.005)
 endforeach()
