@@ -1,4 +1,5 @@
 #include <topofem/fem/field_output.h>
+#include <topofem/mesh/moving_mesh.h>
 #include <topofem/stokes/exact_solution.h>
 #include <topofem/stokes/stokes_model.h>
 #include <topofem/stokes/stokes_solver.h>
@@ -30,6 +31,7 @@ namespace topofem
     prm.declare_entry("Director", "1; 0; 0", Patterns::Anything(),
                       "Director field d for the anisotropic viscosity: 'Dimension' expressions.");
     StokesSolverParameters::declare_parameters(prm);
+    MovingMeshParameters::declare_parameters(prm);
 
     prm.enter_subsection("Mesh refinement");
     prm.declare_entry("Cycles", "1", Patterns::Integer(1, 30),

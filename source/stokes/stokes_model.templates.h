@@ -15,6 +15,7 @@
 #include <topofem/fem/expression.h>
 #include <topofem/fem/field_output.h>
 #include <topofem/fem/postprocessors.h>
+#include <topofem/mesh/moving_mesh.h>
 #include <topofem/stokes/exact_solution.h>
 #include <topofem/stokes/stokes_model.h>
 #include <topofem/stokes/stokes_solver.h>
@@ -74,7 +75,13 @@ namespace topofem
     void
     refine(StokesSolver<dim> &solver, parallel::distributed::Triangulation<dim> &triangulation);
     void
-    output(const StokesSolver<dim> &solver, unsigned int cycle, RunContext &context);
+    output(const StokesSolver<dim> &solver, double time_or_cycle, RunContext &context);
+    // Quasi-static Stokes on a moving mesh (ALE), to "Moving mesh/End time".
+    void
+    run_moving(RunContext &context, parallel::distributed::Triangulation<dim> &triangulation,
+               typename StokesSolver<dim>::Data &data);
+    void
+    set_time(double t);
 
     Mesh<dim>                       mesh;
     VelocityBoundaryConditions<dim> boundary_conditions;
@@ -91,7 +98,9 @@ namespace topofem
     bool         adaptive = false;
     double       refine_fraction = 0.3, coarsen_fraction = 0.0;
     unsigned int min_level = 0, max_level = 12;
-    std::unique_ptr<Mapping<dim>> mapping;
+    std::unique_ptr<Mapping<dim>> reference_mapping;
+    const Mapping<dim>           *mapping = nullptr; // the current configuration
+    MovingMeshParameters          moving_mesh_parameters;
   };
 
   // An exact solution given as expressions: u (dim) and p.
@@ -137,6 +146,7 @@ namespace topofem
     body_force_expression =
       parse_expression<dim>("Stokes/Body force", first_components(prm.get("Body force"), dim), dim);
     solver_parameters.parse_parameters(prm);
+    moving_mesh_parameters.parse_parameters(prm, "Stokes");
     if (prm.get("Anisotropic viscosity") != "0")
       {
         anisotropic_expression = parse_expression<dim>("Stokes/Anisotropic viscosity",
@@ -153,6 +163,21 @@ namespace topofem
     min_level        = prm.get_integer("Minimum level");
     max_level        = prm.get_integer("Maximum level");
     prm.leave_subsection();
+    if (moving_mesh_parameters.enabled())
+      {
+        if (cycles > 1)
+          throw InputError("Stokes/Mesh refinement/Cycles", "a moving mesh runs on one mesh: Cycles must be 1");
+        for (const auto id : moving_mesh_parameters.free_surfaces)
+          if (boundary_conditions.no_slip.count(id) || boundary_conditions.prescribed.count(id) ||
+              boundary_conditions.free_slip.count(id) || boundary_conditions.traction.count(id))
+            throw InputError("Stokes/Moving mesh/Free surfaces",
+                             "boundary " + std::to_string(id) +
+                               " also has a velocity or traction condition under 'Boundary conditions'; "
+                               "a free surface is traction-free apart from its surface tension");
+        if (!mesh.periodic_pairs().empty())
+          throw InputError("Stokes/Moving mesh/Prescribed boundaries",
+                           "moving meshes with periodic boundary pairs are not supported");
+      }
     if (refine_fraction + coarsen_fraction > 1)
       throw InputError("Stokes/Mesh refinement/Refine fraction",
                        "refine and coarsen fractions must add up to at most 1");
@@ -310,7 +335,7 @@ namespace topofem
 
   template <int dim>
   void
-  StokesModel<dim>::output(const StokesSolver<dim> &solver, const unsigned int cycle, RunContext &context)
+  StokesModel<dim>::output(const StokesSolver<dim> &solver, const double time_or_cycle, RunContext &context)
   {
     if (!field_output.enabled())
       return;
@@ -336,7 +361,7 @@ namespace topofem
       }
     data_out.build_patches(*mapping, field_output.patch_subdivisions(velocity_degree),
                            DataOut<dim>::curved_inner_cells);
-    field_output.write(data_out, cycle, context);
+    field_output.write(data_out, time_or_cycle, context);
   }
 
   template <int dim>
@@ -347,7 +372,8 @@ namespace topofem
     parallel::distributed::Triangulation<dim> triangulation(
       context.communicator(), parallel_consistent_smoothing<dim>());
     mesh.create(triangulation);
-    mapping = std::make_unique<MappingQ<dim>>(mesh.mapping_degree(velocity_degree));
+    reference_mapping = std::make_unique<MappingQ<dim>>(mesh.mapping_degree(velocity_degree));
+    mapping           = reference_mapping.get();
 
     // A named exact solution supplies the body force and the velocity on the
     // prescribed boundaries (and the traction on traction boundaries).
@@ -362,8 +388,6 @@ namespace topofem
       }
     check_boundary_ids(triangulation);
 
-    StokesSolver<dim> solver(triangulation, *mapping, velocity_degree, boundary_conditions,
-                             mesh.periodic_pairs(), solver_parameters);
     typename StokesSolver<dim>::Data data;
     data.viscosity = [this](const Point<dim> &x) { return viscosity_expression->value(x); };
     if (exact && !exact_expression && exact_boundary_data)
@@ -398,6 +422,14 @@ namespace topofem
             return f;
           };
       }
+
+    if (moving_mesh_parameters.enabled())
+      {
+        run_moving(context, triangulation, data);
+        return;
+      }
+    StokesSolver<dim> solver(triangulation, *mapping, velocity_degree, boundary_conditions,
+                             mesh.periodic_pairs(), solver_parameters);
 
     log << "  mesh: " << mesh.description() << ", " << triangulation.n_global_active_cells()
         << " cells, mapping degree " << mesh.mapping_degree(velocity_degree) << "; Q"
@@ -490,5 +522,120 @@ namespace topofem
         if (!field_output.enabled())
           context.set_main_result("convergence.csv");
       }
+  }
+
+  template <int dim>
+  void
+  StokesModel<dim>::set_time(const double t)
+  {
+    for (FunctionParser<dim> *f : {viscosity_expression.get(), body_force_expression.get(),
+                                   anisotropic_expression.get(), director_expression.get(), exact_expression.get()})
+      if (f)
+        f->set_time(t);
+    if (exact)
+      exact->set_time(t);
+  }
+
+  template <int dim>
+  void
+  StokesModel<dim>::run_moving(RunContext &context, parallel::distributed::Triangulation<dim> &triangulation,
+                               typename StokesSolver<dim>::Data &data)
+  {
+    std::ostream               &log = context.log();
+    const MovingMeshParameters &motion = moving_mesh_parameters;
+    MovingMesh<dim> moving_mesh(triangulation, *reference_mapping, mesh.mapping_degree(velocity_degree), motion);
+    moving_mesh.setup(0);
+    mapping = &moving_mesh.mapping();
+    StokesSolver<dim> solver(triangulation, *mapping, velocity_degree, boundary_conditions, mesh.periodic_pairs(),
+                             solver_parameters);
+    const double dt = motion.time_step;
+    if (motion.surface_tension > 0)
+      {
+        data.surface_tension_boundaries = motion.free_surfaces;
+        data.surface_tension            = motion.surface_tension;
+        data.surface_tension_step       = dt;
+      }
+
+    auto list = [](const std::set<types::boundary_id> &ids) {
+      std::string text;
+      for (const auto id : ids)
+        text += (text.empty() ? "" : ", ") + std::to_string(id);
+      return text.empty() ? std::string("none") : text;
+    };
+    log << "  mesh: " << mesh.description() << ", " << triangulation.n_global_active_cells() << " cells; Q"
+        << velocity_degree << "/Q" << velocity_degree - 1 << " elements; moving mesh (ALE, harmonic extension, Q"
+        << mesh.mapping_degree(velocity_degree) << " displacement): prescribed boundaries " << list(motion.prescribed)
+        << ", free surfaces " << list(motion.free_surfaces);
+    if (motion.surface_tension > 0)
+      log << " with surface tension " << motion.surface_tension << " (semi-implicit)";
+    log << "; dt " << dt << " to t = " << motion.end_time << std::endl;
+
+    const typename MovingMesh<dim>::Quality initial = moving_mesh.quality();
+    Statistics                     &stats   = context.statistics();
+    Progress                        progress(log, 0, motion.end_time);
+    Timer                           wall;
+    typename StokesSolver<dim>::BlockVector previous;
+    auto solve_at = [&](const double t, const unsigned int step) {
+      set_time(t);
+      solver.setup_dofs(t);
+      if (step > 0)
+        solver.set_solution(previous); // the last step's flow: the initial guess
+      solver.assemble(data);
+      const StokesSolveReport report = solver.solve();
+      previous.reinit(solver.owned_partitioning(), triangulation.get_communicator());
+      previous = solver.solution();
+
+      const typename MovingMesh<dim>::Quality quality = moving_mesh.quality();
+      stats.add("Step", step);
+      stats.add("Time", t);
+      stats.add("Volume", quality.volume);
+      stats.add("Relative volume change", (quality.volume - initial.volume) / initial.volume);
+      stats.add("Min Jacobian ratio", quality.minimum_jacobian_ratio);
+      stats.add("Max nodal velocity", solver.solution().block(0).linfty_norm());
+      if (motion.surface_mode > 0)
+        {
+          const auto [a, b] = moving_mesh.surface_mode(motion.surface_mode);
+          stats.add("Surface mode cos", a);
+          stats.add("Surface mode sin", b);
+        }
+      if (exact)
+        {
+          const Errors e = compute_errors(solver);
+          stats.add("u L2 error", e.velocity_l2);
+          stats.add("u H1 error", e.velocity_h1);
+          stats.add("p L2 error", e.pressure_l2);
+        }
+      stats.add("Outer iterations", report.outer_iterations);
+      stats.add("Wall time", wall.wall_time());
+      stats.end_row();
+      output(solver, t, context);
+    };
+
+    double       t    = 0;
+    unsigned int step = 0;
+    solve_at(t, step);
+    while (t < motion.end_time * (1 - 1e-12))
+      {
+        const double step_size = std::min(dt, motion.end_time - t);
+        moving_mesh.advance(t, step_size, solver.get_dof_handler(), solver.solution());
+        t += step_size;
+        ++step;
+        const typename MovingMesh<dim>::Quality quality = moving_mesh.quality();
+        if (!(quality.minimum_jacobian_ratio >= motion.minimum_jacobian_ratio))
+          {
+            std::ostringstream why;
+            why << "the moving mesh degraded at t = " << t << ": det J fell to " << quality.minimum_jacobian_ratio
+                << " of the reference mesh's (Stokes/Moving mesh/Minimum Jacobian ratio = "
+                << motion.minimum_jacobian_ratio << "). The last valid state, at t = " << t - step_size
+                << ", is in the output; use a finer mesh, a smaller deformation, or remesh.";
+            stats.write_csv(context.output_directory() / "statistics.csv");
+            throw std::runtime_error(why.str());
+          }
+        solve_at(t, step);
+        progress.report(step, t, step_size, t >= motion.end_time * (1 - 1e-12));
+      }
+    stats.write_csv(context.output_directory() / "statistics.csv");
+    if (!field_output.enabled())
+      context.set_main_result("statistics.csv");
   }
 } // namespace topofem

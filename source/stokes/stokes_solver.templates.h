@@ -221,9 +221,12 @@ namespace topofem
         for (const unsigned int f : cell->face_indices())
           if (cell->at_boundary(f) && !periodic.count(cell->face(f)->boundary_id()))
             {
-              if (!boundary_conditions.free_slip.count(cell->face(f)->boundary_id()))
+              const types::boundary_id id = cell->face(f)->boundary_id();
+              // Traction (and natural) boundaries leave translations free.
+              if (!boundary_conditions.free_slip.count(id))
                 {
-                  std::fill(free.begin(), free.end(), 0.0);
+                  if (boundary_conditions.no_slip.count(id) || boundary_conditions.prescribed.count(id))
+                    std::fill(free.begin(), free.end(), 0.0);
                   continue;
                 }
               face_values.reinit(cell, f);
@@ -402,6 +405,10 @@ namespace topofem
     FEFaceValues<dim>     fe_face_values(mapping, fe, face_quadrature,
                                      update_values | update_quadrature_points |
                                        update_normal_vectors | update_JxW_values);
+    const bool            tension = data.surface_tension != 0 && !data.surface_tension_boundaries.empty();
+    FEFaceValues<dim>     tension_face_values(mapping, fe, face_quadrature,
+                                          tension ? update_gradients | update_normal_vectors | update_JxW_values
+                                                  : update_default);
 
     const unsigned int dofs_per_cell = fe.n_dofs_per_cell();
     const unsigned int n_q           = quadrature.size();
@@ -542,6 +549,39 @@ namespace topofem
                         fe_face_values.quadrature_point(q), fe_face_values.normal_vector(q));
                       for (const unsigned int i : velocity_dofs)
                         cell_rhs(i) += fe_face_values.shape_value(i, q) * t[component[i]] * fe_face_values.JxW(q);
+                      net_body_force += t * fe_face_values.JxW(q);
+                    }
+                }
+          if (tension)
+            for (const unsigned int f : cell->face_indices())
+              if (cell->face(f)->at_boundary() &&
+                  data.surface_tension_boundaries.count(cell->face(f)->boundary_id()))
+                {
+                  tension_face_values.reinit(cell, f);
+                  for (unsigned int q = 0; q < face_quadrature.size(); ++q)
+                    {
+                      const Tensor<1, dim> &n = tension_face_values.normal_vector(q);
+                      const double sigma_JxW  = data.surface_tension * tension_face_values.JxW(q);
+                      // Surface gradients P g_k of the scalar shape gradients (P = I - n n).
+                      for (const unsigned int k : velocity_dofs)
+                        {
+                          grad[k] = tension_face_values.shape_grad(k, q);
+                          grad[k] -= (grad[k] * n) * n;
+                        }
+                      for (const unsigned int i : velocity_dofs)
+                        {
+                          cell_rhs(i) -= sigma_JxW * grad[i][component[i]]; // div_Gamma phi_i
+                          if (!matrix_too)
+                            continue;
+                          for (const unsigned int j : velocity_dofs)
+                            if (component[i] == component[j])
+                              {
+                                const double a = data.surface_tension_step * sigma_JxW * (grad[i] * grad[j]);
+                                cell_matrix(i, j) += a;
+                                if (with_preconditioner_matrix && component_blocks)
+                                  cell_preconditioner(i, j) += a;
+                              }
+                        }
                     }
                 }
 

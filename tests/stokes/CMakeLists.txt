@@ -63,3 +63,38 @@ topofem_add_scene_test(stokes_output_files ${S}/output_files.prm
 topofem_add_scene_test(stokes_output_hdf5 ${S}/output_hdf5.prm NPROC 2
   CHECK sh -c "grep -q 'solution/solution-00001.h5' solution.xdmf && test -s solution/solution-00001.h5")
 set_tests_properties(stokes_output_hdf5 PROPERTIES PROCESSORS 2)
+
+# ALE (moving meshes, Stokes): prescribed wall motion with an exact solution at
+# the Taylor-Hood rates and an area that stays 3 pi / 4; rigid translation and
+# rotation of the whole domain reproduce the fixed-domain errors; a free drop
+# relaxes at the small-amplitude rate n sigma / (2 eta R), and its area is
+# conserved to an error of order 1 in dt.
+set(MOVING ${TOPOFEM_PYTHON} ${S}/check_moving_mesh.py)
+topofem_shell_words(MOVING_SH ${MOVING})
+topofem_add_scene_test(stokes_ale_expanding_annulus ${S}/ale_expanding_annulus.prm)
+topofem_add_scene_test(stokes_ale_expanding_annulus_level3 ${S}/ale_expanding_annulus_level3.prm)
+set(B ${CMAKE_CURRENT_BINARY_DIR})
+topofem_shell_words(ANNULUS_RUNS ${B}/stokes_ale_expanding_annulus ${B}/stokes_ale_expanding_annulus_level3 .)
+topofem_add_scene_test(stokes_ale_expanding_annulus_level4 ${S}/ale_expanding_annulus_level4.prm
+  CHECK sh -c "${MOVING_SH} rates 'u L2 error' --min 2.8 ${ANNULUS_RUNS} && ${MOVING_SH} rates 'u H1 error' --min 1.8 ${ANNULUS_RUNS} && ${MOVING_SH} rates 'p L2 error' --min 1.8 ${ANNULUS_RUNS} && ${TOPOFEM_PYTHON} ${CMAKE_SOURCE_DIR}/tests/check_table.py statistics.csv 'Relative volume change' --min=-1e-10 --max 1e-10")
+set_tests_properties(stokes_ale_expanding_annulus_level4 PROPERTIES
+  DEPENDS "stokes_ale_expanding_annulus;stokes_ale_expanding_annulus_level3")
+foreach(motion translation rotation)
+  topofem_add_scene_test(stokes_ale_rigid_${motion}_fixed ${S}/ale_rigid_${motion}_fixed.prm)
+  topofem_add_scene_test(stokes_ale_rigid_${motion} ${S}/ale_rigid_${motion}.prm
+    CHECK ${MOVING} same . ${B}/stokes_ale_rigid_${motion}_fixed/convergence.csv
+          "u L2 error" "u H1 error" "p L2 error" --rtol 1e-8)
+  set_tests_properties(stokes_ale_rigid_${motion} PROPERTIES DEPENDS stokes_ale_rigid_${motion}_fixed)
+endforeach()
+topofem_add_scene_test(stokes_ale_drop_mode2 ${S}/ale_drop_mode2.prm
+  CHECK ${MOVING} mode-rate . --mode 2 --tolerance 0.01)
+topofem_add_scene_test(stokes_ale_drop_mode3 ${S}/ale_drop_mode3.prm
+  CHECK ${MOVING} mode-rate . --mode 3 --tolerance 0.01)
+foreach(dt 0.04 0.02)
+  topofem_add_scene_test(stokes_ale_drop_mode3_dt${dt} ${S}/ale_drop_mode3_dt${dt}.prm)
+endforeach()
+add_test(NAME stokes_ale_drop_area_order
+  COMMAND ${MOVING} rates "Relative volume change" --min 0.9
+          ${B}/stokes_ale_drop_mode3_dt0.04 ${B}/stokes_ale_drop_mode3_dt0.02 ${B}/stokes_ale_drop_mode3)
+set_tests_properties(stokes_ale_drop_area_order PROPERTIES
+  DEPENDS "stokes_ale_drop_mode3;stokes_ale_drop_mode3_dt0.04;stokes_ale_drop_mode3_dt0.02")

@@ -121,6 +121,14 @@ namespace topofem
                          std::vector<PointCoefficients> &)>
            cell_coefficients;
       bool cell_anisotropic_viscosity = false, cell_extra_stress = false;
+
+      // Surface tension on free surfaces (traction-free otherwise): the traction
+      // -sigma kappa n enters as -sigma oint div_Gamma phi (no curvature needed),
+      // plus the semi-implicit part surface_tension_step sigma oint grad_Gamma u :
+      // grad_Gamma phi, which lets the surface move with x + dt u inside the
+      // tension term (Baensch 2001) and keeps large steps stable.
+      std::set<dealii::types::boundary_id> surface_tension_boundaries;
+      double                               surface_tension = 0, surface_tension_step = 0;
     };
 
     StokesSolver(const dealii::parallel::distributed::Triangulation<dim> &triangulation,

@@ -1,0 +1,130 @@
+#pragma once
+// Arbitrary Lagrangian–Eulerian mesh motion (subsection "Moving mesh" of a
+// fluid model). The mesh is the reference triangulation displaced by a vector
+// finite element field d (MappingQEulerian of the reference mapping's degree,
+// the reference mapping's curved cells included):
+// on prescribed boundaries d is an expression of the reference position X and
+// t; free surfaces move with the fluid (x += dt v at their nodes, so w.n = v.n);
+// every other boundary stays where it is. Inside, d is the harmonic extension
+// of its boundary values, solved on the reference mesh, so the interior never
+// accumulates distortion. Only scenes that list moving boundaries build it.
+#include <deal.II/base/parameter_handler.h>
+#include <deal.II/distributed/tria.h>
+#include <deal.II/dofs/dof_handler.h>
+#include <deal.II/fe/fe_system.h>
+#include <deal.II/fe/mapping_q_eulerian.h>
+#include <deal.II/lac/affine_constraints.h>
+#include <deal.II/lac/trilinos_parallel_block_vector.h>
+#include <deal.II/lac/trilinos_vector.h>
+
+#include <memory>
+#include <set>
+#include <string>
+
+namespace dealii
+{
+  template <int dim>
+  class FunctionParser;
+}
+
+namespace topofem
+{
+  struct MovingMeshParameters
+  {
+    // Declares subsection "Moving mesh" inside the current subsection.
+    static void
+    declare_parameters(dealii::ParameterHandler &prm);
+    // Reads it; `section` names the enclosing subsection for messages.
+    void
+    parse_parameters(dealii::ParameterHandler &prm, const std::string &section);
+
+    bool
+    enabled() const
+    {
+      return !prescribed.empty() || !free_surfaces.empty();
+    }
+
+    std::set<dealii::types::boundary_id> prescribed, free_surfaces;
+    std::string  boundary_displacement = "0; 0; 0", initial_displacement = "0; 0; 0";
+    double       surface_tension        = 0;
+    double       end_time               = 1;
+    double       time_step              = 0.01;
+    double       minimum_jacobian_ratio = 0.1;
+    unsigned int surface_mode           = 0;
+    std::string  section;
+  };
+
+  template <int dim>
+  class MovingMesh
+  {
+  public:
+    using Vector      = dealii::TrilinosWrappers::MPI::Vector;
+    using BlockVector = dealii::TrilinosWrappers::MPI::BlockVector;
+
+    MovingMesh(const dealii::parallel::distributed::Triangulation<dim> &triangulation,
+               const dealii::Mapping<dim>                              &reference_mapping,
+               unsigned int                                             degree,
+               const MovingMeshParameters                              &parameters);
+    ~MovingMesh();
+
+    // Distributes the displacement's DoFs and sets d at t = 0: the prescribed
+    // boundaries' expression and the free surfaces' initial displacement, extended.
+    void
+    setup(double time = 0);
+
+    // The current configuration (valid for the lifetime of this object).
+    const dealii::Mapping<dim> &
+    mapping() const
+    {
+      return *eulerian;
+    }
+
+    // Moves the mesh to time t + dt: prescribed boundaries to their expression
+    // at t + dt, free surfaces by dt times the first dim components of the
+    // fluid's (ghosted) solution, then extends d harmonically.
+    void
+    advance(double t, double dt, const dealii::DoFHandler<dim> &fluid_dofs, const BlockVector &fluid_solution);
+
+    struct Quality
+    {
+      // min over quadrature points of det J (current) / det J (reference)
+      double minimum_jacobian_ratio = 1;
+      double volume                 = 0;
+    };
+    Quality
+    quality() const;
+
+    // Amplitudes (a_n, b_n) of r(theta) = R + sum a_n cos n theta + b_n sin n theta
+    // of the free surfaces about the origin (2D; the integrals (1/pi) oint r cos n theta dtheta).
+    std::pair<double, double>
+    surface_mode(unsigned int n) const;
+
+    // The displacement from the reference configuration (ghosted).
+    const Vector &
+    displacement() const
+    {
+      return ghosted_displacement;
+    }
+
+  private:
+    void
+    extend(const std::map<dealii::types::global_dof_index, double> &boundary_values);
+    std::map<dealii::types::global_dof_index, double>
+    boundary_values(double time, bool initial, double dt, const dealii::DoFHandler<dim> *fluid_dofs,
+                    const BlockVector *fluid_solution) const;
+
+    const dealii::parallel::distributed::Triangulation<dim> &triangulation;
+    const dealii::Mapping<dim>                              &reference_mapping;
+    const MovingMeshParameters                              &parameters;
+    dealii::FESystem<dim>                                    fe;
+    dealii::DoFHandler<dim>                                  dof_handler;
+    dealii::IndexSet                                         owned, relevant;
+    Vector                                                   ghosted_displacement;
+    // MappingQEulerian displaces the straight-sided (Q1) cells; its shift is
+    // the reference mapping's curvature (support points of the reference
+    // mapping minus their Q1 positions) plus the displacement.
+    Vector curvature, shift;
+    std::unique_ptr<dealii::MappingQEulerian<dim, Vector>>   eulerian;
+    std::unique_ptr<dealii::FunctionParser<dim>>             prescribed_displacement, initial_displacement;
+  };
+} // namespace topofem

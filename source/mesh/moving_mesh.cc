@@ -1,0 +1,72 @@
+#include <deal.II/base/parameter_handler.h>
+
+#include <topofem/core/input_error.h>
+#include <topofem/fem/expression.h>
+#include <topofem/mesh/moving_mesh.h>
+
+namespace topofem
+{
+  void
+  MovingMeshParameters::declare_parameters(dealii::ParameterHandler &prm)
+  {
+    using dealii::Patterns::Anything;
+    using dealii::Patterns::Double;
+    using dealii::Patterns::Integer;
+    prm.enter_subsection("Moving mesh");
+    prm.declare_entry("Prescribed boundaries", "", Anything(),
+                      "Boundary ids whose displacement is 'Boundary displacement'. With this or "
+                      "'Free surfaces' non-empty the run is time-dependent on a moving mesh (ALE); "
+                      "every other boundary stays fixed.");
+    prm.declare_entry("Boundary displacement", "0; 0; 0", Anything(),
+                      "Displacement d(X, t) of the prescribed boundaries, in terms of the reference "
+                      "position X = (x, y, z) and t; the fluid velocity there is set under "
+                      "'Boundary conditions' (for the mesh to follow the fluid, d_t d).");
+    prm.declare_entry("Free surfaces", "", Anything(),
+                      "Boundary ids that move with the fluid (kinematic condition: each node moves "
+                      "by dt v). They are traction-free apart from the surface tension.");
+    prm.declare_entry("Surface tension", "0", Double(0),
+                      "Surface tension sigma of the free surfaces: the traction -sigma kappa n, "
+                      "semi-implicit (the surface at x + dt v).");
+    prm.declare_entry("Initial displacement", "0; 0; 0", Anything(),
+                      "Displacement of the free surfaces at t = 0 from the mesh (expression of X), "
+                      "e.g. a perturbed drop; the interior follows by extension.");
+    prm.declare_entry("End time", "1", Double(0), "Time at which the moving-mesh run ends.");
+    prm.declare_entry("Time step", "0.01", Double(0), "Fixed step of the mesh motion.");
+    prm.declare_entry("Minimum Jacobian ratio", "0.1", Double(0, 1),
+                      "The run stops (with the last valid state written) when det J of the moving "
+                      "mesh falls below this fraction of the reference mesh's anywhere.");
+    prm.declare_entry("Surface mode", "0", Integer(0),
+                      "n > 0: the statistics record the amplitudes a_n, b_n of the free surface's "
+                      "radius r(theta) about the origin (2D).");
+    prm.leave_subsection();
+  }
+
+  void
+  MovingMeshParameters::parse_parameters(dealii::ParameterHandler &prm, const std::string &enclosing)
+  {
+    section = enclosing;
+    prm.enter_subsection("Moving mesh");
+    const std::string where = enclosing + "/Moving mesh/";
+    prescribed.clear();
+    free_surfaces.clear();
+    for (const unsigned int id : parse_boundary_ids(where + "Prescribed boundaries", prm.get("Prescribed boundaries")))
+      prescribed.insert(id);
+    for (const unsigned int id : parse_boundary_ids(where + "Free surfaces", prm.get("Free surfaces")))
+      {
+        if (prescribed.count(id))
+          throw InputError(where + "Free surfaces",
+                           "boundary " + std::to_string(id) + " is also a prescribed boundary");
+        free_surfaces.insert(id);
+      }
+    boundary_displacement  = prm.get("Boundary displacement");
+    initial_displacement   = prm.get("Initial displacement");
+    surface_tension        = prm.get_double("Surface tension");
+    end_time               = prm.get_double("End time");
+    time_step              = prm.get_double("Time step");
+    minimum_jacobian_ratio = prm.get_double("Minimum Jacobian ratio");
+    surface_mode           = prm.get_integer("Surface mode");
+    if (enabled() && time_step <= 0)
+      throw InputError(where + "Time step", "must be positive for a moving mesh");
+    prm.leave_subsection();
+  }
+} // namespace topofem

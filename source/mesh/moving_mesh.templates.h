@@ -1,0 +1,281 @@
+#pragma once
+#include <deal.II/base/function_parser.h>
+#include <deal.II/base/quadrature_lib.h>
+#include <deal.II/dofs/dof_tools.h>
+#include <deal.II/fe/fe_q.h>
+#include <deal.II/fe/fe_values.h>
+#include <deal.II/fe/mapping_q1.h>
+#include <deal.II/lac/dynamic_sparsity_pattern.h>
+#include <deal.II/lac/solver_cg.h>
+#include <deal.II/lac/solver_control.h>
+#include <deal.II/lac/sparsity_tools.h>
+#include <deal.II/lac/trilinos_precondition.h>
+#include <deal.II/lac/trilinos_sparse_matrix.h>
+
+#include <topofem/core/input_error.h>
+#include <topofem/fem/expression.h>
+#include <topofem/mesh/moving_mesh.h>
+
+#include <cmath>
+
+namespace topofem
+{
+  template <int dim>
+  MovingMesh<dim>::MovingMesh(const dealii::parallel::distributed::Triangulation<dim> &triangulation,
+                              const dealii::Mapping<dim>                              &reference_mapping,
+                              const unsigned int                                       degree,
+                              const MovingMeshParameters                              &parameters)
+    : triangulation(triangulation)
+    , reference_mapping(reference_mapping)
+    , parameters(parameters)
+    , fe(dealii::FE_Q<dim>(degree), dim)
+    , dof_handler(triangulation)
+  {
+    const std::string where = parameters.section + "/Moving mesh/";
+    prescribed_displacement = parse_expression<dim>(where + "Boundary displacement",
+                                                    first_components(parameters.boundary_displacement, dim), dim);
+    initial_displacement    = parse_expression<dim>(where + "Initial displacement",
+                                                 first_components(parameters.initial_displacement, dim), dim);
+  }
+
+  template <int dim>
+  MovingMesh<dim>::~MovingMesh() = default;
+
+  template <int dim>
+  void
+  MovingMesh<dim>::setup(const double time)
+  {
+    using namespace dealii;
+    dof_handler.distribute_dofs(fe);
+    owned    = dof_handler.locally_owned_dofs();
+    relevant = DoFTools::extract_locally_relevant_dofs(dof_handler);
+    const MPI_Comm communicator = triangulation.get_communicator();
+    ghosted_displacement.reinit(owned, relevant, communicator);
+    shift.reinit(owned, relevant, communicator);
+    curvature.reinit(owned, communicator);
+    {
+      const Quadrature<dim> support(fe.get_unit_support_points());
+      FEValues<dim>         curved(reference_mapping, fe, support, update_quadrature_points);
+      FEValues<dim>         straight(StaticMappingQ1<dim>::mapping, fe, support, update_quadrature_points);
+      std::vector<types::global_dof_index> dofs(fe.n_dofs_per_cell());
+      for (const auto &cell : dof_handler.active_cell_iterators())
+        if (cell->is_locally_owned())
+          {
+            curved.reinit(cell);
+            straight.reinit(cell);
+            cell->get_dof_indices(dofs);
+            for (unsigned int k = 0; k < dofs.size(); ++k)
+              if (owned.is_element(dofs[k]))
+                {
+                  const unsigned int c = fe.system_to_component_index(k).first;
+                  curvature[dofs[k]]   = curved.quadrature_point(k)[c] - straight.quadrature_point(k)[c];
+                }
+          }
+      curvature.compress(VectorOperation::insert);
+      AffineConstraints<double> hanging(relevant);
+      DoFTools::make_hanging_node_constraints(dof_handler, hanging);
+      hanging.close();
+      hanging.distribute(curvature);
+    }
+    eulerian = std::make_unique<MappingQEulerian<dim, Vector>>(fe.degree, dof_handler, shift);
+    extend(boundary_values(time, true, 0, nullptr, nullptr));
+  }
+
+  template <int dim>
+  std::map<dealii::types::global_dof_index, double>
+  MovingMesh<dim>::boundary_values(const double time, const bool initial, const double dt,
+                                   const dealii::DoFHandler<dim> *fluid_dofs,
+                                   const BlockVector             *fluid_solution) const
+  {
+    using namespace dealii;
+    std::map<types::global_dof_index, std::pair<int, double>> ranked;
+    // The displacement's support points: reference positions (for the
+    // expressions) and the fluid velocity there (for the free surfaces).
+    const Quadrature<dim> support(fe.get_unit_support_points());
+    FEValues<dim>         reference_values(reference_mapping, fe, support, update_quadrature_points);
+    std::unique_ptr<FEValues<dim>> fluid_values;
+    if (fluid_dofs)
+      fluid_values = std::make_unique<FEValues<dim>>(*eulerian, fluid_dofs->get_fe(), support, update_values);
+    std::vector<dealii::Vector<double>> fluid(support.size(), dealii::Vector<double>(dim + 1));
+    std::vector<types::global_dof_index> dofs(fe.n_dofs_per_cell());
+    prescribed_displacement->set_time(time);
+    initial_displacement->set_time(time);
+
+    for (const auto &cell : dof_handler.active_cell_iterators())
+      if (!cell->is_artificial() && cell->at_boundary())
+        {
+          bool values_ready = false;
+          cell->get_dof_indices(dofs);
+          for (const unsigned int f : cell->face_indices())
+            if (cell->face(f)->at_boundary())
+              {
+                const types::boundary_id id        = cell->face(f)->boundary_id();
+                const bool               prescribed = parameters.prescribed.count(id) > 0;
+                const bool               free       = parameters.free_surfaces.count(id) > 0;
+                if (!values_ready)
+                  {
+                    reference_values.reinit(cell);
+                    if (fluid_values && !initial)
+                      {
+                        const typename DoFHandler<dim>::active_cell_iterator fluid_cell(&triangulation, cell->level(),
+                                                                                        cell->index(), fluid_dofs);
+                        fluid_values->reinit(fluid_cell);
+                        fluid_values->get_function_values(*fluid_solution, fluid);
+                      }
+                    values_ready = true;
+                  }
+                for (unsigned int i = 0; i < fe.n_dofs_per_face(f); ++i)
+                  {
+                    const unsigned int k = fe.face_to_cell_index(i, f);
+                    const unsigned int c = fe.system_to_component_index(k).first;
+                    const types::global_dof_index g = dofs[k];
+                    double value = 0; // fixed boundaries stay
+                    if (prescribed)
+                      value = prescribed_displacement->value(reference_values.quadrature_point(k), c);
+                    else if (free)
+                      value = initial ? initial_displacement->value(reference_values.quadrature_point(k), c)
+                                      : ghosted_displacement[g] + dt * fluid[k][c];
+                    // A node shared by boundaries of different kinds: prescribed
+                    // before free before fixed.
+                    const int rank = prescribed ? 2 : free ? 1 : 0;
+                    auto      it   = ranked.find(g);
+                    if (it == ranked.end() || it->second.first < rank)
+                      ranked[g] = {rank, value};
+                  }
+              }
+        }
+    std::map<types::global_dof_index, double> values;
+    for (const auto &[g, entry] : ranked)
+      values[g] = entry.second;
+    return values;
+  }
+
+  template <int dim>
+  void
+  MovingMesh<dim>::extend(const std::map<dealii::types::global_dof_index, double> &values)
+  {
+    using namespace dealii;
+    const MPI_Comm            communicator = triangulation.get_communicator();
+    AffineConstraints<double> constraints(relevant);
+    DoFTools::make_hanging_node_constraints(dof_handler, constraints);
+    for (const auto &[g, value] : values)
+      if (relevant.is_element(g) && !constraints.is_constrained(g))
+        {
+          constraints.add_line(g);
+          constraints.set_inhomogeneity(g, value);
+        }
+    constraints.close();
+
+    DynamicSparsityPattern pattern(relevant);
+    DoFTools::make_sparsity_pattern(dof_handler, pattern, constraints, false);
+    SparsityTools::distribute_sparsity_pattern(pattern, owned, communicator, relevant);
+    TrilinosWrappers::SparseMatrix matrix;
+    matrix.reinit(owned, owned, pattern, communicator);
+    Vector rhs(owned, communicator), solution(owned, communicator);
+
+    // Component-wise Laplace on the reference mesh.
+    const QGauss<dim>  quadrature(fe.degree + 1);
+    FEValues<dim>      values_on_cell(reference_mapping, fe, quadrature, update_gradients | update_JxW_values);
+    const unsigned int n = fe.n_dofs_per_cell();
+    FullMatrix<double> cell_matrix(n, n);
+    dealii::Vector<double> cell_rhs(n);
+    std::vector<types::global_dof_index> dofs(n);
+    for (const auto &cell : dof_handler.active_cell_iterators())
+      if (cell->is_locally_owned())
+        {
+          values_on_cell.reinit(cell);
+          cell_matrix = 0;
+          cell_rhs    = 0;
+          for (unsigned int q = 0; q < quadrature.size(); ++q)
+            for (unsigned int i = 0; i < n; ++i)
+              for (unsigned int j = 0; j < n; ++j)
+                if (fe.system_to_component_index(i).first == fe.system_to_component_index(j).first)
+                  cell_matrix(i, j) +=
+                    values_on_cell.shape_grad(i, q) * values_on_cell.shape_grad(j, q) * values_on_cell.JxW(q);
+          cell->get_dof_indices(dofs);
+          constraints.distribute_local_to_global(cell_matrix, cell_rhs, dofs, matrix, rhs);
+        }
+    matrix.compress(VectorOperation::add);
+    rhs.compress(VectorOperation::add);
+
+    TrilinosWrappers::PreconditionAMG                 amg;
+    TrilinosWrappers::PreconditionAMG::AdditionalData amg_data;
+    amg_data.elliptic              = true;
+    amg_data.higher_order_elements = fe.degree > 1;
+    amg.initialize(matrix, amg_data);
+    SolverControl    control(1000, 1e-12 * rhs.l2_norm() + 1e-300);
+    SolverCG<Vector> cg(control);
+    cg.solve(matrix, solution, rhs, amg);
+    constraints.distribute(solution);
+    ghosted_displacement = solution;
+    solution += curvature;
+    shift = solution;
+  }
+
+  template <int dim>
+  void
+  MovingMesh<dim>::advance(const double t, const double dt, const dealii::DoFHandler<dim> &fluid_dofs,
+                           const BlockVector &fluid_solution)
+  {
+    extend(boundary_values(t + dt, false, dt, &fluid_dofs, &fluid_solution));
+  }
+
+  template <int dim>
+  typename MovingMesh<dim>::Quality
+  MovingMesh<dim>::quality() const
+  {
+    using namespace dealii;
+    Quality            q;
+    const QGauss<dim>  quadrature(fe.degree + 1);
+    FEValues<dim>      current(*eulerian, fe, quadrature, update_JxW_values);
+    FEValues<dim>      reference(reference_mapping, fe, quadrature, update_JxW_values);
+    for (const auto &cell : dof_handler.active_cell_iterators())
+      if (cell->is_locally_owned())
+        {
+          current.reinit(cell);
+          reference.reinit(cell);
+          for (unsigned int k = 0; k < quadrature.size(); ++k)
+            {
+              q.minimum_jacobian_ratio = std::min(q.minimum_jacobian_ratio, current.JxW(k) / reference.JxW(k));
+              q.volume += current.JxW(k);
+            }
+        }
+    const MPI_Comm communicator = triangulation.get_communicator();
+    q.minimum_jacobian_ratio    = Utilities::MPI::min(q.minimum_jacobian_ratio, communicator);
+    q.volume                    = Utilities::MPI::sum(q.volume, communicator);
+    return q;
+  }
+
+  template <int dim>
+  std::pair<double, double>
+  MovingMesh<dim>::surface_mode(const unsigned int n) const
+  {
+    using namespace dealii;
+    double a = 0, b = 0;
+    if constexpr (dim == 2)
+      {
+        const QGauss<dim - 1> quadrature(fe.degree + 2);
+        FEFaceValues<dim>     face(*eulerian, fe, quadrature,
+                               update_quadrature_points | update_normal_vectors | update_JxW_values);
+        for (const auto &cell : dof_handler.active_cell_iterators())
+          if (cell->is_locally_owned())
+            for (const unsigned int f : cell->face_indices())
+              if (cell->face(f)->at_boundary() && parameters.free_surfaces.count(cell->face(f)->boundary_id()))
+                {
+                  face.reinit(cell, f);
+                  for (unsigned int k = 0; k < quadrature.size(); ++k)
+                    {
+                      const Point<dim> &x = face.quadrature_point(k);
+                      const double      r = x.norm(), theta = std::atan2(x[1], x[0]);
+                      // d theta = (x . n) ds / r^2 along a closed curve about the origin
+                      const double dtheta = (x * face.normal_vector(k)) / (r * r) * face.JxW(k);
+                      a += r * std::cos(n * theta) * dtheta;
+                      b += r * std::sin(n * theta) * dtheta;
+                    }
+                }
+      }
+    const MPI_Comm communicator = triangulation.get_communicator();
+    const double   factor       = n == 0 ? 0.5 / M_PI : 1 / M_PI;
+    return {factor * Utilities::MPI::sum(a, communicator), factor * Utilities::MPI::sum(b, communicator)};
+  }
+} // namespace topofem

@@ -1,0 +1,6 @@
+#include "moving_mesh.templates.h"
+
+namespace topofem
+{
+  template class MovingMesh<2>;
+} // namespace topofem

@@ -1,0 +1,66 @@
+#!/usr/bin/python3
+"""Checks of the Stokes moving-mesh (ALE) runs, from their statistics.csv.
+
+  check_moving_mesh.py mode-rate RUN --mode N [--sigma S --eta E --radius R] [--from T] --tolerance X
+      the decay rate of the free surface's mode N (a log-linear fit of |a_N(t)| for t >= T)
+      against the small-amplitude Stokes theory of a 2D drop in vacuum,
+      lambda_N = N sigma / (2 eta R)  (tests/stokes/drop_modes.py derives it).
+  check_moving_mesh.py rates COLUMN --min P RUN_COARSE RUN_MEDIUM RUN_FINE
+      observed orders log2(e_coarse / e_medium), log2(e_medium / e_fine) of |COLUMN| at the
+      last row (runs on meshes refined once each); the finer pair must reach P.
+  check_moving_mesh.py same RUN OTHER COLUMN [COLUMN ...] --rtol X
+      the last rows agree to X relative (RUN, OTHER: run directories or CSV files).
+"""
+import argparse
+import csv
+import math
+import sys
+
+import numpy as np
+
+
+def table(run):
+    with open(run if run.endswith(".csv") else f"{run}/statistics.csv") as f:
+        rows = list(csv.DictReader(f))
+    return {k: np.array([float(r[k]) for r in rows]) for k in rows[0]}
+
+
+p = argparse.ArgumentParser()
+p.add_argument("check", choices=["mode-rate", "rates", "same"])
+p.add_argument("args", nargs="+")
+p.add_argument("--mode", type=int)
+p.add_argument("--sigma", type=float, default=1)
+p.add_argument("--eta", type=float, default=1)
+p.add_argument("--radius", type=float, default=1)
+p.add_argument("--from", dest="start", type=float, default=0.2)
+p.add_argument("--tolerance", type=float)
+p.add_argument("--min", type=float)
+p.add_argument("--rtol", type=float)
+a = p.parse_intermixed_args()
+
+if a.check == "mode-rate":
+    s = table(a.args[0])
+    t, amp = s["Time"], np.abs(s["Surface mode cos"])
+    use = t >= a.start
+    rate = -np.polyfit(t[use], np.log(amp[use]), 1)[0]
+    theory = a.mode * a.sigma / (2 * a.eta * a.radius)
+    error = abs(rate / theory - 1)
+    print(f"mode {a.mode}: decay rate {rate:.6g} (fit over t >= {a.start}, amplitude {amp[0]:.3g} -> {amp[-1]:.3g}), "
+          f"theory n sigma/(2 eta R) = {theory:.6g}: relative error {error:.3g} (allowed {a.tolerance})")
+    ok = np.all(np.isfinite(amp)) and error <= a.tolerance
+elif a.check == "rates":
+    column, runs = a.args[0], a.args[1:]
+    e = [abs(table(r)[column][-1]) for r in runs]
+    orders = [math.log2(e[i] / e[i + 1]) for i in range(len(e) - 1)]
+    print(f"{column} at the end: {', '.join(f'{x:.4g}' for x in e)}; orders {', '.join(f'{o:.3f}' for o in orders)} "
+          f"(required >= {a.min} on the finest pair)")
+    ok = orders[-1] >= a.min
+else:
+    s, o = table(a.args[0]), table(a.args[1])
+    ok = True
+    for c in a.args[2:]:
+        x, y = s[c][-1], o[c][-1]
+        d = abs(x - y) / max(abs(y), 1e-300)
+        print(f"{c}: {x:.12g} against {y:.12g}, relative difference {d:.3g} (allowed {a.rtol})")
+        ok = ok and d <= a.rtol
+sys.exit(0 if ok else 1)
