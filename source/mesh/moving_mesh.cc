@@ -32,12 +32,16 @@ namespace topofem
                       "e.g. a perturbed drop; the interior follows by extension.");
     prm.declare_entry("End time", "1", Double(0), "Time at which the moving-mesh run ends.");
     prm.declare_entry("Time step", "0.01", Double(0), "Fixed step of the mesh motion.");
+    prm.declare_entry("Output interval", "0", Double(0),
+                      "Model time between two frames of the fields (0: every step); the last "
+                      "step is always written.");
     prm.declare_entry("Minimum Jacobian ratio", "0.1", Double(0, 1),
                       "The run stops (with the last valid state written) when det J of the moving "
                       "mesh falls below this fraction of the reference mesh's anywhere.");
     prm.declare_entry("Surface mode", "0", Integer(0),
-                      "n > 0: the statistics record the amplitudes a_n, b_n of the free surface's "
-                      "radius r(theta) about the origin (2D).");
+                      "n > 0: the statistics record the free surface's mode n about the origin: "
+                      "in 2D a_n, b_n of r(theta) = R + a_n cos(n theta) + b_n sin(n theta), in 3D "
+                      "a_n of the axisymmetric r = R + a_n P_n(cos theta) about the z axis.");
     prm.leave_subsection();
   }
 
@@ -63,6 +67,7 @@ namespace topofem
     surface_tension        = prm.get_double("Surface tension");
     end_time               = prm.get_double("End time");
     time_step              = prm.get_double("Time step");
+    output_interval        = prm.get_double("Output interval");
     minimum_jacobian_ratio = prm.get_double("Minimum Jacobian ratio");
     surface_mode           = prm.get_integer("Surface mode");
     if (enabled() && time_step <= 0)

@@ -252,7 +252,30 @@ namespace topofem
   {
     using namespace dealii;
     double a = 0, b = 0;
-    if constexpr (dim == 2)
+    if constexpr (dim == 3)
+      {
+        // Axisymmetric about z: a_n = (2n + 1)/(4 pi) oint r P_n(cos theta) dOmega,
+        // dOmega = (x . n) dS / r^3; b_n = 0.
+        const QGauss<dim - 1> quadrature(fe.degree + 2);
+        FEFaceValues<dim>     face(*eulerian, fe, quadrature,
+                               update_quadrature_points | update_normal_vectors | update_JxW_values);
+        for (const auto &cell : dof_handler.active_cell_iterators())
+          if (cell->is_locally_owned())
+            for (const unsigned int f : cell->face_indices())
+              if (cell->face(f)->at_boundary() && parameters.free_surfaces.count(cell->face(f)->boundary_id()))
+                {
+                  face.reinit(cell, f);
+                  for (unsigned int k = 0; k < quadrature.size(); ++k)
+                    {
+                      const Point<dim> &x = face.quadrature_point(k);
+                      const double      r = x.norm();
+                      a += r * std::legendre(n, x[2] / r) * (x * face.normal_vector(k)) / (r * r * r) * face.JxW(k);
+                    }
+                }
+        const double total = Utilities::MPI::sum(a, triangulation.get_communicator());
+        return {(2 * n + 1) / (4 * M_PI) * total, 0.0};
+      }
+    else
       {
         const QGauss<dim - 1> quadrature(fe.degree + 2);
         FEFaceValues<dim>     face(*eulerian, fe, quadrature,

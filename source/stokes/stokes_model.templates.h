@@ -575,6 +575,7 @@ namespace topofem
     Progress                        progress(log, 0, motion.end_time);
     Timer                           wall;
     typename StokesSolver<dim>::BlockVector previous;
+    double                                  next_output = 0;
     auto solve_at = [&](const double t, const unsigned int step) {
       set_time(t);
       solver.setup_dofs(t);
@@ -608,7 +609,13 @@ namespace topofem
       stats.add("Outer iterations", report.outer_iterations);
       stats.add("Wall time", wall.wall_time());
       stats.end_row();
-      output(solver, t, context);
+      const bool last = t >= motion.end_time * (1 - 1e-12);
+      if (last || t >= next_output * (1 - 1e-12))
+        {
+          output(solver, t, context);
+          while (next_output <= t * (1 + 1e-12))
+            next_output += motion.output_interval > 0 ? motion.output_interval : motion.time_step;
+        }
     };
 
     double       t    = 0;

@@ -98,3 +98,9 @@ add_test(NAME stokes_ale_drop_area_order
           ${B}/stokes_ale_drop_mode3_dt0.04 ${B}/stokes_ale_drop_mode3_dt0.02 ${B}/stokes_ale_drop_mode3)
 set_tests_properties(stokes_ale_drop_area_order PROPERTIES
   DEPENDS "stokes_ale_drop_mode3;stokes_ale_drop_mode3_dt0.04;stokes_ale_drop_mode3_dt0.02")
+topofem_add_scene_test(stokes_ale_drop_3d_mode2 ${S}/ale_drop_3d_mode2.prm
+  CHECK ${MOVING} mode-rate . --dimension 3 --mode 2 --tolerance 0.03)
+# Two processes: the same drop.
+topofem_add_scene_test(stokes_ale_drop_mode3_mpi2 ${S}/ale_drop_mode3.prm NPROC 2
+  CHECK ${MOVING} same . ${B}/stokes_ale_drop_mode3 "Surface mode cos" "Volume" "Min Jacobian ratio" --rtol 1e-8)
+set_tests_properties(stokes_ale_drop_mode3_mpi2 PROPERTIES DEPENDS stokes_ale_drop_mode3 PROCESSORS 2)

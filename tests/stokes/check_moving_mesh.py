@@ -3,8 +3,9 @@
 
   check_moving_mesh.py mode-rate RUN --mode N [--sigma S --eta E --radius R] [--from T] --tolerance X
       the decay rate of the free surface's mode N (a log-linear fit of |a_N(t)| for t >= T)
-      against the small-amplitude Stokes theory of a 2D drop in vacuum,
-      lambda_N = N sigma / (2 eta R)  (tests/stokes/drop_modes.py derives it).
+      against the small-amplitude Stokes theory of a drop in vacuum: in 2D
+      lambda_N = N sigma / (2 eta R) (drop_modes.py), in 3D (--dimension 3, axisymmetric
+      P_N mode) lambda_N = sigma N (N + 2)(2N + 1) / (2 eta R (2N^2 + 4N + 3)) (drop_modes_3d.py).
   check_moving_mesh.py rates COLUMN --min P RUN_COARSE RUN_MEDIUM RUN_FINE
       observed orders log2(e_coarse / e_medium), log2(e_medium / e_fine) of |COLUMN| at the
       last row (runs on meshes refined once each); the finer pair must reach P.
@@ -29,6 +30,7 @@ p = argparse.ArgumentParser()
 p.add_argument("check", choices=["mode-rate", "rates", "same"])
 p.add_argument("args", nargs="+")
 p.add_argument("--mode", type=int)
+p.add_argument("--dimension", type=int, default=2)
 p.add_argument("--sigma", type=float, default=1)
 p.add_argument("--eta", type=float, default=1)
 p.add_argument("--radius", type=float, default=1)
@@ -43,10 +45,12 @@ if a.check == "mode-rate":
     t, amp = s["Time"], np.abs(s["Surface mode cos"])
     use = t >= a.start
     rate = -np.polyfit(t[use], np.log(amp[use]), 1)[0]
-    theory = a.mode * a.sigma / (2 * a.eta * a.radius)
+    n = a.mode
+    theory = (n * a.sigma / (2 * a.eta * a.radius) if a.dimension == 2 else
+              a.sigma * n * (n + 2) * (2 * n + 1) / (2 * a.eta * a.radius * (2 * n * n + 4 * n + 3)))
     error = abs(rate / theory - 1)
     print(f"mode {a.mode}: decay rate {rate:.6g} (fit over t >= {a.start}, amplitude {amp[0]:.3g} -> {amp[-1]:.3g}), "
-          f"theory n sigma/(2 eta R) = {theory:.6g}: relative error {error:.3g} (allowed {a.tolerance})")
+          f"{a.dimension}D theory {theory:.6g}: relative error {error:.3g} (allowed {a.tolerance})")
     ok = np.all(np.isfinite(amp)) and error <= a.tolerance
 elif a.check == "rates":
     column, runs = a.args[0], a.args[1:]

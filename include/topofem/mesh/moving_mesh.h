@@ -49,6 +49,7 @@ namespace topofem
     double       surface_tension        = 0;
     double       end_time               = 1;
     double       time_step              = 0.01;
+    double       output_interval        = 0;
     double       minimum_jacobian_ratio = 0.1;
     unsigned int surface_mode           = 0;
     std::string  section;
@@ -94,8 +95,9 @@ namespace topofem
     Quality
     quality() const;
 
-    // Amplitudes (a_n, b_n) of r(theta) = R + sum a_n cos n theta + b_n sin n theta
-    // of the free surfaces about the origin (2D; the integrals (1/pi) oint r cos n theta dtheta).
+    // Amplitudes of the free surfaces' mode n about the origin: 2D (a_n, b_n) of
+    // r(theta) = R + sum a_n cos n theta + b_n sin n theta; 3D (a_n, 0) of the
+    // axisymmetric r = R + sum a_n P_n(cos theta) (z the axis).
     std::pair<double, double>
     surface_mode(unsigned int n) const;
 
