@@ -251,54 +251,35 @@ namespace topofem
   MovingMesh<dim>::surface_mode(const unsigned int n) const
   {
     using namespace dealii;
-    double a = 0, b = 0;
-    if constexpr (dim == 3)
-      {
-        // Axisymmetric about z: a_n = (2n + 1)/(4 pi) oint r P_n(cos theta) dOmega,
-        // dOmega = (x . n) dS / r^3; b_n = 0.
-        const QGauss<dim - 1> quadrature(fe.degree + 2);
-        FEFaceValues<dim>     face(*eulerian, fe, quadrature,
-                               update_quadrature_points | update_normal_vectors | update_JxW_values);
-        for (const auto &cell : dof_handler.active_cell_iterators())
-          if (cell->is_locally_owned())
-            for (const unsigned int f : cell->face_indices())
-              if (cell->face(f)->at_boundary() && parameters.free_surfaces.count(cell->face(f)->boundary_id()))
+    // Integrals over the free surfaces in the angle measure about the origin:
+    // dtheta = (x . n) ds / r^2 in 2D, dOmega = (x . n) dS / r^3 in 3D.
+    double                a = 0, b = 0;
+    const QGauss<dim - 1> quadrature(fe.degree + 2);
+    FEFaceValues<dim> face(*eulerian, fe, quadrature, update_quadrature_points | update_normal_vectors | update_JxW_values);
+    for (const auto &cell : dof_handler.active_cell_iterators())
+      if (cell->is_locally_owned())
+        for (const unsigned int f : cell->face_indices())
+          if (cell->face(f)->at_boundary() && parameters.free_surfaces.count(cell->face(f)->boundary_id()))
+            {
+              face.reinit(cell, f);
+              for (unsigned int k = 0; k < quadrature.size(); ++k)
                 {
-                  face.reinit(cell, f);
-                  for (unsigned int k = 0; k < quadrature.size(); ++k)
+                  const Point<dim> &x       = face.quadrature_point(k);
+                  const double      r       = x.norm();
+                  const double      measure = (x * face.normal_vector(k)) / std::pow(r, dim) * face.JxW(k);
+                  if constexpr (dim == 2)
                     {
-                      const Point<dim> &x = face.quadrature_point(k);
-                      const double      r = x.norm();
-                      a += r * std::legendre(n, x[2] / r) * (x * face.normal_vector(k)) / (r * r * r) * face.JxW(k);
+                      const double theta = std::atan2(x[1], x[0]);
+                      a += r * std::cos(n * theta) * measure;
+                      b += r * std::sin(n * theta) * measure;
                     }
+                  else // axisymmetric about z
+                    a += r * std::legendre(n, x[dim - 1] / r) * measure;
                 }
-        const double total = Utilities::MPI::sum(a, triangulation.get_communicator());
-        return {(2 * n + 1) / (4 * M_PI) * total, 0.0};
-      }
-    else
-      {
-        const QGauss<dim - 1> quadrature(fe.degree + 2);
-        FEFaceValues<dim>     face(*eulerian, fe, quadrature,
-                               update_quadrature_points | update_normal_vectors | update_JxW_values);
-        for (const auto &cell : dof_handler.active_cell_iterators())
-          if (cell->is_locally_owned())
-            for (const unsigned int f : cell->face_indices())
-              if (cell->face(f)->at_boundary() && parameters.free_surfaces.count(cell->face(f)->boundary_id()))
-                {
-                  face.reinit(cell, f);
-                  for (unsigned int k = 0; k < quadrature.size(); ++k)
-                    {
-                      const Point<dim> &x = face.quadrature_point(k);
-                      const double      r = x.norm(), theta = std::atan2(x[1], x[0]);
-                      // d theta = (x . n) ds / r^2 along a closed curve about the origin
-                      const double dtheta = (x * face.normal_vector(k)) / (r * r) * face.JxW(k);
-                      a += r * std::cos(n * theta) * dtheta;
-                      b += r * std::sin(n * theta) * dtheta;
-                    }
-                }
-      }
+            }
     const MPI_Comm communicator = triangulation.get_communicator();
-    const double   factor       = n == 0 ? 0.5 / M_PI : 1 / M_PI;
+    // Projections onto cos(n theta) (norm pi, 2 pi for n = 0) or P_n (norm 4 pi/(2n + 1)).
+    const double factor = dim == 2 ? (n == 0 ? 0.5 / M_PI : 1 / M_PI) : (2 * n + 1) / (4 * M_PI);
     return {factor * Utilities::MPI::sum(a, communicator), factor * Utilities::MPI::sum(b, communicator)};
   }
 } // namespace topofem
