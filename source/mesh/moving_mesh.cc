@@ -7,7 +7,7 @@
 namespace topofem
 {
   void
-  MovingMeshParameters::declare_parameters(dealii::ParameterHandler &prm)
+  MovingMeshParameters::declare_parameters(dealii::ParameterHandler &prm, const bool with_time_stepping)
   {
     using dealii::Patterns::Anything;
     using dealii::Patterns::Double;
@@ -30,11 +30,14 @@ namespace topofem
     prm.declare_entry("Initial displacement", "0; 0; 0", Anything(),
                       "Displacement of the free surfaces at t = 0 from the mesh (expression of X), "
                       "e.g. a perturbed drop; the interior follows by extension.");
-    prm.declare_entry("End time", "1", Double(0), "Time at which the moving-mesh run ends.");
-    prm.declare_entry("Time step", "0.01", Double(0), "Fixed step of the mesh motion.");
-    prm.declare_entry("Output interval", "0", Double(0),
-                      "Model time between two frames of the fields (0: every step); the last "
-                      "step is always written.");
+    if (with_time_stepping)
+      {
+        prm.declare_entry("End time", "1", Double(0), "Time at which the moving-mesh run ends.");
+        prm.declare_entry("Time step", "0.01", Double(0), "Fixed step of the mesh motion.");
+        prm.declare_entry("Output interval", "0", Double(0),
+                          "Model time between two frames of the fields (0: every step); the last "
+                          "step is always written.");
+      }
     prm.declare_entry("Minimum Jacobian ratio", "0.1", Double(0, 1),
                       "The run stops (with the last valid state written) when det J of the moving "
                       "mesh falls below this fraction of the reference mesh's anywhere.");
@@ -46,7 +49,8 @@ namespace topofem
   }
 
   void
-  MovingMeshParameters::parse_parameters(dealii::ParameterHandler &prm, const std::string &enclosing)
+  MovingMeshParameters::parse_parameters(dealii::ParameterHandler &prm, const std::string &enclosing,
+                                         const bool with_time_stepping)
   {
     section = enclosing;
     prm.enter_subsection("Moving mesh");
@@ -65,13 +69,16 @@ namespace topofem
     boundary_displacement  = prm.get("Boundary displacement");
     initial_displacement   = prm.get("Initial displacement");
     surface_tension        = prm.get_double("Surface tension");
-    end_time               = prm.get_double("End time");
-    time_step              = prm.get_double("Time step");
-    output_interval        = prm.get_double("Output interval");
     minimum_jacobian_ratio = prm.get_double("Minimum Jacobian ratio");
     surface_mode           = prm.get_integer("Surface mode");
-    if (enabled() && time_step <= 0)
-      throw InputError(where + "Time step", "must be positive for a moving mesh");
+    if (with_time_stepping)
+      {
+        end_time        = prm.get_double("End time");
+        time_step       = prm.get_double("Time step");
+        output_interval = prm.get_double("Output interval");
+        if (enabled() && time_step <= 0)
+          throw InputError(where + "Time step", "must be positive for a moving mesh");
+      }
     prm.leave_subsection();
   }
 } // namespace topofem

@@ -78,28 +78,90 @@ namespace topofem
       hanging.distribute(curvature);
     }
     eulerian = std::make_unique<MappingQEulerian<dim, Vector>>(fe.degree, dof_handler, shift);
-    extend(boundary_values(time, true, 0, nullptr, nullptr));
+    ghosted_velocity.reinit(owned, relevant, communicator);
+    prescribed_displacement->set_time(time);
+    move_to(boundary_values([&](auto, const Point<dim> &X, auto, const unsigned int c) {
+                              return prescribed_displacement->value(X, c);
+                            },
+                            [&](auto, const Point<dim> &X, auto, const unsigned int c) {
+                              return initial_displacement->value(X, c);
+                            }));
   }
 
   template <int dim>
-  std::map<dealii::types::global_dof_index, double>
-  MovingMesh<dim>::boundary_values(const double time, const bool initial, const double dt,
-                                   const dealii::DoFHandler<dim> *fluid_dofs,
-                                   const BlockVector             *fluid_solution) const
+  void
+  MovingMesh<dim>::move_to(const std::map<dealii::types::global_dof_index, std::pair<int, double>> &values)
+  {
+    std::map<dealii::types::global_dof_index, double> plain;
+    for (const auto &[g, entry] : values)
+      plain[g] = entry.second;
+    extend(plain, ghosted_displacement);
+    Vector owned_shift(owned, triangulation.get_communicator());
+    owned_shift = ghosted_displacement;
+    owned_shift += curvature;
+    shift = owned_shift;
+  }
+
+  template <int dim>
+  void
+  MovingMesh<dim>::compute_velocity(const double t, const dealii::DoFHandler<dim> &fluid_dofs,
+                                    const BlockVector &fluid_solution, const bool inside)
+  {
+    // d_t d of the prescribed expression by central differences (step 1e-6 (1 + |t|):
+    // truncation ~1e-12, round-off ~1e-10 relative).
+    const double delta = 1e-6 * (1 + std::abs(t));
+    auto         rate  = [&](auto, const dealii::Point<dim> &X, auto, const unsigned int c) {
+      prescribed_displacement->set_time(t + delta);
+      const double ahead = prescribed_displacement->value(X, c);
+      prescribed_displacement->set_time(t - delta);
+      return (ahead - prescribed_displacement->value(X, c)) / (2 * delta);
+    };
+    const auto values = boundary_values(
+      rate, [&](auto, auto, const unsigned int k, const unsigned int c) { return fluid_at_support_points[k][c]; },
+      &fluid_dofs, &fluid_solution);
+    free_surface_velocity.clear();
+    std::map<dealii::types::global_dof_index, double> plain;
+    for (const auto &[g, entry] : values)
+      {
+        plain[g] = entry.second;
+        if (entry.first == 1)
+          free_surface_velocity[g] = entry.second;
+      }
+    if (inside)
+      extend(plain, ghosted_velocity);
+  }
+
+  template <int dim>
+  void
+  MovingMesh<dim>::advance(const double t, const double dt)
+  {
+    prescribed_displacement->set_time(t + dt);
+    move_to(boundary_values([&](auto, const dealii::Point<dim> &X, auto, const unsigned int c) {
+                              return prescribed_displacement->value(X, c);
+                            },
+                            [&](const dealii::types::global_dof_index g, auto, auto, auto) {
+                              const auto it = free_surface_velocity.find(g);
+                              return ghosted_displacement[g] + (it == free_surface_velocity.end() ? 0.0 : dt * it->second);
+                            }));
+  }
+
+  template <int dim>
+  std::map<dealii::types::global_dof_index, std::pair<int, double>>
+  MovingMesh<dim>::boundary_values(const Rule &prescribed_rule, const Rule &free_rule,
+                                   const dealii::DoFHandler<dim> *fluid_dofs, const BlockVector *fluid_solution) const
   {
     using namespace dealii;
-    std::map<types::global_dof_index, std::pair<int, double>> ranked;
-    // The displacement's support points: reference positions (for the
-    // expressions) and the fluid velocity there (for the free surfaces).
+    std::map<types::global_dof_index, std::pair<int, double>> values;
+    // The displacement's support points: reference positions and, with a
+    // fluid, its velocity there.
     const Quadrature<dim> support(fe.get_unit_support_points());
     FEValues<dim>         reference_values(reference_mapping, fe, support, update_quadrature_points);
     std::unique_ptr<FEValues<dim>> fluid_values;
     if (fluid_dofs)
       fluid_values = std::make_unique<FEValues<dim>>(*eulerian, fluid_dofs->get_fe(), support, update_values);
-    std::vector<dealii::Vector<double>> fluid(support.size(), dealii::Vector<double>(dim + 1));
+    fluid_at_support_points.assign(support.size(),
+                                   dealii::Vector<double>(fluid_dofs ? fluid_dofs->get_fe().n_components() : 1));
     std::vector<types::global_dof_index> dofs(fe.n_dofs_per_cell());
-    prescribed_displacement->set_time(time);
-    initial_displacement->set_time(time);
 
     for (const auto &cell : dof_handler.active_cell_iterators())
       if (!cell->is_artificial() && cell->at_boundary())
@@ -109,50 +171,39 @@ namespace topofem
           for (const unsigned int f : cell->face_indices())
             if (cell->face(f)->at_boundary())
               {
-                const types::boundary_id id        = cell->face(f)->boundary_id();
-                const bool               prescribed = parameters.prescribed.count(id) > 0;
-                const bool               free       = parameters.free_surfaces.count(id) > 0;
+                const types::boundary_id id   = cell->face(f)->boundary_id();
+                const int kind = parameters.prescribed.count(id) ? 2 : parameters.free_surfaces.count(id) ? 1 : 0;
                 if (!values_ready)
                   {
                     reference_values.reinit(cell);
-                    if (fluid_values && !initial)
+                    if (fluid_values)
                       {
                         const typename DoFHandler<dim>::active_cell_iterator fluid_cell(&triangulation, cell->level(),
                                                                                         cell->index(), fluid_dofs);
                         fluid_values->reinit(fluid_cell);
-                        fluid_values->get_function_values(*fluid_solution, fluid);
+                        fluid_values->get_function_values(*fluid_solution, fluid_at_support_points);
                       }
                     values_ready = true;
                   }
                 for (unsigned int i = 0; i < fe.n_dofs_per_face(f); ++i)
                   {
-                    const unsigned int k = fe.face_to_cell_index(i, f);
-                    const unsigned int c = fe.system_to_component_index(k).first;
-                    const types::global_dof_index g = dofs[k];
-                    double value = 0; // fixed boundaries stay
-                    if (prescribed)
-                      value = prescribed_displacement->value(reference_values.quadrature_point(k), c);
-                    else if (free)
-                      value = initial ? initial_displacement->value(reference_values.quadrature_point(k), c)
-                                      : ghosted_displacement[g] + dt * fluid[k][c];
-                    // A node shared by boundaries of different kinds: prescribed
-                    // before free before fixed.
-                    const int rank = prescribed ? 2 : free ? 1 : 0;
-                    auto      it   = ranked.find(g);
-                    if (it == ranked.end() || it->second.first < rank)
-                      ranked[g] = {rank, value};
+                    const unsigned int            k  = fe.face_to_cell_index(i, f);
+                    const unsigned int            c  = fe.system_to_component_index(k).first;
+                    const types::global_dof_index g  = dofs[k];
+                    const auto                    it = values.find(g);
+                    if (it != values.end() && it->second.first >= kind)
+                      continue;
+                    const Point<dim> &X = reference_values.quadrature_point(k);
+                    values[g] = {kind, kind == 2 ? prescribed_rule(g, X, k, c) : kind == 1 ? free_rule(g, X, k, c) : 0.0};
                   }
               }
         }
-    std::map<types::global_dof_index, double> values;
-    for (const auto &[g, entry] : ranked)
-      values[g] = entry.second;
     return values;
   }
 
   template <int dim>
   void
-  MovingMesh<dim>::extend(const std::map<dealii::types::global_dof_index, double> &values)
+  MovingMesh<dim>::extend(const std::map<dealii::types::global_dof_index, double> &values, Vector &result) const
   {
     using namespace dealii;
     const MPI_Comm            communicator = triangulation.get_communicator();
@@ -207,17 +258,7 @@ namespace topofem
     SolverCG<Vector> cg(control);
     cg.solve(matrix, solution, rhs, amg);
     constraints.distribute(solution);
-    ghosted_displacement = solution;
-    solution += curvature;
-    shift = solution;
-  }
-
-  template <int dim>
-  void
-  MovingMesh<dim>::advance(const double t, const double dt, const dealii::DoFHandler<dim> &fluid_dofs,
-                           const BlockVector &fluid_solution)
-  {
-    extend(boundary_values(t + dt, false, dt, &fluid_dofs, &fluid_solution));
+    result = solution;
   }
 
   template <int dim>

@@ -624,7 +624,8 @@ namespace topofem
     while (t < motion.end_time * (1 - 1e-12))
       {
         const double step_size = std::min(dt, motion.end_time - t);
-        moving_mesh.advance(t, step_size, solver.get_dof_handler(), solver.solution());
+        moving_mesh.compute_velocity(t, solver.get_dof_handler(), solver.solution(), false);
+        moving_mesh.advance(t, step_size);
         t += step_size;
         ++step;
         const typename MovingMesh<dim>::Quality quality = moving_mesh.quality();

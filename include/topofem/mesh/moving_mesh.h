@@ -17,6 +17,8 @@
 #include <deal.II/lac/trilinos_parallel_block_vector.h>
 #include <deal.II/lac/trilinos_vector.h>
 
+#include <functional>
+#include <map>
 #include <memory>
 #include <set>
 #include <string>
@@ -31,12 +33,13 @@ namespace topofem
 {
   struct MovingMeshParameters
   {
-    // Declares subsection "Moving mesh" inside the current subsection.
+    // Declares subsection "Moving mesh" inside the current subsection; a model
+    // with its own time stepping leaves out End time, Time step, Output interval.
     static void
-    declare_parameters(dealii::ParameterHandler &prm);
+    declare_parameters(dealii::ParameterHandler &prm, bool with_time_stepping = true);
     // Reads it; `section` names the enclosing subsection for messages.
     void
-    parse_parameters(dealii::ParameterHandler &prm, const std::string &section);
+    parse_parameters(dealii::ParameterHandler &prm, const std::string &section, bool with_time_stepping = true);
 
     bool
     enabled() const
@@ -80,11 +83,30 @@ namespace topofem
       return *eulerian;
     }
 
-    // Moves the mesh to time t + dt: prescribed boundaries to their expression
-    // at t + dt, free surfaces by dt times the first dim components of the
-    // fluid's (ghosted) solution, then extends d harmonically.
+    // The mesh velocity at t: on free surfaces the fluid velocity (the first dim
+    // components of the fluid's ghosted solution), on prescribed boundaries
+    // d_t d, zero on fixed ones; extended harmonically inside when
+    // `inside` (velocity() then holds it), else kept on the boundary only.
     void
-    advance(double t, double dt, const dealii::DoFHandler<dim> &fluid_dofs, const BlockVector &fluid_solution);
+    compute_velocity(double t, const dealii::DoFHandler<dim> &fluid_dofs, const BlockVector &fluid_solution,
+                     bool inside);
+    // Moves the mesh from t to t + dt: prescribed boundaries to their expression
+    // at t + dt, free surfaces by dt times the velocity of compute_velocity(),
+    // then extends d harmonically.
+    void
+    advance(double t, double dt);
+
+    // The mesh velocity w (ghosted; compute_velocity with inside = true).
+    const Vector &
+    velocity() const
+    {
+      return ghosted_velocity;
+    }
+    const dealii::DoFHandler<dim> &
+    get_dof_handler() const
+    {
+      return dof_handler;
+    }
 
     struct Quality
     {
@@ -109,11 +131,22 @@ namespace topofem
     }
 
   private:
+    // The harmonic extension of the boundary values into `result` (ghosted).
     void
-    extend(const std::map<dealii::types::global_dof_index, double> &boundary_values);
-    std::map<dealii::types::global_dof_index, double>
-    boundary_values(double time, bool initial, double dt, const dealii::DoFHandler<dim> *fluid_dofs,
-                    const BlockVector *fluid_solution) const;
+    extend(const std::map<dealii::types::global_dof_index, double> &boundary_values, Vector &result) const;
+    // The values of the boundary nodes, by the kind of their boundary (a node
+    // on two kinds takes prescribed before free before fixed; fixed ones get 0):
+    // g -> (kind, value), kind 2 prescribed, 1 free, 0 fixed. The rules get the
+    // node's DoF, its reference position, its index on the cell and its
+    // component; with a fluid, fluid_at_support_points holds its velocity.
+    using Rule = std::function<double(dealii::types::global_dof_index, const dealii::Point<dim> &, unsigned int,
+                                      unsigned int)>;
+    std::map<dealii::types::global_dof_index, std::pair<int, double>>
+    boundary_values(const Rule &prescribed, const Rule &free, const dealii::DoFHandler<dim> *fluid_dofs = nullptr,
+                    const BlockVector *fluid_solution = nullptr) const;
+    // Extends the values and makes the mapping follow.
+    void
+    move_to(const std::map<dealii::types::global_dof_index, std::pair<int, double>> &values);
 
     const dealii::parallel::distributed::Triangulation<dim> &triangulation;
     const dealii::Mapping<dim>                              &reference_mapping;
@@ -126,6 +159,11 @@ namespace topofem
     // the reference mapping's curvature (support points of the reference
     // mapping minus their Q1 positions) plus the displacement.
     Vector curvature, shift;
+    Vector ghosted_velocity;
+    // The fluid velocity at the free-surface nodes at the last compute_velocity().
+    std::map<dealii::types::global_dof_index, double> free_surface_velocity;
+    // The fluid velocity at the support points of the current cell (boundary_values).
+    mutable std::vector<dealii::Vector<double>> fluid_at_support_points;
     std::unique_ptr<dealii::MappingQEulerian<dim, Vector>>   eulerian;
     std::unique_ptr<dealii::FunctionParser<dim>>             prescribed_displacement, initial_displacement;
   };
