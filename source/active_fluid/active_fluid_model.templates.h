@@ -32,6 +32,7 @@
 #include <topofem/core/run_context.h>
 #include <topofem/fem/field_output.h>
 #include <topofem/fem/postprocessors.h>
+#include <topofem/mesh/moving_mesh.h>
 #include <topofem/mesh/mesh.h>
 #include <topofem/stokes/stokes_solver.h>
 
@@ -215,7 +216,12 @@ namespace topofem
     void
     assemble_rate(double time, bool with_explicit_part, Evaluation &e);
     void
-    evaluate(const Vector &p, double time, bool with_explicit_part, Evaluation &e);
+    // start_of_step: the state a step starts from; on a moving mesh the mesh
+    // velocity of the coming step is taken from its flow.
+    evaluate(const Vector &p, double time, bool with_explicit_part, Evaluation &e, bool start_of_step = false);
+    // After the mesh moved: the geometry-dependent matrices and the flow's set-up.
+    void
+    follow_moving_mesh();
     void
     solve_mass(const Vector &rhs, Vector &x) const;
 
@@ -268,7 +274,11 @@ namespace topofem
     FieldOutput<dim>                field_output;
 
     std::unique_ptr<parallel::distributed::Triangulation<dim>> triangulation;
-    std::unique_ptr<Mapping<dim>>                              mapping;
+    std::unique_ptr<Mapping<dim>>                              reference_mapping;
+    const Mapping<dim>                                        *mapping = nullptr; // the current configuration
+    std::unique_ptr<MovingMesh<dim>>                           moving_mesh;      // ALE scenes only
+    // The step the semi-implicit surface tension looks ahead by (the step being taken).
+    double surface_tension_step = 0;
     std::unique_ptr<StokesSolver<dim>>                         stokes;
     std::unique_ptr<FESystem<dim>>                             fe;
     std::unique_ptr<DoFHandler<dim>>                           dof_handler;
@@ -326,8 +336,28 @@ namespace topofem
       throw InputError("Active fluid/Polarity degree",
                        "may not exceed the velocity degree (" + std::to_string(prm.velocity_degree) +
                          "): both share one quadrature");
-    if (!velocity_bc.traction.empty())
+    if (!velocity_bc.traction.empty() || !prm.moving_mesh.free_surfaces.empty())
       prm.ericksen_as_body_force = false;
+    if (prm.moving_mesh.enabled())
+      {
+        const std::string entry = "Active fluid/Moving mesh/Free surfaces";
+        for (const auto id : prm.moving_mesh.free_surfaces)
+          if (velocity_bc.no_slip.count(id) || velocity_bc.prescribed.count(id) || velocity_bc.free_slip.count(id) ||
+              velocity_bc.traction.count(id))
+            throw InputError(entry, "boundary " + std::to_string(id) +
+                                      " also has a velocity or traction condition under 'Boundary conditions'; a "
+                                      "free surface is traction-free (total stress) apart from its surface tension");
+        if (!mesh.periodic_pairs().empty())
+          throw InputError("Active fluid/Moving mesh/Prescribed boundaries",
+                           "moving meshes with periodic boundary pairs are not supported");
+        if (prm.refinement.every > 0)
+          throw InputError("Active fluid/Mesh refinement/Refine every",
+                           "adaptive refinement on a moving mesh is not supported yet: set 0");
+        if (prm.checkpoint.every_steps > 0 || prm.checkpoint.every_seconds > 0 ||
+            prm.checkpoint.resume != CheckpointParameters::Resume::never)
+          throw InputError("Active fluid/Checkpoint/Every steps",
+                           "checkpoints of a moving mesh are not supported yet: switch them off");
+      }
     stokes_matrix_depends_on_p = prm.physics.anisotropic_viscosity() != 0;
     const double stabilisation = prm.backflow_stabilisation >= 0
                                    ? prm.backflow_stabilisation
@@ -819,7 +849,13 @@ namespace topofem
             }
         }
     };
-    const bool matrix_too = !stokes_matrix_current || stokes_matrix_depends_on_p;
+    if (moving_mesh && prm.moving_mesh.surface_tension > 0)
+      {
+        data.surface_tension_boundaries = prm.moving_mesh.free_surfaces;
+        data.surface_tension            = prm.moving_mesh.surface_tension;
+        data.surface_tension_step       = surface_tension_step;
+      }
+    const bool matrix_too = !stokes_matrix_current || stokes_matrix_depends_on_p || moving_mesh;
     stokes->assemble(data, matrix_too);
     stokes_matrix_current = true;
     const StokesSolveReport report = stokes->solve();
@@ -840,12 +876,17 @@ namespace topofem
                                                       update_JxW_values);
     FEValues<dim> flow_values(*mapping, stokes->get_fe(), quadrature, update_values | update_gradients);
     FEFaceValues<dim> face_values(*mapping, *fe, face_quadrature, update_values | update_JxW_values);
+    // ALE: the polarity is transported relative to the mesh, with v - w.
+    std::unique_ptr<FEValues<dim>> mesh_velocity_values;
+    if (moving_mesh)
+      mesh_velocity_values =
+        std::make_unique<FEValues<dim>>(*mapping, moving_mesh->get_dof_handler().get_fe(), quadrature, update_values);
     const FEValuesExtractors::Vector components(0), velocity(0);
     const unsigned int               n = fe->n_dofs_per_cell();
     dealii::Vector<double>           cell_rate(n), cell_explicit(n);
     std::vector<types::global_dof_index> dofs(n);
     const unsigned int nq = quadrature.size();
-    std::vector<Tensor<1, dim>> p_values(nq), h_values(nq), v_values(nq), p_face(face_quadrature.size());
+    std::vector<Tensor<1, dim>> p_values(nq), h_values(nq), v_values(nq), w_values(nq), p_face(face_quadrature.size());
     std::vector<Tensor<2, dim>> p_gradients(nq), v_gradients(nq);
     e.assembled.reinit(owned_dofs, communicator);
     if (with_explicit_part)
@@ -875,6 +916,12 @@ namespace topofem
           values[components].get_function_values(molecular_field, h_values);
           flow_values[velocity].get_function_values(flow, v_values);
           flow_values[velocity].get_function_gradients(flow, v_gradients);
+          if (moving_mesh)
+            {
+              mesh_velocity_values->reinit(typename DoFHandler<dim>::active_cell_iterator(
+                &dof_handler->get_triangulation(), cell->level(), cell->index(), &moving_mesh->get_dof_handler()));
+              (*mesh_velocity_values)[components].get_function_values(moving_mesh->velocity(), w_values);
+            }
           cell_rate     = 0;
           cell_explicit = 0;
           for (unsigned int q = 0; q < nq; ++q)
@@ -888,8 +935,9 @@ namespace topofem
               const double          weight    = internal::core_weight(p);
               // Advection projected normal to p: the partner of the Ericksen
               // force -(grad p)^T h_perp (exact discrete energy balance).
-              const Tensor<1, dim>  advection = prm.ericksen_as_body_force ? projector * (p_gradients[q] * v)
-                                                                          : p_gradients[q] * v;
+              const Tensor<1, dim>  relative  = moving_mesh ? v - w_values[q] : v;
+              const Tensor<1, dim>  advection = prm.ericksen_as_body_force ? projector * (p_gradients[q] * relative)
+                                                                          : p_gradients[q] * relative;
               // Co-rotation weighted like the antisymmetric stress it pairs with
               // ((h, w.p) = (h_perp, w.p) is its power), as are the relaxation and
               // flow alignment: inside a melted core all three are damped alike.
@@ -976,11 +1024,14 @@ namespace topofem
 
   template <int dim>
   void
-  ActiveFluidModel<dim>::evaluate(const Vector &p, const double t, const bool with_explicit_part, Evaluation &e)
+  ActiveFluidModel<dim>::evaluate(const Vector &p, const double t, const bool with_explicit_part, Evaluation &e,
+                                  const bool start_of_step)
   {
     polarity = p;
     compute_molecular_field(polarity, e.diagnostics.frank_energy);
     solve_flow(t, e.diagnostics);
+    if (moving_mesh && start_of_step)
+      moving_mesh->compute_velocity(t, stokes->get_dof_handler(), stokes->solution(), true);
     assemble_rate(t, with_explicit_part, e);
     solve_mass(e.assembled, e.rate);
     e.diagnostics.polarity_power = -(molecular_field_load * e.rate);
@@ -996,6 +1047,20 @@ namespace topofem
     }
   } // namespace internal
 
+
+
+  template <int dim>
+  void
+  ActiveFluidModel<dim>::follow_moving_mesh()
+  {
+    const typename StokesSolver<dim>::BlockVector flow = stokes->solution();
+    stokes->setup_dofs(time);
+    stokes->set_solution(flow); // the initial guess on the moved mesh
+    stokes_matrix_current = false;
+    assemble_constant_matrices();
+    implicit_matrix_factor = -1;
+    implicit_preconditioner.reset();
+  }
 
 
   template <int dim>
@@ -1295,6 +1360,8 @@ namespace topofem
       log << ", external force";
     if (physics.polarity_source)
       log << ", polarity source";
+    if (moving_mesh)
+      log << "\n  moving mesh (ALE, p transported with v - w): " << prm.moving_mesh.description();
     log << "\n  polarity boundaries:";
     if (prm.polarity_bc.strong.empty() && prm.polarity_bc.weak.empty())
       log << " none anchored";
@@ -1442,7 +1509,15 @@ namespace topofem
       mesh.create_coarse(*triangulation);
     else
       mesh.create(*triangulation);
-    mapping = std::make_unique<MappingQ<dim>>(mesh.mapping_degree(prm.velocity_degree));
+    reference_mapping = std::make_unique<MappingQ<dim>>(mesh.mapping_degree(prm.velocity_degree));
+    mapping           = reference_mapping.get();
+    if (prm.moving_mesh.enabled())
+      {
+        moving_mesh = std::make_unique<MovingMesh<dim>>(*triangulation, *reference_mapping,
+                                                        mesh.mapping_degree(prm.velocity_degree), prm.moving_mesh);
+        moving_mesh->setup(prm.time.start_time);
+        mapping = &moving_mesh->mapping();
+      }
     stokes  = std::make_unique<StokesSolver<dim>>(*triangulation, *mapping, prm.velocity_degree, velocity_bc,
                                                  mesh.periodic_pairs(), stokes_parameters);
     fe          = std::make_unique<FESystem<dim>>(FE_Q<dim>(prm.polarity_degree), dim);
@@ -1598,6 +1673,18 @@ namespace topofem
               stats.add("Defect line length", defects.line_length());
             }
         }
+      if (moving_mesh)
+        {
+          const typename MovingMesh<dim>::Quality quality = moving_mesh->quality();
+          stats.add("Volume", quality.volume);
+          stats.add("Min Jacobian ratio", quality.minimum_jacobian_ratio);
+          if (prm.moving_mesh.surface_mode > 0)
+            {
+              const auto [a, b] = moving_mesh->surface_mode(prm.moving_mesh.surface_mode);
+              stats.add("Surface mode cos", a);
+              stats.add("Surface mode sin", b);
+            }
+        }
       stats.add("Cells", double(triangulation->n_global_active_cells()));
       stats.add("Wall time", wall_before + wall.wall_time());
       stats.end_row();
@@ -1626,7 +1713,7 @@ namespace topofem
       {
         dt          = prm.time.initial_step;
         next_output = time + prm.output_interval;
-        evaluate(state, time, imex, current);
+        evaluate(state, time, imex, current, true);
         record(0, 0);
         write_output(time, context);
       }
@@ -1637,6 +1724,7 @@ namespace topofem
     while (time < end * (1 - 1e-12) && step < prm.time.maximum_steps)
       {
         dt = std::min({dt, prm.time.maximum_step, end - time});
+        surface_tension_step = dt;
         Vector       p_new(owned_dofs, communicator);
         const double error = imex ? attempt_bdf2(dt, p_new) : attempt_abm2(dt, p_new);
         const unsigned int order = history_length == 0 ? 1 : 2;
@@ -1679,7 +1767,19 @@ namespace topofem
         ++step;
         ++history_length;
         std::swap(previous, current);
-        evaluate(state, time, imex, current);
+        if (moving_mesh)
+          {
+            moving_mesh->advance(time - dt, dt);
+            follow_moving_mesh();
+            const typename MovingMesh<dim>::Quality quality = moving_mesh->quality();
+            if (!(quality.minimum_jacobian_ratio >= prm.moving_mesh.minimum_jacobian_ratio))
+              throw std::runtime_error("the moving mesh degraded at t = " + std::to_string(time) + ": det J fell to " +
+                                       std::to_string(quality.minimum_jacobian_ratio) +
+                                       " of the reference mesh's (Active fluid/Moving mesh/Minimum Jacobian ratio = " +
+                                       std::to_string(prm.moving_mesh.minimum_jacobian_ratio) +
+                                       "); the last frame written is the last valid state");
+          }
+        evaluate(state, time, imex, current, true);
         renormalisation_change = raw * molecular_field_load;
         if (!std::isfinite(current.diagnostics.frank_energy) || !std::isfinite(current.diagnostics.max_velocity))
           throw std::runtime_error("the flow or the elastic energy became non-finite at t = " + std::to_string(time));

@@ -27,6 +27,7 @@ namespace topofem
     VelocityBoundaryConditions<2>::declare_parameters(prm);
 
     prm.enter_subsection("Active fluid");
+    MovingMeshParameters::declare_parameters(prm, false);
     prm.declare_entry("Polarity degree", "2", Patterns::Integer(1, 4),
                       "Degree of the continuous Lagrange elements of each polarity component "
                       "(and of the molecular field h, its L2 projection).");
@@ -305,6 +306,7 @@ namespace topofem
   {
     const std::string section = "Active fluid/";
     prm.enter_subsection("Active fluid");
+    moving_mesh.parse_parameters(prm, "Active fluid", false);
     polarity_degree = prm.get_integer("Polarity degree");
     velocity_degree = prm.get_integer("Velocity degree");
 

@@ -4,6 +4,8 @@
 #include <topofem/fem/expression.h>
 #include <topofem/mesh/moving_mesh.h>
 
+#include <sstream>
+
 namespace topofem
 {
   void
@@ -80,5 +82,24 @@ namespace topofem
           throw InputError(where + "Time step", "must be positive for a moving mesh");
       }
     prm.leave_subsection();
+  }
+
+  std::string
+  MovingMeshParameters::description() const
+  {
+    auto list = [](const std::set<dealii::types::boundary_id> &ids) {
+      std::string text;
+      for (const auto id : ids)
+        text += (text.empty() ? "" : ", ") + std::to_string(id);
+      return text.empty() ? std::string("none") : text;
+    };
+    std::string text = "prescribed boundaries " + list(prescribed) + ", free surfaces " + list(free_surfaces);
+    if (surface_tension > 0 && !free_surfaces.empty())
+      {
+        std::ostringstream sigma;
+        sigma << surface_tension;
+        text += " with surface tension " + sigma.str() + " (semi-implicit)";
+      }
+    return text;
   }
 } // namespace topofem

@@ -556,19 +556,10 @@ namespace topofem
         data.surface_tension_step       = dt;
       }
 
-    auto list = [](const std::set<types::boundary_id> &ids) {
-      std::string text;
-      for (const auto id : ids)
-        text += (text.empty() ? "" : ", ") + std::to_string(id);
-      return text.empty() ? std::string("none") : text;
-    };
     log << "  mesh: " << mesh.description() << ", " << triangulation.n_global_active_cells() << " cells; Q"
         << velocity_degree << "/Q" << velocity_degree - 1 << " elements; moving mesh (ALE, harmonic extension, Q"
-        << mesh.mapping_degree(velocity_degree) << " displacement): prescribed boundaries " << list(motion.prescribed)
-        << ", free surfaces " << list(motion.free_surfaces);
-    if (motion.surface_tension > 0)
-      log << " with surface tension " << motion.surface_tension << " (semi-implicit)";
-    log << "; dt " << dt << " to t = " << motion.end_time << std::endl;
+        << mesh.mapping_degree(velocity_degree) << " displacement): " << motion.description() << "; dt " << dt
+        << " to t = " << motion.end_time << std::endl;
 
     const typename MovingMesh<dim>::Quality initial = moving_mesh.quality();
     Statistics                     &stats   = context.statistics();

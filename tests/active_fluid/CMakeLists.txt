@@ -281,3 +281,14 @@ topofem_add_scene_test(active_fluid_compare_m2_from_snapshot ${CMAKE_SOURCE_DIR}
   CHECK ${TOPOFEM_PYTHON} ${CMAKE_SOURCE_DIR}/tests/compare/check_compare.py particles 2916
         -- within ${B}/active_fluid_compare_m2_from_snapshot_gd36 polarity velocity pressure)
 set_tests_properties(active_fluid_compare_m2_from_snapshot PROPERTIES DEPENDS active_fluid_compare_m2_from_snapshot_gd36)
+
+# ALE (doc/ale.md): a passive drop relaxes as the Stokes model's; an active drop
+# with uniform p deforms along (extensile) or across (contractile) p towards
+# a* = zeta dmu R^2 / (4 sigma) at the rate sigma/(eta R).
+set(MOVING ${TOPOFEM_PYTHON} ${CMAKE_SOURCE_DIR}/tests/stokes/check_moving_mesh.py)
+topofem_add_scene_test(active_fluid_ale_drop_passive ${S}/ale_drop_passive.prm
+  CHECK ${MOVING} mode-rate . --mode 2 --tolerance 0.01)
+topofem_add_scene_test(active_fluid_ale_drop_extensile ${S}/ale_drop_extensile.prm
+  CHECK ${MOVING} approach . --target 0.01 --rate 1 --tolerance 0.01)
+topofem_add_scene_test(active_fluid_ale_drop_contractile ${S}/ale_drop_contractile.prm
+  CHECK ${MOVING} approach . --target=-0.01 --rate 1 --tolerance 0.01)

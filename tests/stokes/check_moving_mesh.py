@@ -9,6 +9,9 @@
   check_moving_mesh.py rates COLUMN --min P RUN_COARSE RUN_MEDIUM RUN_FINE
       observed orders log2(e_coarse / e_medium), log2(e_medium / e_fine) of |COLUMN| at the
       last row (runs on meshes refined once each); the finer pair must reach P.
+  check_moving_mesh.py approach RUN --target A --rate L --tolerance X
+      the free surface's mode a(t) (column 'Surface mode cos') at the last row against
+      A (1 - exp(-L t)), a mode driven from a circle towards A at the relaxation rate L.
   check_moving_mesh.py same RUN OTHER COLUMN [COLUMN ...] --rtol X
       the last rows agree to X relative (RUN, OTHER: run directories or CSV files).
 """
@@ -27,7 +30,7 @@ def table(run):
 
 
 p = argparse.ArgumentParser()
-p.add_argument("check", choices=["mode-rate", "rates", "same"])
+p.add_argument("check", choices=["mode-rate", "rates", "approach", "same"])
 p.add_argument("args", nargs="+")
 p.add_argument("--mode", type=int)
 p.add_argument("--dimension", type=int, default=2)
@@ -38,6 +41,8 @@ p.add_argument("--from", dest="start", type=float, default=0.2)
 p.add_argument("--tolerance", type=float)
 p.add_argument("--min", type=float)
 p.add_argument("--rtol", type=float)
+p.add_argument("--target", type=float)
+p.add_argument("--rate", type=float)
 a = p.parse_intermixed_args()
 
 if a.check == "mode-rate":
@@ -52,6 +57,14 @@ if a.check == "mode-rate":
     print(f"mode {a.mode}: decay rate {rate:.6g} (fit over t >= {a.start}, amplitude {amp[0]:.3g} -> {amp[-1]:.3g}), "
           f"{a.dimension}D theory {theory:.6g}: relative error {error:.3g} (allowed {a.tolerance})")
     ok = np.all(np.isfinite(amp)) and error <= a.tolerance
+elif a.check == "approach":
+    s = table(a.args[0])
+    t, amp = s["Time"][-1], s["Surface mode cos"][-1]
+    theory = a.target * (1 - math.exp(-a.rate * t))
+    error = abs(amp / theory - 1)
+    print(f"mode at t = {t:g}: {amp:.6g}, theory {a.target:g} (1 - exp(-{a.rate:g} t)) = {theory:.6g}: "
+          f"relative error {error:.3g} (allowed {a.tolerance})")
+    ok = math.isfinite(amp) and error <= a.tolerance
 elif a.check == "rates":
     column, runs = a.args[0], a.args[1:]
     e = [abs(table(r)[column][-1]) for r in runs]

@@ -8,6 +8,7 @@
 #include <topofem/active_fluid/frank_elasticity.h>
 #include <topofem/active_fluid/polarity_file.h>
 #include <topofem/core/checkpoint.h>
+#include <topofem/mesh/moving_mesh.h>
 
 #include <map>
 #include <memory>
@@ -162,6 +163,7 @@ namespace topofem
     PolarityRefinement               refinement;
     ActiveFluidPostprocessors<dim>   postprocessors;
     CheckpointParameters             checkpoint;
+    MovingMeshParameters             moving_mesh; // ALE; off unless it lists moving boundaries
     // The scene entries a restart must not change.
     ParameterFingerprint             fingerprint;
     double                           output_interval = 0;

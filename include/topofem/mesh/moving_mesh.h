@@ -46,6 +46,9 @@ namespace topofem
     {
       return !prescribed.empty() || !free_surfaces.empty();
     }
+    // "prescribed boundaries 1, free surfaces 0 with surface tension 1 (semi-implicit)"
+    std::string
+    description() const;
 
     std::set<dealii::types::boundary_id> prescribed, free_surfaces;
     std::string  boundary_displacement = "0; 0; 0", initial_displacement = "0; 0; 0";
