@@ -292,3 +292,11 @@ topofem_add_scene_test(active_fluid_ale_drop_extensile ${S}/ale_drop_extensile.p
   CHECK ${MOVING} approach . --target 0.01 --rate 1 --tolerance 0.01)
 topofem_add_scene_test(active_fluid_ale_drop_contractile ${S}/ale_drop_contractile.prm
   CHECK ${MOVING} approach . --target=-0.01 --rate 1 --tolerance 0.01)
+# Rigid translation of the whole box: the fixed box's run in the moving frame
+# (F and the dissipations to 1e-8, measured 2-7e-10; the small active power
+# to 1e-6, measured 5e-7: the flow carries U = 0.36 and is solved to 1e-10 of it).
+topofem_add_scene_test(active_fluid_ale_translation_fixed ${S}/ale_translation_fixed.prm)
+topofem_shell_words(MOVING_SH ${MOVING})
+topofem_add_scene_test(active_fluid_ale_translation ${S}/ale_translation.prm
+  CHECK sh -c "${MOVING_SH} same . ${B}/active_fluid_ale_translation_fixed 'Frank energy' 'Elastic dissipation' 'Viscous dissipation' Step 'Rejected steps' --rtol 1e-8 && ${MOVING_SH} same . ${B}/active_fluid_ale_translation_fixed 'Active power' --rtol 1e-6")
+set_tests_properties(active_fluid_ale_translation PROPERTIES DEPENDS active_fluid_ale_translation_fixed)
