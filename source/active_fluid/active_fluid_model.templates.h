@@ -1678,6 +1678,7 @@ namespace topofem
           const typename MovingMesh<dim>::Quality quality = moving_mesh->quality();
           stats.add("Volume", quality.volume);
           stats.add("Min Jacobian ratio", quality.minimum_jacobian_ratio);
+          stats.add("Max distortion", quality.maximum_distortion);
           if (prm.moving_mesh.surface_mode > 0)
             {
               const auto [a, b] = moving_mesh->surface_mode(prm.moving_mesh.surface_mode);

@@ -23,6 +23,11 @@ namespace topofem
                       "Displacement d(X, t) of the prescribed boundaries, in terms of the reference "
                       "position X = (x, y, z) and t; the fluid velocity there is set under "
                       "'Boundary conditions' (for the mesh to follow the fluid, d_t d).");
+    prm.declare_entry("Extension", "harmonic", dealii::Patterns::Selection("harmonic|linear elastic"),
+                      "How the boundary displacement is extended inside, on the reference mesh: "
+                      "'harmonic' (component-wise Laplace) or 'linear elastic' (div(2 eps(d)) + "
+                      "grad div d = 0, Lame constants mu = lambda = 1), which keeps cells better shaped "
+                      "under shear and rotation of the boundary.");
     prm.declare_entry("Free surfaces", "", Anything(),
                       "Boundary ids that move with the fluid (kinematic condition: each node moves "
                       "by dt v). They are traction-free apart from the surface tension.");
@@ -68,6 +73,7 @@ namespace topofem
                            "boundary " + std::to_string(id) + " is also a prescribed boundary");
         free_surfaces.insert(id);
       }
+    linear_elastic_extension = prm.get("Extension") == "linear elastic";
     boundary_displacement  = prm.get("Boundary displacement");
     initial_displacement   = prm.get("Initial displacement");
     surface_tension        = prm.get_double("Surface tension");

@@ -1,6 +1,7 @@
 #pragma once
 #include <deal.II/base/function_parser.h>
 #include <deal.II/base/quadrature_lib.h>
+#include <deal.II/base/symmetric_tensor.h>
 #include <deal.II/dofs/dof_tools.h>
 #include <deal.II/fe/fe_q.h>
 #include <deal.II/fe/fe_values.h>
@@ -224,9 +225,11 @@ namespace topofem
     matrix.reinit(owned, owned, pattern, communicator);
     Vector rhs(owned, communicator), solution(owned, communicator);
 
-    // Component-wise Laplace on the reference mesh.
+    // Component-wise Laplace (or linear elasticity, mu = lambda = 1) on the reference mesh.
     const QGauss<dim>  quadrature(fe.degree + 1);
     FEValues<dim>      values_on_cell(reference_mapping, fe, quadrature, update_gradients | update_JxW_values);
+    const FEValuesExtractors::Vector displacement(0);
+    const bool                       elastic = parameters.linear_elastic_extension;
     const unsigned int n = fe.n_dofs_per_cell();
     FullMatrix<double> cell_matrix(n, n);
     dealii::Vector<double> cell_rhs(n);
@@ -240,7 +243,13 @@ namespace topofem
           for (unsigned int q = 0; q < quadrature.size(); ++q)
             for (unsigned int i = 0; i < n; ++i)
               for (unsigned int j = 0; j < n; ++j)
-                if (fe.system_to_component_index(i).first == fe.system_to_component_index(j).first)
+                if (elastic)
+                  cell_matrix(i, j) += (2 * values_on_cell[displacement].symmetric_gradient(i, q) *
+                                          values_on_cell[displacement].symmetric_gradient(j, q) +
+                                        values_on_cell[displacement].divergence(i, q) *
+                                          values_on_cell[displacement].divergence(j, q)) *
+                                       values_on_cell.JxW(q);
+                else if (fe.system_to_component_index(i).first == fe.system_to_component_index(j).first)
                   cell_matrix(i, j) +=
                     values_on_cell.shape_grad(i, q) * values_on_cell.shape_grad(j, q) * values_on_cell.JxW(q);
           cell->get_dof_indices(dofs);
@@ -253,6 +262,9 @@ namespace topofem
     TrilinosWrappers::PreconditionAMG::AdditionalData amg_data;
     amg_data.elliptic              = true;
     amg_data.higher_order_elements = fe.degree > 1;
+    std::vector<std::vector<bool>> constant_modes;
+    DoFTools::extract_constant_modes(dof_handler, ComponentMask(), constant_modes);
+    amg_data.constant_modes = constant_modes;
     amg.initialize(matrix, amg_data);
     SolverControl    control(1000, 1e-12 * rhs.l2_norm() + 1e-300);
     SolverCG<Vector> cg(control);
@@ -268,8 +280,8 @@ namespace topofem
     using namespace dealii;
     Quality            q;
     const QGauss<dim>  quadrature(fe.degree + 1);
-    FEValues<dim>      current(*eulerian, fe, quadrature, update_JxW_values);
-    FEValues<dim>      reference(reference_mapping, fe, quadrature, update_JxW_values);
+    FEValues<dim>      current(*eulerian, fe, quadrature, update_JxW_values | update_jacobians);
+    FEValues<dim>      reference(reference_mapping, fe, quadrature, update_JxW_values | update_inverse_jacobians);
     for (const auto &cell : dof_handler.active_cell_iterators())
       if (cell->is_locally_owned())
         {
@@ -278,11 +290,18 @@ namespace topofem
           for (unsigned int k = 0; k < quadrature.size(); ++k)
             {
               q.minimum_jacobian_ratio = std::min(q.minimum_jacobian_ratio, current.JxW(k) / reference.JxW(k));
+              // The deformation F = J_current J_reference^-1 from the reference
+              // cell; its condition number sigma_max / sigma_min.
+              const Tensor<2, dim> F = Tensor<2, dim>(current.jacobian(k)) * Tensor<2, dim>(reference.inverse_jacobian(k));
+              const auto           s = eigenvalues(SymmetricTensor<2, dim>(symmetrize(transpose(F) * F)));
+              if (s[dim - 1] > 0)
+                q.maximum_distortion = std::max(q.maximum_distortion, std::sqrt(s[0] / s[dim - 1]));
               q.volume += current.JxW(k);
             }
         }
     const MPI_Comm communicator = triangulation.get_communicator();
     q.minimum_jacobian_ratio    = Utilities::MPI::min(q.minimum_jacobian_ratio, communicator);
+    q.maximum_distortion        = Utilities::MPI::max(q.maximum_distortion, communicator);
     q.volume                    = Utilities::MPI::sum(q.volume, communicator);
     return q;
   }

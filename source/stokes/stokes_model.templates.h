@@ -583,6 +583,7 @@ namespace topofem
       stats.add("Volume", quality.volume);
       stats.add("Relative volume change", (quality.volume - initial.volume) / initial.volume);
       stats.add("Min Jacobian ratio", quality.minimum_jacobian_ratio);
+      stats.add("Max distortion", quality.maximum_distortion);
       stats.add("Max nodal velocity", solver.solution().block(0).linfty_norm());
       if (motion.surface_mode > 0)
         {

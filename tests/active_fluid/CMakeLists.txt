@@ -300,3 +300,7 @@ topofem_shell_words(MOVING_SH ${MOVING})
 topofem_add_scene_test(active_fluid_ale_translation ${S}/ale_translation.prm
   CHECK sh -c "${MOVING_SH} same . ${B}/active_fluid_ale_translation_fixed 'Frank energy' 'Elastic dissipation' 'Viscous dissipation' Step 'Rejected steps' --rtol 1e-8 && ${MOVING_SH} same . ${B}/active_fluid_ale_translation_fixed 'Active power' --rtol 1e-6")
 set_tests_properties(active_fluid_ale_translation PROPERTIES DEPENDS active_fluid_ale_translation_fixed)
+# Two processes: the same extensile drop.
+topofem_add_scene_test(active_fluid_ale_drop_extensile_mpi2 ${S}/ale_drop_extensile.prm NPROC 2
+  CHECK ${MOVING} same . ${B}/active_fluid_ale_drop_extensile "Surface mode cos" Volume "Min Jacobian ratio" "Active power" --rtol 1e-8)
+set_tests_properties(active_fluid_ale_drop_extensile_mpi2 PROPERTIES DEPENDS active_fluid_ale_drop_extensile PROCESSORS 2)

@@ -79,12 +79,15 @@ topofem_add_scene_test(stokes_ale_expanding_annulus_level4 ${S}/ale_expanding_an
   CHECK sh -c "${MOVING_SH} rates 'u L2 error' --min 2.8 ${ANNULUS_RUNS} && ${MOVING_SH} rates 'u H1 error' --min 1.8 ${ANNULUS_RUNS} && ${MOVING_SH} rates 'p L2 error' --min 1.8 ${ANNULUS_RUNS} && ${TOPOFEM_PYTHON} ${CMAKE_SOURCE_DIR}/tests/check_table.py statistics.csv 'Relative volume change' --min=-1e-10 --max 1e-10")
 set_tests_properties(stokes_ale_expanding_annulus_level4 PROPERTIES
   DEPENDS "stokes_ale_expanding_annulus;stokes_ale_expanding_annulus_level3")
+# (and the cells keep their shape: distortion 1 to round-off)
 foreach(motion translation rotation)
   topofem_add_scene_test(stokes_ale_rigid_${motion}_fixed ${S}/ale_rigid_${motion}_fixed.prm)
+endforeach()
+foreach(motion translation rotation rotation_elastic)
+  string(REGEX REPLACE "_elastic$" "" fixed ${motion})
   topofem_add_scene_test(stokes_ale_rigid_${motion} ${S}/ale_rigid_${motion}.prm
-    CHECK ${MOVING} same . ${B}/stokes_ale_rigid_${motion}_fixed/convergence.csv
-          "u L2 error" "u H1 error" "p L2 error" --rtol 1e-8)
-  set_tests_properties(stokes_ale_rigid_${motion} PROPERTIES DEPENDS stokes_ale_rigid_${motion}_fixed)
+    CHECK sh -c "${MOVING_SH} same . ${B}/stokes_ale_rigid_${fixed}_fixed/convergence.csv 'u L2 error' 'u H1 error' 'p L2 error' --rtol 1e-8 && ${TOPOFEM_PYTHON} ${CMAKE_SOURCE_DIR}/tests/check_table.py statistics.csv 'Max distortion' --max 1.000001")
+  set_tests_properties(stokes_ale_rigid_${motion} PROPERTIES DEPENDS stokes_ale_rigid_${fixed}_fixed)
 endforeach()
 topofem_add_scene_test(stokes_ale_drop_mode2 ${S}/ale_drop_mode2.prm
   CHECK ${MOVING} mode-rate . --mode 2 --tolerance 0.01)

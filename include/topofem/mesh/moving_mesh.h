@@ -5,8 +5,8 @@
 // the reference mapping's curved cells included):
 // on prescribed boundaries d is an expression of the reference position X and
 // t; free surfaces move with the fluid (x += dt v at their nodes, so w.n = v.n);
-// every other boundary stays where it is. Inside, d is the harmonic extension
-// of its boundary values, solved on the reference mesh, so the interior never
+// every other boundary stays where it is. Inside, d is the harmonic (or linear
+// elastic) extension of its boundary values, solved on the reference mesh, so the interior never
 // accumulates distortion. Only scenes that list moving boundaries build it.
 #include <deal.II/base/parameter_handler.h>
 #include <deal.II/distributed/tria.h>
@@ -52,6 +52,7 @@ namespace topofem
 
     std::set<dealii::types::boundary_id> prescribed, free_surfaces;
     std::string  boundary_displacement = "0; 0; 0", initial_displacement = "0; 0; 0";
+    bool         linear_elastic_extension = false; // else harmonic
     double       surface_tension        = 0;
     double       end_time               = 1;
     double       time_step              = 0.01;
@@ -115,6 +116,9 @@ namespace topofem
     {
       // min over quadrature points of det J (current) / det J (reference)
       double minimum_jacobian_ratio = 1;
+      // max over quadrature points of the condition number of the deformation
+      // from the reference cell (1: cells only moved, scaled or turned)
+      double maximum_distortion = 1;
       double volume                 = 0;
     };
     Quality
