@@ -304,3 +304,5 @@ set_tests_properties(active_fluid_ale_translation PROPERTIES DEPENDS active_flui
 topofem_add_scene_test(active_fluid_ale_drop_extensile_mpi2 ${S}/ale_drop_extensile.prm NPROC 2
   CHECK ${MOVING} same . ${B}/active_fluid_ale_drop_extensile "Surface mode cos" Volume "Min Jacobian ratio" "Active power" --rtol 1e-8)
 set_tests_properties(active_fluid_ale_drop_extensile_mpi2 PROPERTIES DEPENDS active_fluid_ale_drop_extensile PROCESSORS 2)
+topofem_add_scene_test(active_fluid_ale_drop_passive_3d ${S}/ale_drop_passive_3d.prm
+  CHECK ${MOVING} mode-rate . --dimension 3 --mode 2 --tolerance 0.03)
