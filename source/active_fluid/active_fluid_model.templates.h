@@ -350,9 +350,6 @@ namespace topofem
         if (!mesh.periodic_pairs().empty())
           throw InputError("Active fluid/Moving mesh/Prescribed boundaries",
                            "moving meshes with periodic boundary pairs are not supported");
-        if (prm.refinement.every > 0)
-          throw InputError("Active fluid/Mesh refinement/Refine every",
-                           "adaptive refinement on a moving mesh is not supported yet: set 0");
         if (prm.checkpoint.every_steps > 0 || prm.checkpoint.every_seconds > 0 ||
             prm.checkpoint.resume != CheckpointParameters::Resume::never)
           throw InputError("Active fluid/Checkpoint/Every steps",
@@ -1244,7 +1241,11 @@ namespace topofem
       old_states.push_back(&v);
     triangulation->prepare_coarsening_and_refinement();
     transfer.prepare_for_coarsening_and_refinement(old_states);
+    if (moving_mesh)
+      moving_mesh->prepare_for_refinement();
     triangulation->execute_coarsening_and_refinement();
+    if (moving_mesh)
+      moving_mesh->finish_refinement();
     stokes->setup_dofs(time);
     stokes_matrix_current = false;
     setup_polarity_space();
@@ -1697,7 +1698,7 @@ namespace topofem
       adapt_mesh();
       if (history_length > 0)
         evaluate(state_1, time - dt_1, imex, previous);
-      evaluate(state, time, imex, current);
+      evaluate(state, time, imex, current, true);
     };
     const auto &checkpoints     = prm.checkpoint;
     unsigned int last_checkpoint = resume_from ? step : std::numeric_limits<unsigned int>::max();

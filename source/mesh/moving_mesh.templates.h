@@ -2,6 +2,7 @@
 #include <deal.II/base/function_parser.h>
 #include <deal.II/base/quadrature_lib.h>
 #include <deal.II/base/symmetric_tensor.h>
+#include <deal.II/distributed/solution_transfer.h>
 #include <deal.II/dofs/dof_tools.h>
 #include <deal.II/fe/fe_q.h>
 #include <deal.II/fe/fe_values.h>
@@ -44,7 +45,7 @@ namespace topofem
 
   template <int dim>
   void
-  MovingMesh<dim>::setup(const double time)
+  MovingMesh<dim>::distribute()
   {
     using namespace dealii;
     dof_handler.distribute_dofs(fe);
@@ -52,8 +53,10 @@ namespace topofem
     relevant = DoFTools::extract_locally_relevant_dofs(dof_handler);
     const MPI_Comm communicator = triangulation.get_communicator();
     ghosted_displacement.reinit(owned, relevant, communicator);
+    ghosted_velocity.reinit(owned, relevant, communicator);
     shift.reinit(owned, relevant, communicator);
     curvature.reinit(owned, communicator);
+    free_surface_velocity.clear();
     {
       const Quadrature<dim> support(fe.get_unit_support_points());
       FEValues<dim>         curved(reference_mapping, fe, support, update_quadrature_points);
@@ -78,8 +81,42 @@ namespace topofem
       hanging.close();
       hanging.distribute(curvature);
     }
-    eulerian = std::make_unique<MappingQEulerian<dim, Vector>>(fe.degree, dof_handler, shift);
-    ghosted_velocity.reinit(owned, relevant, communicator);
+    if (!eulerian) // it keeps referring to dof_handler and shift across mesh changes
+      eulerian = std::make_unique<MappingQEulerian<dim, Vector>>(fe.degree, dof_handler, shift);
+  }
+
+  template <int dim>
+  void
+  MovingMesh<dim>::prepare_for_refinement()
+  {
+    transfer = std::make_unique<dealii::parallel::distributed::SolutionTransfer<dim, Vector>>(dof_handler);
+    transfer->prepare_for_coarsening_and_refinement(ghosted_displacement);
+  }
+
+  template <int dim>
+  void
+  MovingMesh<dim>::finish_refinement()
+  {
+    using namespace dealii;
+    distribute();
+    Vector displacement(owned, triangulation.get_communicator());
+    transfer->interpolate(displacement);
+    transfer.reset();
+    AffineConstraints<double> hanging(relevant);
+    DoFTools::make_hanging_node_constraints(dof_handler, hanging);
+    hanging.close();
+    hanging.distribute(displacement);
+    ghosted_displacement = displacement;
+    displacement += curvature;
+    shift = displacement;
+  }
+
+  template <int dim>
+  void
+  MovingMesh<dim>::setup(const double time)
+  {
+    using namespace dealii;
+    distribute();
     prescribed_displacement->set_time(time);
     move_to(boundary_values([&](auto, const Point<dim> &X, auto, const unsigned int c) {
                               return prescribed_displacement->value(X, c);

@@ -306,3 +306,6 @@ topofem_add_scene_test(active_fluid_ale_drop_extensile_mpi2 ${S}/ale_drop_extens
 set_tests_properties(active_fluid_ale_drop_extensile_mpi2 PROPERTIES DEPENDS active_fluid_ale_drop_extensile PROCESSORS 2)
 topofem_add_scene_test(active_fluid_ale_drop_passive_3d ${S}/ale_drop_passive_3d.prm
   CHECK ${MOVING} mode-rate . --dimension 3 --mode 2 --tolerance 0.03)
+# Adaptive refinement on the moving mesh (192 -> 576 cells): the same a(t).
+topofem_add_scene_test(active_fluid_ale_drop_extensile_adaptive ${S}/ale_drop_extensile_adaptive.prm
+  CHECK sh -c "${MOVING_SH} approach . --target 0.01 --rate 1 --tolerance 0.01 && ${TABLE_SH} Cells --min 500 --rows 1")

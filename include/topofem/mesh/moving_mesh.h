@@ -9,6 +9,7 @@
 // elastic) extension of its boundary values, solved on the reference mesh, so the interior never
 // accumulates distortion. Only scenes that list moving boundaries build it.
 #include <deal.II/base/parameter_handler.h>
+#include <deal.II/distributed/solution_transfer.h>
 #include <deal.II/distributed/tria.h>
 #include <deal.II/dofs/dof_handler.h>
 #include <deal.II/fe/fe_system.h>
@@ -80,7 +81,15 @@ namespace topofem
     void
     setup(double time = 0);
 
-    // The current configuration (valid for the lifetime of this object).
+    // Around a change of the triangulation (refinement, coarsening): the
+    // displacement is attached before and interpolated onto the new mesh after.
+    void
+    prepare_for_refinement();
+    void
+    finish_refinement();
+
+    // The current configuration (valid for the lifetime of this object, also
+    // across mesh changes).
     const dealii::Mapping<dim> &
     mapping() const
     {
@@ -138,6 +147,9 @@ namespace topofem
     }
 
   private:
+    // DoFs, vectors and the reference curvature on the current triangulation.
+    void
+    distribute();
     // The harmonic extension of the boundary values into `result` (ghosted).
     void
     extend(const std::map<dealii::types::global_dof_index, double> &boundary_values, Vector &result) const;
@@ -171,6 +183,7 @@ namespace topofem
     std::map<dealii::types::global_dof_index, double> free_surface_velocity;
     // The fluid velocity at the support points of the current cell (boundary_values).
     mutable std::vector<dealii::Vector<double>> fluid_at_support_points;
+    std::unique_ptr<dealii::parallel::distributed::SolutionTransfer<dim, Vector>> transfer;
     std::unique_ptr<dealii::MappingQEulerian<dim, Vector>>   eulerian;
     std::unique_ptr<dealii::FunctionParser<dim>>             prescribed_displacement, initial_displacement;
   };
