@@ -350,10 +350,6 @@ namespace topofem
         if (!mesh.periodic_pairs().empty())
           throw InputError("Active fluid/Moving mesh/Prescribed boundaries",
                            "moving meshes with periodic boundary pairs are not supported");
-        if (prm.checkpoint.every_steps > 0 || prm.checkpoint.every_seconds > 0 ||
-            prm.checkpoint.resume != CheckpointParameters::Resume::never)
-          throw InputError("Active fluid/Checkpoint/Every steps",
-                           "checkpoints of a moving mesh are not supported yet: switch them off");
       }
     stokes_matrix_depends_on_p = prm.physics.anisotropic_viscosity() != 0;
     const double stabilisation = prm.backflow_stabilisation >= 0
@@ -1410,6 +1406,8 @@ namespace topofem
       checkpoint::begin(context.output_directory(), run_state.step, communicator);
     // FE vectors: deal.II's serialization with the triangulation (ghosted
     // copies, in the order of checkpointed_vectors(); then h; then v, Pi).
+    if (moving_mesh) // first: read_checkpoint restores it first
+      moving_mesh->prepare_for_serialization();
     std::vector<Vector> ghosted;
     ghosted.reserve(10);
     for (const Vector *x : checkpointed_vectors())
@@ -1463,6 +1461,8 @@ namespace topofem
       throw std::runtime_error("the checkpoint " + directory.string() + " is unreadable (state.txt)");
 
     triangulation->load((directory / "mesh").string());
+    if (moving_mesh) // the geometry, before anything is assembled on it
+      moving_mesh->deserialize();
     stokes->setup_dofs(time);
     setup_polarity_space();
     std::vector<Vector *> targets = checkpointed_vectors();
@@ -1477,6 +1477,9 @@ namespace topofem
     parallel::distributed::SolutionTransfer<dim, BlockVector> flow_transfer(stokes->get_dof_handler());
     flow_transfer.deserialize(flow);
     stokes->set_solution(flow);
+    if (moving_mesh) // the step's mesh velocity from the flow it was taken from
+      moving_mesh->compute_velocity(time, stokes->get_dof_handler(), stokes->solution(), true);
+    surface_tension_step = dt_1; // as after the last accepted step
     // The assembled (dual) vectors hold a periodic pair's sum at the master
     // DoF of the constraints they were assembled with; the loaded mesh may
     // number the DoFs so that the other copy is the master: condense them

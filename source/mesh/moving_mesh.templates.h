@@ -97,11 +97,38 @@ namespace topofem
   void
   MovingMesh<dim>::finish_refinement()
   {
-    using namespace dealii;
     distribute();
     Vector displacement(owned, triangulation.get_communicator());
     transfer->interpolate(displacement);
     transfer.reset();
+    set_displacement(displacement);
+  }
+
+  template <int dim>
+  void
+  MovingMesh<dim>::prepare_for_serialization()
+  {
+    transfer = std::make_unique<dealii::parallel::distributed::SolutionTransfer<dim, Vector>>(dof_handler);
+    transfer->prepare_for_serialization(ghosted_displacement);
+  }
+
+  template <int dim>
+  void
+  MovingMesh<dim>::deserialize()
+  {
+    distribute();
+    transfer = std::make_unique<dealii::parallel::distributed::SolutionTransfer<dim, Vector>>(dof_handler);
+    Vector displacement(owned, triangulation.get_communicator());
+    transfer->deserialize(displacement);
+    transfer.reset();
+    set_displacement(displacement);
+  }
+
+  template <int dim>
+  void
+  MovingMesh<dim>::set_displacement(Vector &displacement)
+  {
+    using namespace dealii;
     AffineConstraints<double> hanging(relevant);
     DoFTools::make_hanging_node_constraints(dof_handler, hanging);
     hanging.close();

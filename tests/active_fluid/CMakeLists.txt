@@ -309,3 +309,9 @@ topofem_add_scene_test(active_fluid_ale_drop_passive_3d ${S}/ale_drop_passive_3d
 # Adaptive refinement on the moving mesh (192 -> 576 cells): the same a(t).
 topofem_add_scene_test(active_fluid_ale_drop_extensile_adaptive ${S}/ale_drop_extensile_adaptive.prm
   CHECK sh -c "${MOVING_SH} approach . --target 0.01 --rate 1 --tolerance 0.01 && ${TABLE_SH} Cells --min 500 --rows 1")
+# Checkpoint/restart on a moving mesh with adaptive refinement: bit for bit, also on 2 processes.
+add_test(NAME active_fluid_restart_ale COMMAND ${S}/restart.sh $<TARGET_FILE:topofem> ${B}/restart_ale ${S})
+add_test(NAME active_fluid_restart_ale_mpi2
+         COMMAND ${S}/restart.sh $<TARGET_FILE:topofem> ${B}/restart_ale_mpi2 ${S} mpirun --allow-run-as-root --oversubscribe -np 2)
+set_tests_properties(active_fluid_restart_ale active_fluid_restart_ale_mpi2 PROPERTIES ENVIRONMENT RESTART_SCENE=restart_ale.prm)
+set_tests_properties(active_fluid_restart_ale_mpi2 PROPERTIES PROCESSORS 2)

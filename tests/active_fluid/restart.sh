@@ -7,8 +7,9 @@
 # run stops on a step where the mesh adaptation is due, so the restart must
 # perform it first. Then: a restart with a changed physical parameter is
 # refused naming the entry, and Resume = true without a checkpoint is refused.
-# Usage: restart.sh TOPOFEM WORK_DIRECTORY SOURCE_DIRECTORY [MPIRUN...] (with
-# MPIRUN: the runs on several processes, without the refusals)
+# Usage: [RESTART_SCENE=scene.prm] restart.sh TOPOFEM WORK_DIRECTORY SOURCE_DIRECTORY [MPIRUN...]
+# (with MPIRUN: the runs on several processes, without the refusals; the scene,
+# restart.prm by default, is one of this directory with checkpoints every 8 steps)
 topofem=$1
 work=$2
 here=$3
@@ -17,7 +18,7 @@ run=("$@" "$topofem")
 rm -rf "$work" && mkdir -p "$work" && cd "$work" || exit 1
 failures=0
 scene() { # NAME OUTPUT STEPS [extra lines]
-  printf 'include %s/restart.prm\nset Output directory = %s\nsubsection Active fluid\n  subsection Time stepping\n    set Maximum steps = %s\n  end\n%b\nend\n' \
+  printf 'include %s/'"${RESTART_SCENE:-restart.prm}"'\nset Output directory = %s\nsubsection Active fluid\n  subsection Time stepping\n    set Maximum steps = %s\n  end\n%b\nend\n' \
     "$here" "$2" "$3" "${4:-}" > "$1.prm"
 }
 scene full out_full 16

@@ -87,6 +87,13 @@ namespace topofem
     prepare_for_refinement();
     void
     finish_refinement();
+    // Checkpoints: attach the displacement before the triangulation is saved
+    // (before the model's own vectors), and restore it right after the
+    // triangulation is loaded (first, in the same order).
+    void
+    prepare_for_serialization();
+    void
+    deserialize();
 
     // The current configuration (valid for the lifetime of this object, also
     // across mesh changes).
@@ -147,6 +154,9 @@ namespace topofem
     }
 
   private:
+    // d (owned; made to satisfy the hanging-node constraints) and the mapping's shift.
+    void
+    set_displacement(Vector &displacement);
     // DoFs, vectors and the reference curvature on the current triangulation.
     void
     distribute();
