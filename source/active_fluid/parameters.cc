@@ -306,7 +306,7 @@ namespace topofem
   {
     const std::string section = "Active fluid/";
     prm.enter_subsection("Active fluid");
-    moving_mesh.parse_parameters(prm, "Active fluid", false);
+    moving_mesh.parse_parameters(prm, "Active fluid", dim, false);
     polarity_degree = prm.get_integer("Polarity degree");
     velocity_degree = prm.get_integer("Velocity degree");
 

@@ -57,7 +57,7 @@ namespace topofem
 
   void
   MovingMeshParameters::parse_parameters(dealii::ParameterHandler &prm, const std::string &enclosing,
-                                         const bool with_time_stepping)
+                                         const unsigned int dimension, const bool with_time_stepping)
   {
     section = enclosing;
     prm.enter_subsection("Moving mesh");
@@ -76,6 +76,12 @@ namespace topofem
     linear_elastic_extension = prm.get("Extension") == "linear elastic";
     boundary_displacement  = prm.get("Boundary displacement");
     initial_displacement   = prm.get("Initial displacement");
+    for (const auto &[entry, text] : {std::make_pair("Boundary displacement", boundary_displacement),
+                                      std::make_pair("Initial displacement", initial_displacement)})
+      if (dimension == 2)
+        parse_expression<2>(where + entry, first_components(text, 2), 2);
+      else
+        parse_expression<3>(where + entry, first_components(text, 3), 3);
     surface_tension        = prm.get_double("Surface tension");
     minimum_jacobian_ratio = prm.get_double("Minimum Jacobian ratio");
     surface_mode           = prm.get_integer("Surface mode");

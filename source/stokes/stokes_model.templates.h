@@ -146,7 +146,7 @@ namespace topofem
     body_force_expression =
       parse_expression<dim>("Stokes/Body force", first_components(prm.get("Body force"), dim), dim);
     solver_parameters.parse_parameters(prm);
-    moving_mesh_parameters.parse_parameters(prm, "Stokes");
+    moving_mesh_parameters.parse_parameters(prm, "Stokes", dim);
     if (prm.get("Anisotropic viscosity") != "0")
       {
         anisotropic_expression = parse_expression<dim>("Stokes/Anisotropic viscosity",

@@ -39,8 +39,11 @@ namespace topofem
     static void
     declare_parameters(dealii::ParameterHandler &prm, bool with_time_stepping = true);
     // Reads it; `section` names the enclosing subsection for messages.
+    // The expressions are checked for `dimension` (a bad one is an InputError now,
+    // before anything is written).
     void
-    parse_parameters(dealii::ParameterHandler &prm, const std::string &section, bool with_time_stepping = true);
+    parse_parameters(dealii::ParameterHandler &prm, const std::string &section, unsigned int dimension,
+                     bool with_time_stepping = true);
 
     bool
     enabled() const
