@@ -315,3 +315,14 @@ add_test(NAME active_fluid_restart_ale_mpi2
          COMMAND ${S}/restart.sh $<TARGET_FILE:topofem> ${B}/restart_ale_mpi2 ${S} mpirun --allow-run-as-root --oversubscribe -np 2)
 set_tests_properties(active_fluid_restart_ale active_fluid_restart_ale_mpi2 PROPERTIES ENVIRONMENT RESTART_SCENE=restart_ale.prm)
 set_tests_properties(active_fluid_restart_ale_mpi2 PROPERTIES PROCESSORS 2)
+# Rigid rotation of the whole box: the fixed box's run in the turning frame up to
+# the time error of turning p (differences at dt/2: F 7e-9, elastic dissipation
+# 7e-7, second order in dt).
+foreach(run ale_rotation_fixed ale_rotation ale_rotation_fine_fixed)
+  topofem_add_scene_test(active_fluid_${run} ${S}/${run}.prm)
+endforeach()
+topofem_shell_words(ROTATION_RUNS ${B}/active_fluid_ale_rotation ${B}/active_fluid_ale_rotation_fixed . ${B}/active_fluid_ale_rotation_fine_fixed)
+topofem_add_scene_test(active_fluid_ale_rotation_fine ${S}/ale_rotation_fine.prm
+  CHECK sh -c "${MOVING_SH} frame-order 'Frank energy' --min 1.8 --max 1e-7 ${ROTATION_RUNS} && ${MOVING_SH} frame-order 'Elastic dissipation' --min 1.8 --max 2e-6 ${ROTATION_RUNS}")
+set_tests_properties(active_fluid_ale_rotation_fine PROPERTIES
+  DEPENDS "active_fluid_ale_rotation;active_fluid_ale_rotation_fixed;active_fluid_ale_rotation_fine_fixed")

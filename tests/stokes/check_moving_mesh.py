@@ -12,6 +12,9 @@
   check_moving_mesh.py approach RUN --target A --rate L --tolerance X
       the free surface's mode a(t) (column 'Surface mode cos') at the last row against
       A (1 - exp(-L t)), a mode driven from a circle towards A at the relaxation rate L.
+  check_moving_mesh.py frame-order COLUMN --min P --max D RUN FIXED RUN_FINE FIXED_FINE
+      the relative difference of COLUMN (last row) between a moving-frame run and its fixed
+      twin, at dt and dt/2: the finer one at most D, and falling at order >= P in dt.
   check_moving_mesh.py same RUN OTHER COLUMN [COLUMN ...] --rtol X
       the last rows agree to X relative (RUN, OTHER: run directories or CSV files).
 """
@@ -30,7 +33,7 @@ def table(run):
 
 
 p = argparse.ArgumentParser()
-p.add_argument("check", choices=["mode-rate", "rates", "approach", "same"])
+p.add_argument("check", choices=["mode-rate", "rates", "approach", "frame-order", "same"])
 p.add_argument("args", nargs="+")
 p.add_argument("--mode", type=int)
 p.add_argument("--dimension", type=int, default=2)
@@ -40,6 +43,7 @@ p.add_argument("--radius", type=float, default=1)
 p.add_argument("--from", dest="start", type=float, default=0.2)
 p.add_argument("--tolerance", type=float)
 p.add_argument("--min", type=float)
+p.add_argument("--max", type=float)
 p.add_argument("--rtol", type=float)
 p.add_argument("--target", type=float)
 p.add_argument("--rate", type=float)
@@ -65,6 +69,14 @@ elif a.check == "approach":
     print(f"mode at t = {t:g}: {amp:.6g}, theory {a.target:g} (1 - exp(-{a.rate:g} t)) = {theory:.6g}: "
           f"relative error {error:.3g} (allowed {a.tolerance})")
     ok = math.isfinite(amp) and error <= a.tolerance
+elif a.check == "frame-order":
+    column, runs = a.args[0], a.args[1:5]
+    x = [table(r)[column][-1] for r in runs]
+    coarse, fine = abs(x[0] - x[1]) / abs(x[1]), abs(x[2] - x[3]) / abs(x[3])
+    order = math.log2(coarse / fine)
+    print(f"{column}: moving against fixed frame {coarse:.3g} at dt, {fine:.3g} at dt/2: order {order:.2f} "
+          f"(required >= {a.min}, finer <= {a.max})")
+    ok = order >= a.min and fine <= a.max
 elif a.check == "rates":
     column, runs = a.args[0], a.args[1:]
     e = [abs(table(r)[column][-1]) for r in runs]
