@@ -1598,6 +1598,10 @@ namespace topofem
     const bool    imex        = prm.time.integrator == TimeIntegrator::imex_bdf2;
     double        renormalisation_change = 0; // F(renormalised p) - F(p) of the last step, to first order
 
+    // The moving mesh's quality, computed once per mesh position.
+    typename MovingMesh<dim>::Quality mesh_quality;
+    if (moving_mesh)
+      mesh_quality = moving_mesh->quality();
     auto record = [&](const double step_dt, const double error) {
       const Diagnostics &d = current.diagnostics;
       stats.add("Step", step);
@@ -1679,10 +1683,9 @@ namespace topofem
         }
       if (moving_mesh)
         {
-          const typename MovingMesh<dim>::Quality quality = moving_mesh->quality();
-          stats.add("Volume", quality.volume);
-          stats.add("Min Jacobian ratio", quality.minimum_jacobian_ratio);
-          stats.add("Max distortion", quality.maximum_distortion);
+          stats.add("Volume", mesh_quality.volume);
+          stats.add("Min Jacobian ratio", mesh_quality.minimum_jacobian_ratio);
+          stats.add("Max distortion", mesh_quality.maximum_distortion);
           if (prm.moving_mesh.surface_mode > 0)
             {
               const auto [a, b] = moving_mesh->surface_mode(prm.moving_mesh.surface_mode);
@@ -1776,10 +1779,10 @@ namespace topofem
           {
             moving_mesh->advance(time - dt, dt);
             follow_moving_mesh();
-            const typename MovingMesh<dim>::Quality quality = moving_mesh->quality();
-            if (!(quality.minimum_jacobian_ratio >= prm.moving_mesh.minimum_jacobian_ratio))
+            mesh_quality = moving_mesh->quality();
+            if (!(mesh_quality.minimum_jacobian_ratio >= prm.moving_mesh.minimum_jacobian_ratio))
               throw std::runtime_error("the moving mesh degraded at t = " + std::to_string(time) + ": det J fell to " +
-                                       std::to_string(quality.minimum_jacobian_ratio) +
+                                       std::to_string(mesh_quality.minimum_jacobian_ratio) +
                                        " of the reference mesh's (Active fluid/Moving mesh/Minimum Jacobian ratio = " +
                                        std::to_string(prm.moving_mesh.minimum_jacobian_ratio) +
                                        "); the last frame written is the last valid state");

@@ -57,6 +57,11 @@ namespace topofem
     shift.reinit(owned, relevant, communicator);
     curvature.reinit(owned, communicator);
     free_surface_velocity.clear();
+    hanging.clear();
+    hanging.reinit(relevant);
+    DoFTools::make_hanging_node_constraints(dof_handler, hanging);
+    hanging.close();
+    extension_preconditioner.reset(); // the extension operator lives on this mesh
     {
       const Quadrature<dim> support(fe.get_unit_support_points());
       FEValues<dim>         curved(reference_mapping, fe, support, update_quadrature_points);
@@ -76,9 +81,6 @@ namespace topofem
                 }
           }
       curvature.compress(VectorOperation::insert);
-      AffineConstraints<double> hanging(relevant);
-      DoFTools::make_hanging_node_constraints(dof_handler, hanging);
-      hanging.close();
       hanging.distribute(curvature);
     }
     if (!eulerian) // it keeps referring to dof_handler and shift across mesh changes
@@ -128,14 +130,19 @@ namespace topofem
   void
   MovingMesh<dim>::set_displacement(Vector &displacement)
   {
-    using namespace dealii;
-    AffineConstraints<double> hanging(relevant);
-    DoFTools::make_hanging_node_constraints(dof_handler, hanging);
-    hanging.close();
     hanging.distribute(displacement);
     ghosted_displacement = displacement;
-    displacement += curvature;
-    shift = displacement;
+    update_shift();
+  }
+
+  template <int dim>
+  void
+  MovingMesh<dim>::update_shift()
+  {
+    Vector owned_shift(owned, triangulation.get_communicator());
+    owned_shift = ghosted_displacement;
+    owned_shift += curvature;
+    shift = owned_shift;
   }
 
   template <int dim>
@@ -161,10 +168,7 @@ namespace topofem
     for (const auto &[g, entry] : values)
       plain[g] = entry.second;
     extend(plain, ghosted_displacement);
-    Vector owned_shift(owned, triangulation.get_communicator());
-    owned_shift = ghosted_displacement;
-    owned_shift += curvature;
-    shift = owned_shift;
+    update_shift();
   }
 
   template <int dim>
@@ -268,12 +272,16 @@ namespace topofem
 
   template <int dim>
   void
-  MovingMesh<dim>::extend(const std::map<dealii::types::global_dof_index, double> &values, Vector &result) const
+  MovingMesh<dim>::extend(const std::map<dealii::types::global_dof_index, double> &values, Vector &result)
   {
     using namespace dealii;
     const MPI_Comm            communicator = triangulation.get_communicator();
+    // Every boundary DoF is constrained (to its kind's value), so the set of
+    // constrained DoFs, and with it the operator and its AMG, is the same at
+    // every call on a mesh: they are built once per mesh; only the lifted
+    // right-hand side changes.
     AffineConstraints<double> constraints(relevant);
-    DoFTools::make_hanging_node_constraints(dof_handler, constraints);
+    constraints.merge(hanging);
     for (const auto &[g, value] : values)
       if (relevant.is_element(g) && !constraints.is_constrained(g))
         {
@@ -282,11 +290,14 @@ namespace topofem
         }
     constraints.close();
 
-    DynamicSparsityPattern pattern(relevant);
-    DoFTools::make_sparsity_pattern(dof_handler, pattern, constraints, false);
-    SparsityTools::distribute_sparsity_pattern(pattern, owned, communicator, relevant);
-    TrilinosWrappers::SparseMatrix matrix;
-    matrix.reinit(owned, owned, pattern, communicator);
+    const bool new_operator = !extension_preconditioner;
+    if (new_operator)
+      {
+        DynamicSparsityPattern pattern(relevant);
+        DoFTools::make_sparsity_pattern(dof_handler, pattern, constraints, false);
+        SparsityTools::distribute_sparsity_pattern(pattern, owned, communicator, relevant);
+        extension_matrix.reinit(owned, owned, pattern, communicator);
+      }
     Vector rhs(owned, communicator), solution(owned, communicator);
 
     // Component-wise Laplace (or linear elasticity, mu = lambda = 1) on the reference mesh.
@@ -317,22 +328,26 @@ namespace topofem
                   cell_matrix(i, j) +=
                     values_on_cell.shape_grad(i, q) * values_on_cell.shape_grad(j, q) * values_on_cell.JxW(q);
           cell->get_dof_indices(dofs);
-          constraints.distribute_local_to_global(cell_matrix, cell_rhs, dofs, matrix, rhs);
+          if (new_operator)
+            constraints.distribute_local_to_global(cell_matrix, dofs, extension_matrix);
+          constraints.distribute_local_to_global(cell_rhs, dofs, rhs, cell_matrix); // lifts the boundary values
         }
-    matrix.compress(VectorOperation::add);
     rhs.compress(VectorOperation::add);
-
-    TrilinosWrappers::PreconditionAMG                 amg;
-    TrilinosWrappers::PreconditionAMG::AdditionalData amg_data;
-    amg_data.elliptic              = true;
-    amg_data.higher_order_elements = fe.degree > 1;
-    std::vector<std::vector<bool>> constant_modes;
-    DoFTools::extract_constant_modes(dof_handler, ComponentMask(), constant_modes);
-    amg_data.constant_modes = constant_modes;
-    amg.initialize(matrix, amg_data);
+    if (new_operator)
+      {
+        extension_matrix.compress(VectorOperation::add);
+        TrilinosWrappers::PreconditionAMG::AdditionalData amg_data;
+        amg_data.elliptic              = true;
+        amg_data.higher_order_elements = fe.degree > 1;
+        std::vector<std::vector<bool>> constant_modes;
+        DoFTools::extract_constant_modes(dof_handler, ComponentMask(), constant_modes);
+        amg_data.constant_modes = constant_modes;
+        extension_preconditioner = std::make_unique<TrilinosWrappers::PreconditionAMG>();
+        extension_preconditioner->initialize(extension_matrix, amg_data);
+      }
     SolverControl    control(1000, 1e-12 * rhs.l2_norm() + 1e-300);
     SolverCG<Vector> cg(control);
-    cg.solve(matrix, solution, rhs, amg);
+    cg.solve(extension_matrix, solution, rhs, *extension_preconditioner);
     constraints.distribute(solution);
     result = solution;
   }

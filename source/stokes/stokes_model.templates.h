@@ -561,7 +561,9 @@ namespace topofem
         << mesh.mapping_degree(velocity_degree) << " displacement): " << motion.description() << "; dt " << dt
         << " to t = " << motion.end_time << std::endl;
 
-    const typename MovingMesh<dim>::Quality initial = moving_mesh.quality();
+    // The quality of the current mesh, computed once per mesh position.
+    typename MovingMesh<dim>::Quality       quality = moving_mesh.quality();
+    const typename MovingMesh<dim>::Quality initial = quality;
     Statistics                     &stats   = context.statistics();
     Progress                        progress(log, 0, motion.end_time);
     Timer                           wall;
@@ -577,7 +579,6 @@ namespace topofem
       previous.reinit(solver.owned_partitioning(), triangulation.get_communicator());
       previous = solver.solution();
 
-      const typename MovingMesh<dim>::Quality quality = moving_mesh.quality();
       stats.add("Step", step);
       stats.add("Time", t);
       stats.add("Volume", quality.volume);
@@ -620,7 +621,7 @@ namespace topofem
         moving_mesh.advance(t, step_size);
         t += step_size;
         ++step;
-        const typename MovingMesh<dim>::Quality quality = moving_mesh.quality();
+        quality = moving_mesh.quality();
         if (!(quality.minimum_jacobian_ratio >= motion.minimum_jacobian_ratio))
           {
             std::ostringstream why;

@@ -16,6 +16,8 @@
 #include <deal.II/fe/mapping_q_eulerian.h>
 #include <deal.II/lac/affine_constraints.h>
 #include <deal.II/lac/trilinos_parallel_block_vector.h>
+#include <deal.II/lac/trilinos_precondition.h>
+#include <deal.II/lac/trilinos_sparse_matrix.h>
 #include <deal.II/lac/trilinos_vector.h>
 
 #include <functional>
@@ -160,12 +162,15 @@ namespace topofem
     // d (owned; made to satisfy the hanging-node constraints) and the mapping's shift.
     void
     set_displacement(Vector &displacement);
+    // shift = d + curvature, for the mapping.
+    void
+    update_shift();
     // DoFs, vectors and the reference curvature on the current triangulation.
     void
     distribute();
     // The harmonic extension of the boundary values into `result` (ghosted).
     void
-    extend(const std::map<dealii::types::global_dof_index, double> &boundary_values, Vector &result) const;
+    extend(const std::map<dealii::types::global_dof_index, double> &boundary_values, Vector &result);
     // The values of the boundary nodes, by the kind of their boundary (a node
     // on two kinds takes prescribed before free before fixed; fixed ones get 0):
     // g -> (kind, value), kind 2 prescribed, 1 free, 0 fixed. The rules get the
@@ -192,6 +197,10 @@ namespace topofem
     // mapping minus their Q1 positions) plus the displacement.
     Vector curvature, shift;
     Vector ghosted_velocity;
+    dealii::AffineConstraints<double> hanging; // the hanging-node constraints of the current mesh
+    // The extension operator on the current mesh (boundary DoFs constrained) and its AMG.
+    dealii::TrilinosWrappers::SparseMatrix                     extension_matrix;
+    std::unique_ptr<dealii::TrilinosWrappers::PreconditionAMG> extension_preconditioner;
     // The fluid velocity at the free-surface nodes at the last compute_velocity().
     std::map<dealii::types::global_dof_index, double> free_surface_velocity;
     // The fluid velocity at the support points of the current cell (boundary_values).
