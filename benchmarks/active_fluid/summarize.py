@@ -2,7 +2,11 @@
 """Errors of the M1/M2 runs against their reference at the nodes of each run's
 mesh (nested uniform meshes: every node of a coarse run is a node of the
 reference), with wall time and steps; writes results/summary.csv and
-doc/images/active_fluid_error_vs_time.png."""
+doc/images/active_fluid_error_vs_time.png.
+
+  summarize.py RESULTS              (from the runs of run.sh)
+  summarize.py RESULTS --plot-only  (only the picture, from the committed RESULTS/summary.csv)"""
+import csv
 import glob
 import os
 import sys
@@ -17,6 +21,7 @@ sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "..", "scripts"
 from topofem_statistics import read_statistics  # noqa: E402
 
 out = sys.argv[1]
+plot_only = sys.argv[2:] == ["--plot-only"]
 
 
 def last_frame(run):
@@ -27,7 +32,7 @@ def last_frame(run):
 
 
 rows = []
-for case in ("M1", "M2"):
+for case in ("M1", "M2") if not plot_only else ():
     ref_index, ref = last_frame(os.path.join(out, f"{case}_L6_IMEX_BDF2_1e-8"))
     for run in sorted(glob.glob(os.path.join(out, f"{case}_L[2-5]_*"))):
         index, data = last_frame(run)
@@ -44,10 +49,16 @@ for case in ("M1", "M2"):
         rows.append((case, int(level), integrator, errors["polarity"], errors["velocity"], s["Wall time"][-1],
                      int(s["Step"][-1]), int(s["Rejected steps"][-1]), s["Max velocity"][-1]))
 
-with open(os.path.join(out, "summary.csv"), "w") as f:
-    f.write("case,level,integrator,p relative L2 error,v relative L2 error,wall time (s),steps,rejected,max |v|\n")
-    for r in rows:
-        f.write(",".join(str(v) for v in r) + "\n")
+if plot_only:
+    with open(os.path.join(out, "summary.csv")) as f:
+        for r in list(csv.reader(f))[1:]:
+            rows.append((r[0], int(r[1]), r[2], *(float(x) for x in r[3:6]), int(r[6]), int(r[7]), float(r[8])))
+else:
+    with open(os.path.join(out, "summary.csv"), "w") as f:
+        f.write("case,level,integrator,p relative L2 error,v relative L2 error,wall time (s),steps,rejected,"
+                "max |v|\n")
+        for r in rows:
+            f.write(",".join(str(v) for v in r) + "\n")
 for r in rows:
     print("%s L%d %-14s  p %.2e  v %.2e  %7.2f s  %5d steps (%d rejected)  max|v| %.4f" % r)
 

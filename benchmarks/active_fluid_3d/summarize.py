@@ -13,7 +13,7 @@ from topofem_statistics import read_statistics  # noqa: E402
 
 out = sys.argv[1]
 rows = []
-for run in sorted(glob.glob(os.path.join(out, "L*_np*"))):
+for run in sorted(glob.glob(os.path.join(out, "[LS]*_np*"))):
     name = os.path.basename(run)
     log = open(os.path.join(run, "log.txt")).read()
     m = re.search(r"mesh box, (\d+) cells; p Q\d \((\d+) DoFs\), v/Pi Q\d/Q\d \((\d+) DoFs\)", log)
@@ -30,7 +30,7 @@ for run in sorted(glob.glob(os.path.join(out, "L*_np*"))):
     dofs = p_dofs + flow_dofs
     step = sum(per_step) / len(per_step)
     rows.append({
-        "run": name, "processes": int(name.split("np")[1]), "cells": cells, "p DoFs": p_dofs,
+        "run": name, "processes": int(name.split("np")[1].split("_")[0]), "cells": cells, "p DoFs": p_dofs,
         "v/Pi DoFs": flow_dofs, "DoFs": dofs, "start and first step (s)": f"{setup_and_first:.3g}",
         "wall per step (s)": f"{step:.3g}", "DoFs per second per step": f"{dofs / step:.3g}",
         "Stokes iterations": "/".join(str(int(x)) for x in s["Stokes iterations"][1:]),

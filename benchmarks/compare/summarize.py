@@ -3,7 +3,8 @@
 the run times (TopoFEM: its statistics' wall time; TopoSPAM: the wall time in its
 stdout.txt) into results/summary.csv and draws
 doc/images/meshfree_comparison_error_vs_time.png.
-Usage: summarize.py RESULTS ACTIVE_FLUID_RUNS TOPOSPAM_REFERENCE"""
+Usage: summarize.py RESULTS ACTIVE_FLUID_RUNS TOPOSPAM_REFERENCE, or summarize.py RESULTS --plot-only
+(only the picture, from the committed RESULTS/summary.csv)."""
 import csv
 import glob
 import os
@@ -18,7 +19,10 @@ import matplotlib.pyplot as plt  # noqa: E402
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "..", "scripts"))
 from topofem_statistics import read_statistics  # noqa: E402
 
-results, runs, reference = sys.argv[1:4]
+if sys.argv[2:] == ["--plot-only"]:
+    results, runs, reference = sys.argv[1], None, None
+else:
+    results, runs, reference = sys.argv[1:4]
 
 
 def topospam_wall_time(case):
@@ -28,7 +32,7 @@ def topospam_wall_time(case):
 
 
 rows = []
-for directory in sorted(glob.glob(os.path.join(results, "M[12]_*"))):
+for directory in sorted(glob.glob(os.path.join(results, "M[12]_*"))) if runs else ():
     name = os.path.basename(directory)
     with open(os.path.join(directory, "statistics.csv")) as f:
         errors = {r["Field"]: r for r in csv.DictReader(f)}
@@ -45,11 +49,19 @@ for directory in sorted(glob.glob(os.path.join(results, "M[12]_*"))):
                      p=float(errors["polarity"]["Relative L2 difference"]),
                      v=float(errors["velocity"]["Relative L2 difference"])))
 
-with open(os.path.join(results, "summary.csv"), "w") as f:
-    f.write("case,code,run,integrator,points compared,p relative L2 error,v relative L2 error,wall time (s)\n")
-    for r in rows:
-        f.write(f"{r['case']},{r['code']},{r['run']},{r['integrator']},{r['particles']},{r['p']:.4g},{r['v']:.4g},"
-                f"{r['wall']:.3g}\n")
+if runs is None:
+    with open(os.path.join(results, "summary.csv")) as f:
+        for r in csv.DictReader(f):
+            rows.append(dict(case=r["case"], code=r["code"], run=r["run"], integrator=r["integrator"],
+                             level=r["run"].split()[-1] if r["code"] != "TopoSPAM" else "",
+                             particles=int(r["points compared"]), p=float(r["p relative L2 error"]),
+                             v=float(r["v relative L2 error"]), wall=float(r["wall time (s)"])))
+else:
+    with open(os.path.join(results, "summary.csv"), "w") as f:
+        f.write("case,code,run,integrator,points compared,p relative L2 error,v relative L2 error,wall time (s)\n")
+        for r in rows:
+            f.write(f"{r['case']},{r['code']},{r['run']},{r['integrator']},{r['particles']},{r['p']:.4g},"
+                    f"{r['v']:.4g},{r['wall']:.3g}\n")
 for r in rows:
     print("%(case)s %(code)-8s %(run)-8s %(integrator)-14s %(particles)6d points  p %(p).3e  v %(v).3e  %(wall)7.2f s"
           % r)

@@ -100,6 +100,23 @@ namespace topofem
       return std::min(1.0, 4 * (p * p));
     }
 
+    // Densities of the angular momentum (r x v).a and of the moment of inertia
+    // |r|^2 about the axis a through the origin of `offset`, r the part of the
+    // offset normal to a; in 2D a = e_z.
+    template <int dim>
+    inline std::pair<double, double>
+    rotation_moments(const Tensor<1, dim> &offset, const Tensor<1, dim> &v, const Tensor<1, 3> &axis)
+    {
+      Tensor<1, 3> x, u;
+      for (unsigned int c = 0; c < dim; ++c)
+        {
+          x[c] = offset[c];
+          u[c] = v[c];
+        }
+      const Tensor<1, 3> r = x - (x * axis) * axis;
+      return {cross_product_3d(r, u) * axis, r * r};
+    }
+
     // Relative L2 and H1-seminorm errors of a vector field against an exact
     // expression (null: nothing is summed), accumulated over quadrature points.
     template <int dim>
@@ -166,6 +183,7 @@ namespace topofem
       double elastic_dissipation = 0, viscous_dissipation = 0, active_power = 0, external_power = 0;
       double source_power = 0; // -(h, (I - pp) s) of a polarity source
       double mode_amplitude = 0, velocity_error = 0, velocity_h1_error = 0;
+      double angular_velocity = 0; // about Postprocessors/Rotation axis
       double polarity_error = 0, polarity_h1_error = 0;
       unsigned int stokes_iterations = 0;
       // -(h, d_t p) of the discrete fields: the exact dF_h/dt of the
@@ -889,6 +907,7 @@ namespace topofem
     d.kinetic_energy = d.max_velocity = 0;
     std::complex<double> mode = 0;
     double               volume = 0;
+    double               angular_momentum = 0, moment_of_inertia = 0;
     // Squared errors and norms of the exact fields: velocity L2, H1; polarity L2, H1.
     internal::ErrorSums<dim> velocity_errors(prm.postprocessors.exact_velocity.get(), t),
       polarity_errors(prm.postprocessors.exact_polarity.get(), t);
@@ -975,6 +994,13 @@ namespace topofem
                         std::exp(std::complex<double>(0, -(prm.postprocessors.mode_wave_vector * x))) * JxW;
               velocity_errors.add(x, v, grad_v, JxW);
               polarity_errors.add(x, p, p_gradients[q], JxW);
+              if (prm.postprocessors.rotation)
+                {
+                  const auto &[momentum, inertia] = internal::rotation_moments(
+                    x - prm.postprocessors.rotation_origin, v, prm.postprocessors.rotation_axis);
+                  angular_momentum += momentum * JxW;
+                  moment_of_inertia += inertia * JxW;
+                }
             }
           if (with_explicit_part && !prm.polarity_bc.weak.empty())
             for (const unsigned int f : cell->face_indices())
@@ -1000,14 +1026,15 @@ namespace topofem
       e.explicit_part.compress(VectorOperation::add);
     double sums[] = {d.elastic_dissipation, d.viscous_dissipation, d.active_power, d.external_power,
                      d.kinetic_energy,      volume,                mode.real(),    mode.imag(),
-                     d.source_power};
-    Utilities::MPI::sum(ArrayView<const double>(sums, 9), communicator, ArrayView<double>(sums, 9));
+                     d.source_power,        angular_momentum,      moment_of_inertia};
+    Utilities::MPI::sum(ArrayView<const double>(sums, 11), communicator, ArrayView<double>(sums, 11));
     d.elastic_dissipation = sums[0];
     d.viscous_dissipation = sums[1];
     d.active_power        = sums[2];
     d.external_power      = sums[3];
     d.kinetic_energy      = sums[4];
     d.source_power        = sums[8];
+    d.angular_velocity    = sums[10] > 0 ? sums[9] / sums[10] : 0;
     d.max_velocity        = Utilities::MPI::max(d.max_velocity, communicator);
     d.mode_amplitude      = 2 * std::abs(std::complex<double>(sums[6], sums[7])) / sums[5];
     std::tie(d.velocity_error, d.velocity_h1_error) = velocity_errors.relative(communicator);
@@ -1659,6 +1686,8 @@ namespace topofem
       }
       if (prm.postprocessors.mode)
         stats.add("Mode amplitude", d.mode_amplitude);
+      if (prm.postprocessors.rotation)
+        stats.add("Angular velocity", d.angular_velocity);
       if (prm.postprocessors.exact_velocity)
         {
           stats.add("Velocity error", d.velocity_error);

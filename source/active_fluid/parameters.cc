@@ -166,6 +166,12 @@ namespace topofem
                       "If not empty: a polarity field ('Dimension' expressions in x, y, (z,) t; the "
                       "model constants may be used) against which the relative L2 and H1-seminorm "
                       "errors of p are reported each step.");
+    prm.declare_entry("Rotation axis", "", Patterns::Anything(),
+                      "If not empty, the axis 'x0, y0' (2D: through (x0, y0), along z) or "
+                      "'x0, y0, z0; ax, ay, az' (3D): the statistics get 'Angular velocity', the "
+                      "least-squares rigid rotation rate of the flow about it, "
+                      "int (r x v).a dV / int |r|^2 dV with r the distance vector from the axis "
+                      "(angular momentum over moment of inertia, for unit density).");
     prm.declare_entry("Count defects", "false", Patterns::Bool(),
                       "Each step, 2D: 'Defects', the cells around which p winds by +-2 pi (point "
                       "defects); 3D: 'Defect line faces', the cell faces around which the projection "
@@ -464,6 +470,23 @@ namespace topofem
                                           dim, constants);
           (*target)->set_formula(AutoDerivativeFunction<dim>::FourthOrder);
         }
+    if (const std::string axis = prm.get("Rotation axis"); !axis.empty())
+      {
+        const std::string entry = section + "Postprocessors/Rotation axis";
+        const auto        parts = Utilities::split_string_list(axis, ';');
+        if (parts.size() != (dim == 2 ? 1u : 2u))
+          throw InputError(entry, dim == 2 ? "expected 'x0, y0' (the axis along z through that point)"
+                                           : "expected 'x0, y0, z0; ax, ay, az' (a point and a direction)");
+        postprocessors.rotation = true;
+        postprocessors.rotation_origin = parse_point<dim>(entry, parts[0]);
+        if constexpr (dim == 3)
+          {
+            const Point<dim> a = parse_point<dim>(entry, parts[1]);
+            if (a.norm() == 0)
+              throw InputError(entry, "the axis direction must not be zero");
+            postprocessors.rotation_axis = a / a.norm();
+          }
+      }
     postprocessors.defects = prm.get_bool("Count defects");
     prm.leave_subsection();
     prm.leave_subsection();

@@ -83,7 +83,14 @@ topofem_add_scene_test(active_fluid_a8_aster_cylinder_coarse ${S}/a8_aster_cylin
 topofem_add_scene_test(active_fluid_a8_aster_cylinder_fine ${S}/a8_aster_cylinder_fine.prm
   CHECK ${CHECK} order ${B}/active_fluid_a8_aster_cylinder_coarse --min 2)
 set_tests_properties(active_fluid_a8_aster_cylinder_fine PROPERTIES DEPENDS active_fluid_a8_aster_cylinder_coarse)
-topofem_add_scene_test(active_fluid_a8_spiral_cylinder ${S}/a8_spiral_cylinder.prm CHECK ${CHECK} velocity-error --max 0.005)
+topofem_add_scene_test(active_fluid_a8_spiral_cylinder ${S}/a8_spiral_cylinder.prm
+  CHECK sh -c "${CHECK_SH} velocity-error --max 0.005 && ${CHECK_SH} spiral-rotation --spiral-angle 0.3 --core 0.3 --radius 1")
+# The same spiral between no-slip lids (issue 7): the rotation deficit falls as 1/H.
+topofem_add_scene_test(active_fluid_a8_spiral_cylinder_lids ${S}/a8_spiral_cylinder_lids.prm)
+topofem_add_scene_test(active_fluid_a8_spiral_cylinder_lids_tall ${S}/a8_spiral_cylinder_lids_tall.prm
+  CHECK ${CHECK} lid-deficit ${B}/active_fluid_a8_spiral_cylinder_lids --spiral-angle 0.3 --core 0.3 --radius 1
+        --tolerance 0.1)
+set_tests_properties(active_fluid_a8_spiral_cylinder_lids_tall PROPERTIES DEPENDS active_fluid_a8_spiral_cylinder_lids)
 
 # The same periodic run on 2 processes agrees with the serial one.
 topofem_add_scene_test(active_fluid_a6_zeta_mpi2 ${S}/a6_zeta.prm NPROC 2

@@ -20,6 +20,16 @@ so a scene's parameters can change without touching the check.
   same-as OTHER_RUN         identical statistics (A6): the same steps, rejections and cell counts;
                             F, kinetic energy, max |v| to --max
   velocity-error --max r    relative L2 velocity error against the exact velocity (A8)
+  spiral-rotation --spiral-angle psi --core rc --radius R [--tolerance r]
+                            A8 spiral in a disk or a cylinder with periodic ends (axis through the
+                            origin along z): the first row's 'Angular velocity' (Postprocessors/
+                            Rotation axis) against the least-squares rotation rate of the exact flow
+                            v_theta = (A/2) r ln((r^2 + rc^2)/(R^2 + rc^2)) (rc = 0: A r ln(r/R)),
+                            A = zeta_eff dmu sin(2 psi)/(2 eta_eff): int v_theta r^3 dr / int r^4 dr
+  lid-deficit SHORTER_RUN --spiral-angle psi --core rc --radius R [--tolerance r]
+                            the spiral between no-slip lids: the deficit d = 1 - Omega/Omega_A8 of
+                            the first row's angular velocity is in (0, 1) in both runs and falls as
+                            1/H (end layers of fixed thickness): d_short/d_this = H/H_short within r
   order OTHER_RUN --min q   ||v|| of this (finer) run against a coarser one (A8 aster)
   time-order OTHER_RUN --reference REF --min q
                             error of the final mode amplitude against REF (same mesh, smallest
@@ -90,6 +100,21 @@ def parameters(run):
     physics["fixed step"] = get("Active fluid/Time stepping/Fixed time step") == "true"
     physics["initial step"] = float(get("Active fluid/Time stepping/Initial time step"))
     return physics
+
+
+def spiral_angular_velocity(P, psi, core, radius):
+    """Least-squares rigid rotation rate of the A8 spiral flow: int r v_theta dA / int r^2 dA."""
+    eta_eff = P["eta"] + P["gamma"] * P["nu"] ** 2 / 4 * math.sin(2 * psi) ** 2
+    A = P["zeta_eff_dmu"] * math.sin(2 * psi) / (2 * eta_eff)
+    x, w = np.polynomial.legendre.leggauss(200)
+    r = 0.5 * radius * (x + 1)
+    w = 0.5 * radius * w
+    if core > 0:
+        v = 0.5 * A * r * np.log((r ** 2 + core ** 2) / (radius ** 2 + core ** 2))
+    else:
+        v = A * r * np.log(np.maximum(r, 1e-300) / radius)
+    # (r x v).e_z = r v_theta and |r|^2 = r^2, both weighted by the area element r dr.
+    return np.sum(w * v * r * r) / np.sum(w * r ** 3)
 
 
 def finite_and_unit(s):
@@ -177,6 +202,9 @@ def main():
     parser.add_argument("--min", type=float)
     parser.add_argument("--expect", action="append", default=[], help="space-rates: COLUMN=order")
     parser.add_argument("--report", action="append", default=[], help="space-rates: COLUMN, printed only")
+    parser.add_argument("--spiral-angle", type=float)
+    parser.add_argument("--core", type=float, default=0.0)
+    parser.add_argument("--radius", type=float, default=1.0)
     a, extra = parser.parse_known_args()
     if extra and a.check not in ("space-rates", "core-energy"):
         parser.error("unexpected arguments " + " ".join(extra))
@@ -233,6 +261,26 @@ def main():
         print(f"{len(dt)} steps, all finite: {finite}; min nodal |p| {unit:.12g}; dt from {dt.max():.3g} "
               f"down to {dt.min():.3g}; largest energy-balance residual {worst:.3g} (allowed {a.max})")
         ok = finite and unit >= 1 - 1e-9 and dt.min() < dt.max() / 10 and worst <= a.max
+    elif a.check == "spiral-rotation":
+        measured = read_statistics(os.path.join(a.run, "statistics"))["Angular velocity"][0]
+        theory = spiral_angular_velocity(P, a.spiral_angle, a.core, a.radius)
+        error = abs(measured / theory - 1)
+        print(f"angular velocity of the flow: measured {measured:.6g}, A8 theory {theory:.6g}, relative "
+              f"difference {error:.3g} (allowed {a.tolerance})")
+        ok = error <= a.tolerance
+    elif a.check == "lid-deficit":
+        theory = spiral_angular_velocity(P, a.spiral_angle, a.core, a.radius)
+        deficits = []
+        for run in (a.other, a.run):
+            omega = read_statistics(os.path.join(run, "statistics"))["Angular velocity"][0]
+            deficits.append(1 - omega / theory)
+            height = parameters(run)["cylinder height"]
+            print(f"H = {height:g}: angular velocity {omega:.6g}, periodic A8 theory {theory:.6g}, "
+                  f"deficit {deficits[-1]:.4g}")
+        ratio = deficits[0] / deficits[1]
+        expected = P["cylinder height"] / parameters(a.other)["cylinder height"]
+        print(f"deficit ratio {ratio:.4g}, 1/H predicts {expected:g} (allowed relative difference {a.tolerance})")
+        ok = all(0 < d < 1 for d in deficits) and abs(ratio / expected - 1) <= a.tolerance
     elif a.check == "monotone-energy":
         F = read_statistics(os.path.join(a.run, "statistics"))["Frank energy"]
         rise = np.max(np.diff(F) / F[:-1])

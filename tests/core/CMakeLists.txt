@@ -8,3 +8,10 @@ add_test(NAME core_scenes_validate
 # doc/parameters.md is what `topofem --print-parameters` prints (scripts/parameter_reference.py).
 add_test(NAME core_parameter_reference
          COMMAND ${TOPOFEM_PYTHON} ${CMAKE_SOURCE_DIR}/scripts/parameter_reference.py $<TARGET_FILE:topofem> --check)
+
+# The tutorial (doc/tutorial/run.sh) runs end to end and its checks against theory hold:
+# the active defect pair annihilates before the passive one, the organoid's Omega_z follows the
+# torque balance, the cone's half-angle is within 2 degrees; its pictures are drawn.
+add_test(NAME core_tutorial
+         COMMAND ${CMAKE_SOURCE_DIR}/doc/tutorial/run.sh $<TARGET_FILE_DIR:topofem> ${CMAKE_CURRENT_BINARY_DIR}/tutorial)
+set_tests_properties(core_tutorial PROPERTIES TIMEOUT 600)

@@ -140,6 +140,9 @@ namespace topofem
     std::shared_ptr<dealii::FunctionParser<dim>> exact_velocity; // relative L2 and H1 velocity errors
     std::shared_ptr<dealii::FunctionParser<dim>> exact_polarity; // relative L2 and H1 polarity errors
     bool                  defects = false; // count winding-number defects (2D points, 3D line faces)
+    bool                  rotation = false; // angular velocity of the flow about an axis
+    dealii::Point<dim>    rotation_origin;
+    dealii::Tensor<1, 3>  rotation_axis{{0, 0, 1}}; // unit; 2D: z
   };
 
   // The fields the model can write ("a|b|c").
