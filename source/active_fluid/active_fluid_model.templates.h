@@ -1250,6 +1250,33 @@ namespace topofem
                                        ghosted[0], indicators);
     parallel::distributed::GridRefinement::refine_and_coarsen_fixed_number(
       *triangulation, indicators, prm.refinement.refine_fraction, prm.refinement.coarsen_fraction);
+    if (prm.refinement.at_defects)
+      {
+        // Defect cores and their face neighbours: refined, never coarsened.
+        const std::vector<bool> cores = find_defects_of(state, false).core_cells;
+        for (const auto &cell : triangulation->active_cell_iterators())
+          if (cell->is_locally_owned() && cores[cell->active_cell_index()])
+            {
+              std::vector<typename Triangulation<dim>::active_cell_iterator> near{cell};
+              for (const unsigned int f : cell->face_indices())
+                if (!cell->at_boundary(f) || cell->has_periodic_neighbor(f))
+                  {
+                    const auto neighbor = cell->neighbor_or_periodic_neighbor(f);
+                    if (neighbor->is_active())
+                      near.push_back(neighbor);
+                    else
+                      for (unsigned int c = 0; c < neighbor->n_children(); ++c)
+                        if (neighbor->child(c)->is_active())
+                          near.push_back(neighbor->child(c));
+                  }
+              for (const auto &c : near)
+                if (c->is_locally_owned())
+                  {
+                    c->clear_coarsen_flag();
+                    c->set_refine_flag();
+                  }
+            }
+      }
     for (const auto &cell : triangulation->active_cell_iterators())
       if (cell->is_locally_owned())
         {
@@ -1709,6 +1736,16 @@ namespace topofem
               stats.add("Defect lines", double(defects.lines.size()));
               stats.add("Defect line length", defects.line_length());
             }
+        }
+      if (prm.refinement.at_defects || (prm.postprocessors.defects && prm.refinement.every > 0))
+        {
+          const std::vector<bool> cores = find_defects_of(state, false).core_cells;
+          int                     level = std::numeric_limits<int>::max();
+          for (const auto &cell : triangulation->active_cell_iterators())
+            if (cell->is_locally_owned() && cores[cell->active_cell_index()])
+              level = std::min(level, cell->level());
+          level = Utilities::MPI::min(level, communicator);
+          stats.add("Min level at defects", level == std::numeric_limits<int>::max() ? -1. : double(level));
         }
       if (moving_mesh)
         {

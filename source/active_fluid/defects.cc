@@ -276,6 +276,7 @@ namespace topofem
                const MPI_Comm communicator)
   {
     Defects<dim> defects;
+    defects.core_cells.assign(dof_handler.get_triangulation().n_active_cells(), false);
     // The values of p at the vertices of a cell (2D) or face (3D), projected onto span(e1, e2).
     auto projected = [&](const auto &object, const Tensor<1, dim> &e1, const Tensor<1, dim> &e2,
                          bool &defined) {
@@ -309,6 +310,7 @@ namespace topofem
               const auto zero   = charge != 0 ? defect_geometry::bilinear_zero(q) : std::nullopt;
               if (!zero)
                 continue;
+              defects.core_cells[cell->active_cell_index()] = true;
               const double s = (*zero)[0], t = (*zero)[1];
               const Point<2> x((1 - s) * (1 - t) * cell->vertex(0) + s * (1 - t) * cell->vertex(1) +
                                (1 - s) * t * cell->vertex(2) + s * t * cell->vertex(3));
@@ -351,6 +353,7 @@ namespace topofem
                       return;
                     // Interior and periodic faces are seen from both sides.
                     pierced += boundary ? 1.0 : 0.5;
+                    defects.core_cells[cell->active_cell_index()] = true;
                     if (!trace_lines)
                       return;
                     const Point<3> x = bilinear_point(face, *zero);

@@ -140,6 +140,13 @@ namespace topofem
     prm.declare_entry("Coarsen fraction", "0.1", Patterns::Double(0, 1), "Fraction of cells coarsened.");
     prm.declare_entry("Minimum level", "0", Patterns::Integer(0), "No cell is coarsened below this level.");
     prm.declare_entry("Maximum level", "8", Patterns::Integer(0), "No cell is refined beyond this level.");
+    prm.declare_entry("Refine at defects", "false", Patterns::Bool(),
+                      "Besides the Kelly fraction, refine every cell that holds a defect (2D: a cell "
+                      "around which p winds by +-2 pi; 3D: a cell with a face that a line defect "
+                      "pierces) and its face neighbours, up to 'Maximum level', and never coarsen "
+                      "them, so that the cores are resolved at the finest level. The statistics get "
+                      "'Min level at defects' (the coarsest defect cell; -1 without defects), as do "
+                      "adaptive runs with 'Postprocessors/Count defects'.");
     prm.leave_subsection();
 
     CheckpointParameters::declare_parameters(
@@ -443,6 +450,10 @@ namespace topofem
     refinement.coarsen_fraction = prm.get_double("Coarsen fraction");
     refinement.minimum_level    = prm.get_integer("Minimum level");
     refinement.maximum_level    = prm.get_integer("Maximum level");
+    refinement.at_defects       = prm.get_bool("Refine at defects");
+    if (refinement.at_defects && refinement.every == 0)
+      throw InputError(section + "Mesh refinement/Refine at defects",
+                       "needs 'Refine every' > 0 (the mesh is adapted only every N steps)");
     if (refinement.refine_fraction + refinement.coarsen_fraction > 1)
       throw InputError(section + "Mesh refinement/Refine fraction",
                        "refine and coarsen fractions must add up to at most 1");

@@ -148,6 +148,11 @@ set(TABLE ${TOPOFEM_PYTHON} ${CMAKE_SOURCE_DIR}/tests/check_table.py statistics.
 topofem_shell_words(TABLE_SH ${TABLE})
 topofem_add_scene_test(active_fluid_adaptive_defect_pair ${S}/adaptive_defect_pair.prm
   CHECK sh -c "${TABLE_SH} Defects --min 2 --max 2 && ${TABLE_SH} Cells --min 100 --rows 1 && ${TABLE_SH} 'Max nodal ||p| - 1| outside cores' --max 1e-10")
+# Refinement at the defects (issue 7): both cores in cells of the maximum level 6 from the fourth
+# adaptation on (the last 160 of 184 rows; with Kelly alone at the same 2% they get there only
+# after the tenth); the defects and |p| = 1 kept.
+topofem_add_scene_test(active_fluid_adaptive_defect_pair_cores ${S}/adaptive_defect_pair_cores.prm
+  CHECK sh -c "${TABLE_SH} 'Min level at defects' --min 6 --rows 160 && ${TABLE_SH} Defects --min 2 --max 2 && ${TABLE_SH} 'Max nodal ||p| - 1| outside cores' --max 1e-10")
 
 # Stiff and extreme cases (verification.md §E).
 foreach(case e1_ten_times_threshold e1_hundred_times_threshold)
@@ -258,6 +263,11 @@ topofem_add_scene_test(active_fluid_defect_lines_adaptive_3d ${S}/defect_lines_a
   CHECK sh -c "${TABLE_SH} 'Defect line faces' --integer && ${TABLE_SH} Cells --min 65 --rows 1 && ${LINES_SH} --frame 2 --lines 2 --closed 2 --length 1")
 topofem_add_scene_test(active_fluid_defect_line_tilted_adaptive_3d ${S}/defect_line_tilted_adaptive_3d.prm
   CHECK sh -c "${TABLE_SH} 'Defect line faces' --integer && ${TABLE_SH} Cells --min 65 --rows 1 && ${TABLE_SH} 'Defect lines' --min 1 --max 1")
+# 3D refinement at the line (issue 7): with no Kelly fraction, only the pierced cells and their
+# neighbours are refined; after the first adaptation every pierced cell is at level 3 and the
+# line is still one line.
+topofem_add_scene_test(active_fluid_defect_line_tilted_cores_3d ${S}/defect_line_tilted_cores_3d.prm
+  CHECK sh -c "${TABLE_SH} 'Min level at defects' --min 3 --rows 1 && ${TABLE_SH} Cells --min 65 --rows 1 && ${TABLE_SH} 'Defect lines' --min 1 --max 1")
 foreach(level_and_half_h 2:0.0625 3:0.03125)
   string(REPLACE ":" ";" level_and_half_h ${level_and_half_h})
   list(GET level_and_half_h 0 level)

@@ -37,6 +37,9 @@ namespace topofem
     std::vector<PointDefect> points;           // 2D, every process holds all
     double                   pierced_faces = 0; // 3D, each (active) face counted once
     std::vector<DefectLine>  lines;            // 3D, every process holds all
+    // Locally owned active cells (by active_cell_index) that hold a point defect (2D) or
+    // have a pierced face (3D): where the mesh must resolve the core.
+    std::vector<bool>        core_cells;
 
     double
     line_length() const;

@@ -129,6 +129,7 @@ namespace topofem
     double       coarsen_fraction = 0.1;
     unsigned int minimum_level    = 0;
     unsigned int maximum_level    = 8;
+    bool         at_defects       = false; // refine defect cells and their neighbours to the maximum level
   };
 
   template <int dim>
