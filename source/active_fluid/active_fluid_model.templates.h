@@ -381,26 +381,10 @@ namespace topofem
                                             {"Active fluid/Time stepping/End time", "Active fluid/Time stepping/Maximum steps",
                                              "Active fluid/Output/", "Active fluid/Postprocessors/",
                                              "Active fluid/Checkpoint/"});
-    if (prm.checkpoint.resume != CheckpointParameters::Resume::never)
-      {
-        const std::filesystem::path output = handler.get("Output directory");
-        const std::string           entry  = "Active fluid/Checkpoint/Resume";
-        resume_from                        = checkpoint::latest(output);
-        if (!resume_from && prm.checkpoint.resume == CheckpointParameters::Resume::required)
-          throw InputError(entry, "true, but the output directory '" + output.string() +
-                                    "' holds no complete checkpoint (checkpoint/ and its 'complete' mark); "
-                                    "use 'auto' to start from the initial state when there is none");
-        if (resume_from)
-          {
-            const std::string differences =
-              fingerprint_differences(read_fingerprint(*resume_from / "parameters.txt"), prm.fingerprint);
-            if (!differences.empty())
-              throw InputError(entry, "the checkpoint " + resume_from->string() +
-                                        " was written with other parameters:\n" + differences +
-                                        "A restart may change only the end time, 'Maximum steps', the output, the "
-                                        "postprocessors and the checkpoint settings; set Resume = false to start anew");
-          }
-      }
+    resume_from = checkpoint::resume_point(handler.get("Output directory"), prm.checkpoint.resume, prm.fingerprint,
+                                           "Active fluid/Checkpoint/Resume",
+                                           "the end time, 'Maximum steps', the output, the postprocessors and the "
+                                           "checkpoint settings");
   }
 
 

@@ -1,5 +1,6 @@
 #include <topofem/core/atomic_file.h>
 #include <topofem/core/checkpoint.h>
+#include <topofem/core/input_error.h>
 
 #include <fstream>
 #include <sstream>
@@ -178,6 +179,28 @@ namespace topofem
               std::filesystem::remove_all(entry.path());
         }
       MPI_Barrier(communicator);
+    }
+
+    std::optional<std::filesystem::path>
+    resume_point(const std::filesystem::path &output_directory, const CheckpointParameters::Resume resume,
+                 const ParameterFingerprint &fingerprint, const std::string &entry, const std::string &may_change)
+    {
+      if (resume == CheckpointParameters::Resume::never)
+        return std::nullopt;
+      const auto found = latest(output_directory);
+      if (!found && resume == CheckpointParameters::Resume::required)
+        throw InputError(entry, "true, but the output directory '" + output_directory.string() +
+                                  "' holds no complete checkpoint (checkpoint/ and its 'complete' mark); "
+                                  "use 'auto' to start from the initial state when there is none");
+      if (found)
+        {
+          const std::string differences = fingerprint_differences(read_fingerprint(*found / "parameters.txt"), fingerprint);
+          if (!differences.empty())
+            throw InputError(entry, "the checkpoint " + found->string() + " was written with other parameters:\n" +
+                                      differences + "A restart may change only " + may_change +
+                                      "; set Resume = false to start anew");
+        }
+      return found;
     }
   } // namespace checkpoint
 } // namespace topofem

@@ -1,3 +1,4 @@
+#include <topofem/core/checkpoint.h>
 #include <topofem/fem/field_output.h>
 #include <topofem/mesh/moving_mesh.h>
 #include <topofem/stokes/exact_solution.h>
@@ -32,6 +33,9 @@ namespace topofem
                       "Director field d for the anisotropic viscosity: 'Dimension' expressions.");
     StokesSolverParameters::declare_parameters(prm);
     MovingMeshParameters::declare_parameters(prm);
+    // Checkpoints of the moving-mesh time loop (the only Stokes run with one).
+    CheckpointParameters::declare_parameters(prm, "the end time and the output interval of 'Moving mesh', the "
+                                                  "output and the checkpoint settings");
 
     prm.enter_subsection("Mesh refinement");
     prm.declare_entry("Cycles", "1", Patterns::Integer(1, 30),

@@ -9,6 +9,8 @@
 #include <deal.II/numerics/error_estimator.h>
 #include <deal.II/numerics/vector_tools.h>
 
+#include <topofem/core/atomic_file.h>
+#include <topofem/core/checkpoint.h>
 #include <topofem/core/input_error.h>
 #include <topofem/core/progress.h>
 #include <topofem/core/run_context.h>
@@ -21,6 +23,8 @@
 #include <topofem/stokes/stokes_solver.h>
 
 #include <cmath>
+#include <fstream>
+#include <limits>
 #include <iomanip>
 
 namespace topofem
@@ -101,6 +105,9 @@ namespace topofem
     std::unique_ptr<Mapping<dim>> reference_mapping;
     const Mapping<dim>           *mapping = nullptr; // the current configuration
     MovingMeshParameters          moving_mesh_parameters;
+    CheckpointParameters          checkpoint_parameters;
+    ParameterFingerprint          fingerprint;  // what a restart must not change
+    std::optional<std::filesystem::path> resume_from; // the checkpoint this run continues from
   };
 
   // An exact solution given as expressions: u (dim) and p.
@@ -147,6 +154,12 @@ namespace topofem
       parse_expression<dim>("Stokes/Body force", first_components(prm.get("Body force"), dim), dim);
     solver_parameters.parse_parameters(prm);
     moving_mesh_parameters.parse_parameters(prm, "Stokes", dim);
+    checkpoint_parameters.parse_parameters(prm);
+    if (!moving_mesh_parameters.enabled() &&
+        (checkpoint_parameters.enabled() || checkpoint_parameters.resume != CheckpointParameters::Resume::never))
+      throw InputError("Stokes/Checkpoint/Every steps",
+                       "checkpoints are for moving-mesh runs (Stokes/Moving mesh), the only Stokes runs with a "
+                       "time loop; a steady run is repeated instead");
     if (prm.get("Anisotropic viscosity") != "0")
       {
         anisotropic_expression = parse_expression<dim>("Stokes/Anisotropic viscosity",
@@ -217,6 +230,15 @@ namespace topofem
       }
     prm.leave_subsection();
     prm.leave_subsection();
+
+    // What a restart may change: the end, output and checkpoint settings; nothing that alters the state.
+    fingerprint = parameter_fingerprint(prm, {"Model", "Dimension", "Mesh/", "Boundary conditions/", "Stokes/"},
+                                        {"Stokes/Moving mesh/End time", "Stokes/Moving mesh/Output interval",
+                                         "Stokes/Checkpoint/"});
+    resume_from = checkpoint::resume_point(prm.get("Output directory"), checkpoint_parameters.resume, fingerprint,
+                                           "Stokes/Checkpoint/Resume",
+                                           "the end time and the output interval of 'Moving mesh', the output and "
+                                           "the checkpoint settings");
   }
 
   template <int dim>
@@ -371,7 +393,11 @@ namespace topofem
     std::ostream &log = context.log();
     parallel::distributed::Triangulation<dim> triangulation(
       context.communicator(), parallel_consistent_smoothing<dim>());
-    mesh.create(triangulation);
+    // A checkpoint's refinement is loaded onto the coarse mesh.
+    if (resume_from)
+      mesh.create_coarse(triangulation);
+    else
+      mesh.create(triangulation);
     reference_mapping = std::make_unique<MappingQ<dim>>(mesh.mapping_degree(velocity_degree));
     mapping           = reference_mapping.get();
 
@@ -562,13 +588,15 @@ namespace topofem
         << " to t = " << motion.end_time << std::endl;
 
     // The quality of the current mesh, computed once per mesh position.
-    typename MovingMesh<dim>::Quality       quality = moving_mesh.quality();
-    const typename MovingMesh<dim>::Quality initial = quality;
+    typename MovingMesh<dim>::Quality quality = moving_mesh.quality();
+    double                            initial_volume = quality.volume;
     Statistics                     &stats   = context.statistics();
     Progress                        progress(log, 0, motion.end_time);
     Timer                           wall;
-    typename StokesSolver<dim>::BlockVector previous;
-    double                                  next_output = 0;
+    double                          wall_before = 0; // of the run before a restart
+    using BlockVector = typename StokesSolver<dim>::BlockVector;
+    BlockVector                     previous;
+    double                          next_output = 0;
     auto solve_at = [&](const double t, const unsigned int step) {
       set_time(t);
       solver.setup_dofs(t);
@@ -582,7 +610,7 @@ namespace topofem
       stats.add("Step", step);
       stats.add("Time", t);
       stats.add("Volume", quality.volume);
-      stats.add("Relative volume change", (quality.volume - initial.volume) / initial.volume);
+      stats.add("Relative volume change", (quality.volume - initial_volume) / initial_volume);
       stats.add("Min Jacobian ratio", quality.minimum_jacobian_ratio);
       stats.add("Max distortion", quality.maximum_distortion);
       stats.add("Max nodal velocity", solver.solution().block(0).linfty_norm());
@@ -600,7 +628,7 @@ namespace topofem
           stats.add("p L2 error", e.pressure_l2);
         }
       stats.add("Outer iterations", report.outer_iterations);
-      stats.add("Wall time", wall.wall_time());
+      stats.add("Wall time", wall_before + wall.wall_time());
       stats.end_row();
       const bool last = t >= motion.end_time * (1 - 1e-12);
       if (last || t >= next_output * (1 - 1e-12))
@@ -613,7 +641,56 @@ namespace topofem
 
     double       t    = 0;
     unsigned int step = 0;
-    solve_at(t, step);
+    const MPI_Comm communicator = triangulation.get_communicator();
+    // The state after the solve of `step`: mesh, displacement and flow (deal.II's serialization
+    // with the triangulation), the loop's scalars, the statistics and the output index.
+    auto write_checkpoint = [&]() {
+      const std::filesystem::path directory = checkpoint::begin(context.output_directory(), step, communicator);
+      moving_mesh.prepare_for_serialization(); // first: restored first
+      parallel::distributed::SolutionTransfer<dim, BlockVector> flow_transfer(solver.get_dof_handler());
+      flow_transfer.prepare_for_serialization(solver.solution());
+      triangulation.save((directory / "mesh").string());
+      if (context.is_root())
+        {
+          write_file_atomically(directory / "state.txt", [&](std::ostream &out) {
+            out << std::setprecision(17) << t << ' ' << step << ' ' << next_output << ' ' << initial_volume << ' '
+                << wall_before + wall.wall_time() << '\n';
+          });
+          write_file_atomically(directory / "statistics.txt", [&](std::ostream &out) { stats.save(out); });
+          write_file_atomically(directory / "output.txt", [&](std::ostream &out) { field_output.save(out); });
+          write_fingerprint(directory / "parameters.txt", fingerprint);
+        }
+      checkpoint::commit(context.output_directory(), directory, communicator);
+      log << "  checkpoint at t = " << t << ", step " << step << ": " << directory.string() << std::endl;
+    };
+    unsigned int last_checkpoint      = std::numeric_limits<unsigned int>::max();
+    double       last_checkpoint_wall = 0;
+    if (resume_from)
+      {
+        std::ifstream in(*resume_from / "state.txt");
+        in >> t >> step >> next_output >> initial_volume >> wall_before;
+        if (!in)
+          throw std::runtime_error("the checkpoint " + resume_from->string() + " is unreadable (state.txt)");
+        triangulation.load((*resume_from / "mesh").string());
+        moving_mesh.deserialize(); // the geometry, before anything is assembled on it
+        set_time(t);
+        solver.setup_dofs(t);
+        BlockVector flow(solver.owned_partitioning(), communicator);
+        parallel::distributed::SolutionTransfer<dim, BlockVector> flow_transfer(solver.get_dof_handler());
+        flow_transfer.deserialize(flow);
+        solver.set_solution(flow);
+        previous.reinit(solver.owned_partitioning(), communicator);
+        previous = solver.solution();
+        quality  = moving_mesh.quality();
+        std::ifstream statistics(*resume_from / "statistics.txt"), frames(*resume_from / "output.txt");
+        stats.restore(statistics);
+        field_output.restore(frames, context);
+        last_checkpoint = step;
+        log << "  resumed from the checkpoint " << resume_from->string() << " at t = " << t << ", step " << step
+            << std::endl;
+      }
+    else
+      solve_at(t, step);
     while (t < motion.end_time * (1 - 1e-12))
       {
         const double step_size = std::min(dt, motion.end_time - t);
@@ -634,7 +711,19 @@ namespace topofem
           }
         solve_at(t, step);
         progress.report(step, t, step_size, t >= motion.end_time * (1 - 1e-12));
+        const bool by_steps = checkpoint_parameters.every_steps > 0 && step % checkpoint_parameters.every_steps == 0;
+        const bool by_wall  = checkpoint_parameters.every_seconds > 0 &&
+                             Utilities::MPI::max(wall.wall_time() - last_checkpoint_wall, communicator) >=
+                               checkpoint_parameters.every_seconds;
+        if (by_steps || by_wall)
+          {
+            write_checkpoint();
+            last_checkpoint      = step;
+            last_checkpoint_wall = wall.wall_time();
+          }
       }
+    if (checkpoint_parameters.enabled() && last_checkpoint != step)
+      write_checkpoint();
     stats.write_csv(context.output_directory() / "statistics.csv");
     if (!field_output.enabled())
       context.set_main_result("statistics.csv");

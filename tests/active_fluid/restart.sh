@@ -10,13 +10,9 @@
 # Usage: [RESTART_SCENE=scene.prm] restart.sh TOPOFEM WORK_DIRECTORY SOURCE_DIRECTORY [MPIRUN...]
 # (with MPIRUN: the runs on several processes, without the refusals; the scene,
 # restart.prm by default, is one of this directory with checkpoints every 8 steps)
-topofem=$1
-work=$2
-here=$3
+source "$(dirname "$0")/../restart_runs.sh"
+restart_setup "$@"
 shift 3
-run=("$@" "$topofem")
-rm -rf "$work" && mkdir -p "$work" && cd "$work" || exit 1
-failures=0
 scene() { # NAME OUTPUT STEPS [extra lines]
   printf 'include %s/'"${RESTART_SCENE:-restart.prm}"'\nset Output directory = %s\nsubsection Active fluid\n  subsection Time stepping\n    set Maximum steps = %s\n  end\n%b\nend\n' \
     "$here" "$2" "$3" "${4:-}" > "$1.prm"
@@ -24,10 +20,7 @@ scene() { # NAME OUTPUT STEPS [extra lines]
 scene full out_full 16
 scene half out_restart 8
 scene resume out_restart 16 '  subsection Checkpoint\n    set Resume = true\n  end'
-for s in full half resume; do
-  "${run[@]}" $s.prm > $s.log 2>&1 || { echo "FAIL: $s run"; cat $s.log; exit 1; }
-done
-grep -q "resumed from the checkpoint" resume.log || { echo "FAIL: the resumed run did not resume"; failures=$((failures + 1)); }
+run_full_half_resume
 /usr/bin/python3 - out_full/statistics.csv out_restart/statistics.csv <<'PY' || failures=$((failures + 1))
 import csv, sys
 a, b = (list(csv.DictReader(open(f))) for f in sys.argv[1:3])
@@ -48,21 +41,10 @@ else
 fi
 
 # The refusals are the same on any number of processes: checked serially only.
-if [ $# -gt 0 ]; then
-  echo "$failures failure(s)"
-  [ $failures -eq 0 ]
-  exit
-fi
+[ $# -gt 0 ] && restart_finish
 # A changed physical parameter: refused, naming the entry and both values.
 scene changed out_restart 24 '  subsection Physics\n    set eta = 2\n  end\n  subsection Checkpoint\n    set Resume = true\n  end'
-if "${run[@]}" changed.prm > changed.log 2>&1; then
-  echo "FAIL: a restart with another eta ran"; failures=$((failures + 1))
-elif grep -qF "changed.prm:" changed.log && grep -qF "entry 'Active fluid/Checkpoint/Resume'" changed.log &&
-     grep -qF "Active fluid/Physics/eta: checkpoint '1', scene '2'" changed.log; then
-  echo "ok   changed parameter refused: $(head -c 300 changed.log)"
-else
-  echo "FAIL: message"; cat changed.log; failures=$((failures + 1))
-fi
+restart_refused changed "changed.prm:" "entry 'Active fluid/Checkpoint/Resume'" "Active fluid/Physics/eta: checkpoint '1', scene '2'"
 # Resume = true with no checkpoint: refused, nothing written.
 scene none out_none 4 '  subsection Checkpoint\n    set Resume = true\n  end'
 if ! "${run[@]}" none.prm > none.log 2>&1 && grep -qF "holds no complete checkpoint" none.log && [ ! -e out_none ]; then
@@ -80,5 +62,4 @@ if "${run[@]}" auto.prm > auto.log 2>&1 && ! grep -q "resumed" auto.log && [ "$(
 else
   echo "FAIL: Resume = auto / wall-time checkpoints"; cat auto.log; ls -la out_auto; failures=$((failures + 1))
 fi
-echo "$failures failure(s)"
-[ $failures -eq 0 ]
+restart_finish

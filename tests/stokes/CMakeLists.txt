@@ -109,3 +109,12 @@ topofem_add_scene_test(stokes_ale_drop_mode3_mpi2 ${S}/ale_drop_mode3.prm NPROC 
 set_tests_properties(stokes_ale_drop_mode3_mpi2 PROPERTIES DEPENDS stokes_ale_drop_mode3 PROCESSORS 2)
 # Bad moving-mesh input (Stokes and the active fluid): named entry, nothing written.
 add_test(NAME stokes_ale_bad_input COMMAND ${S}/bad_input_moving_mesh.sh $<TARGET_FILE:topofem> ${B}/ale_bad_input)
+
+# Checkpoint/restart of the moving-mesh (ALE) Stokes run: 20 steps at once and 10 + 10 with a
+# restart give identical statistics and frames, also on 2 processes; changed parameters and
+# checkpoints of a steady run are refused.
+add_test(NAME stokes_ale_restart COMMAND ${S}/restart_moving.sh $<TARGET_FILE:topofem> ${B}/ale_restart ${S})
+add_test(NAME stokes_ale_restart_mpi2
+         COMMAND ${S}/restart_moving.sh $<TARGET_FILE:topofem> ${B}/ale_restart_mpi2 ${S}
+                 mpirun --allow-run-as-root --oversubscribe -np 2)
+set_tests_properties(stokes_ale_restart_mpi2 PROPERTIES PROCESSORS 2)

@@ -83,5 +83,14 @@ namespace topofem
     void
     commit(const std::filesystem::path &output_directory, const std::filesystem::path &directory,
            MPI_Comm communicator);
+
+    // The checkpoint a run continues from: none for Resume = false, else the
+    // latest complete one of `output_directory`. InputError naming `entry` (the
+    // Resume entry) if Resume = true finds none, or if the checkpoint was written
+    // with other parameters than `fingerprint`; `may_change` ("the end time, ...")
+    // says in that message what a restart may change.
+    std::optional<std::filesystem::path>
+    resume_point(const std::filesystem::path &output_directory, CheckpointParameters::Resume resume,
+                 const ParameterFingerprint &fingerprint, const std::string &entry, const std::string &may_change);
   } // namespace checkpoint
 } // namespace topofem
