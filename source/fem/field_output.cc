@@ -54,37 +54,67 @@ namespace topofem
     const MPI_Comm comm = context.communicator();
     std::ostringstream name;
     name << "solution-" << std::setw(5) << std::setfill('0') << frame;
-    if (format == "vtu")
+    // A failed write (disk full, quota, permissions) names the frame; the frames before it stay
+    // complete and indexed (the index is rewritten, atomically, only after a frame's files).
+    auto write_files = [&]() {
+      if (format == "vtu")
+        {
+          if (!index)
+            {
+              context.output_path("solution/x");
+              index = std::make_unique<TimeSeriesIndex>(context.output_directory() / "solution.pvd");
+            }
+          MPI_Barrier(comm);
+          DataOutBase::VtkFlags flags;
+          flags.time                     = time;
+          flags.cycle                    = frame;
+          flags.write_higher_order_cells = false;
+          data_out.set_flags(flags);
+          // Every process's piece is complete before the index names the frame.
+          std::string record, failure;
+          try
+            {
+              record = data_out.write_vtu_with_pvtu_record(
+                (context.output_directory() / "solution").string() + "/", "solution", frame, comm, 5, 0);
+            }
+          catch (const std::exception &e)
+            {
+              failure = e.what();
+            }
+          if (Utilities::MPI::max(failure.empty() ? 0 : 1, comm) > 0)
+            throw std::runtime_error(failure.empty() ? "another process could not write its piece" : failure);
+          if (context.is_root())
+            index->add_frame(time, "solution/" + record);
+          context.set_main_result("solution.pvd");
+        }
+      else if (format == "hdf5")
+        {
+          context.output_path("solution/x");
+          MPI_Barrier(comm);
+          DataOutBase::DataOutFilterFlags filter_flags(true, true);
+          DataOutBase::DataOutFilter      filter(filter_flags);
+          data_out.write_filtered_data(filter);
+          const std::string h5 = "solution/" + name.str() + ".h5";
+          data_out.write_hdf5_parallel(filter, (context.output_directory() / h5).string(), comm);
+          xdmf_entries.push_back(data_out.create_xdmf_entry(filter, h5, time, comm));
+          data_out.write_xdmf_file(xdmf_entries, (context.output_directory() / "solution.xdmf").string(), comm);
+          context.set_main_result("solution.xdmf");
+        }
+    };
+    try
       {
-        if (!index)
-          {
-            context.output_path("solution/x");
-            index = std::make_unique<TimeSeriesIndex>(context.output_directory() / "solution.pvd");
-          }
-        MPI_Barrier(comm);
-        DataOutBase::VtkFlags flags;
-        flags.time                     = time;
-        flags.cycle                    = frame;
-        flags.write_higher_order_cells = false;
-        data_out.set_flags(flags);
-        const std::string record = data_out.write_vtu_with_pvtu_record(
-          (context.output_directory() / "solution").string() + "/", "solution", frame, comm, 5, 0);
-        if (context.is_root())
-          index->add_frame(time, "solution/" + record);
-        context.set_main_result("solution.pvd");
+        write_files();
       }
-    else if (format == "hdf5")
+    catch (const std::exception &e)
       {
-        context.output_path("solution/x");
-        MPI_Barrier(comm);
-        DataOutBase::DataOutFilterFlags filter_flags(true, true);
-        DataOutBase::DataOutFilter      filter(filter_flags);
-        data_out.write_filtered_data(filter);
-        const std::string h5 = "solution/" + name.str() + ".h5";
-        data_out.write_hdf5_parallel(filter, (context.output_directory() / h5).string(), comm);
-        xdmf_entries.push_back(data_out.create_xdmf_entry(filter, h5, time, comm));
-        data_out.write_xdmf_file(xdmf_entries, (context.output_directory() / "solution.xdmf").string(), comm);
-        context.set_main_result("solution.xdmf");
+        const std::string what = e.what();
+        const bool        io   = what.find("input/output error") != std::string::npos;
+        throw std::runtime_error("writing output frame " + std::to_string(frame) + " (t = " + std::to_string(time) +
+                                 ") into '" + (context.output_directory() / "solution").string() + "' failed" +
+                                 (io ? " with an input/output error: the disk is full, a quota or file size "
+                                       "limit is reached, or the directory is not writable"
+                                     : ": " + what) +
+                                 ". The frames before it are complete and indexed.");
       }
     ++frame;
   }

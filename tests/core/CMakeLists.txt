@@ -15,3 +15,8 @@ add_test(NAME core_parameter_reference
 add_test(NAME core_tutorial
          COMMAND ${CMAKE_SOURCE_DIR}/doc/tutorial/run.sh $<TARGET_FILE_DIR:topofem> ${CMAKE_CURRENT_BINARY_DIR}/tutorial)
 set_tests_properties(core_tutorial PROPERTIES TIMEOUT 600)
+
+# A full disk (simulated by a file-size limit): the run stops with exit code 2 naming the frame
+# and the cause; solution.pvd indexes only complete frames.
+add_test(NAME core_disk_full COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/disk_full.sh $<TARGET_FILE:topofem>
+                                     ${CMAKE_CURRENT_BINARY_DIR}/disk_full ${CMAKE_SOURCE_DIR})
