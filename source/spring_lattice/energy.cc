@@ -5,6 +5,8 @@
 #include <topofem/spring_lattice/energy.h>
 
 #include <cmath>
+#include <limits>
+#include <limits>
 
 namespace topofem::spring_lattice
 {
@@ -59,7 +61,12 @@ namespace topofem::spring_lattice
   {
     double m = 0.;
     for (std::size_t i = 0; i + 2 < g.size(); i += 3)
-      m = std::max(m, g[i] * g[i] + g[i + 1] * g[i + 1] + g[i + 2] * g[i + 2]);
+      {
+        const double squared = g[i] * g[i] + g[i + 1] * g[i + 1] + g[i + 2] * g[i + 2];
+        if (!std::isfinite(squared)) // NaN would be skipped by std::max
+          return std::numeric_limits<double>::infinity();
+        m = std::max(m, squared);
+      }
     return std::sqrt(m);
   }
 

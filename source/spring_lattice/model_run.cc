@@ -185,6 +185,12 @@ fig.tight_layout(); fig.savefig("convergence.png", dpi=100)
             << " energy evaluations, " << format_duration(result.seconds) << "; energy "
             << result.energy << ", max force " << result.max_force << " (" << result.reason << ")"
             << std::endl;
+        if (result.diverged)
+          throw std::runtime_error("the relaxation of stage " + std::to_string(stage) + " diverged after " +
+                                   std::to_string(result.iterations) + " iterations (" + result.reason +
+                                   "); no relaxed shape is written. The explicit relaxers (overdamped, "
+                                   "kelvin-voigt) need a time step below the stability limit of the stiffest "
+                                   "spring; lbfgs, gradient descent and fire adapt their steps.");
 
         // Curvature of the mid-surface.
         const auto positions = unflatten(x);

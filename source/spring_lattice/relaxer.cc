@@ -41,12 +41,17 @@ namespace topofem::spring_lattice
     result.evaluations = evaluations;
     result.energy      = energy;
     result.max_force   = max_force;
-    if (rules.on_frame && rules.frame_interval > 0 && k % rules.frame_interval == 0)
-      rules.on_frame(k, x);
+    if (k == 0)
+      initial_energy = energy;
 
     bool done = false;
-    if (!std::isfinite(energy))
-      result.reason = "the energy is not finite", done = true;
+    if (!std::isfinite(energy) || !std::isfinite(max_force))
+      result.reason = "the energy or the forces are not finite: the relaxation diverged", done = true,
+      result.diverged = true;
+    else if (k > 0 && energy > 1e6 * std::max(initial_energy, 1e-12))
+      result.reason = "the energy grew a millionfold (" + std::to_string(initial_energy) + " -> " +
+                      std::to_string(energy) + "): the relaxation diverges",
+      done = true, result.diverged = true;
     else if (max_force <= rules.force_tolerance)
       result.converged = true, result.reason = "max force below tolerance", done = true;
     else if (k > 0 && rules.energy_tolerance > 0. &&
@@ -59,7 +64,8 @@ namespace topofem::spring_lattice
                       " iterations: at round-off level, the force tolerance is too small",
       done = true;
     previous_energy = energy;
-    if (done && rules.on_frame && rules.frame_interval > 0 && k % rules.frame_interval != 0)
+    // Frames of valid states only: every frame interval, and the last state.
+    if (!result.diverged && rules.on_frame && rules.frame_interval > 0 && (k % rules.frame_interval == 0 || done))
       rules.on_frame(k, x);
     return done;
   }

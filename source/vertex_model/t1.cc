@@ -186,8 +186,11 @@ namespace topofem::vertex_model
       const std::string before = tissue.check_invariants();
       if (!before.empty())
         throw std::runtime_error("the tissue is invalid before the T1 transitions (" + before +
-                                 "): a bond collapsed within one time step; reduce the time step "
-                                 "or use the adaptive integrator");
+                                 "): within one step, between two T1 checks (one per accepted step), a cell "
+                                 "folded or a bond shrank through zero. Reduce 'Time step' (explicit Euler) or "
+                                 "the tolerance (adaptive integrators) and raise the T1 'Cutoff length'; if it "
+                                 "persists at small steps, the traction tears the tissue: lower it or stiffen "
+                                 "the cells");
     }
     // Collect candidates first (edges change during the edits), shortest first.
     std::vector<std::pair<double, Mesh::Edge_index>> candidates;

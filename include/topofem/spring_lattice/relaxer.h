@@ -37,6 +37,7 @@ namespace topofem::spring_lattice
   struct RelaxationResult
   {
     bool                         converged = false;
+    bool                         diverged  = false; // non-finite, or the energy grew 1e6-fold: no valid shape
     std::string                  reason;
     unsigned int                 iterations  = 0;
     unsigned int                 evaluations = 0;
@@ -99,6 +100,7 @@ namespace topofem::spring_lattice
     double               start;
     double               previous_energy;
     double               best_energy;
+    double               initial_energy = 0;
     unsigned int         iterations_without_gain = 0;
   };
 
