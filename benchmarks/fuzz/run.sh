@@ -25,11 +25,11 @@ fi
 
 # The harness, with only the core's scene reader instrumented.
 binary=$out/fuzz_scene_file
-if [ ! -x "$binary" ] || [ "$here/fuzz_scene_file.cc" -nt "$binary" ] || [ "$top/source/core/scene_file.cc" -nt "$binary" ]; then
+if [ ! -x "$binary" ] || [ "$here/fuzz_scene_file.cc" -nt "$binary" ] || [ "$top/source/core/scene_file.cc" -nt "$binary" ] || [ "$top/source/core/input_file.cc" -nt "$binary" ]; then
   clang++ -std=c++17 -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined \
     -DBOOST_NO_AUTO_PTR -I"$top/include" -isystem /usr/lib/x86_64-linux-gnu/openmpi/include \
     -isystem /usr/lib/x86_64-linux-gnu/openmpi/include/openmpi -isystem /usr/include/trilinos \
-    "$here/fuzz_scene_file.cc" "$top/source/core/scene_file.cc" -o "$binary" -ldeal.ii -lmpi -ltrilinos_teuchoscomm -ltrilinos_teuchoscore
+    -DTOPOFEM_SOURCE_DIR=\"$top\" "$here/fuzz_scene_file.cc" "$top/source/core/scene_file.cc" "$top/source/core/input_file.cc" -o "$binary" -ldeal.ii -lmpi -ltrilinos_teuchoscomm -ltrilinos_teuchoscore
 fi
 
 # Seeds: the scenes users run and the test scenes.

@@ -8,6 +8,7 @@
 #include <topofem/core/run_context.h>
 #include <topofem/core/scene_file.h>
 
+#include <cctype>
 #include <chrono>
 #include <fstream>
 #include <iostream>
@@ -56,6 +57,27 @@ namespace topofem
            "  topofem --help                       this text\n\n"
            "Models: "
         << ModelRegistry::names_pattern() << "\n";
+    }
+
+    // The informative part of an exception's text: deal.II's "Additional information" (without its
+    // frame and stack trace), else the whole text.
+    std::string
+    essential_message(const std::string &what)
+    {
+      const std::string key = "Additional information:";
+      const auto        begin = what.find(key);
+      if (begin == std::string::npos)
+        return what;
+      std::string text = what.substr(begin + key.size());
+      if (const auto end = text.find("Stacktrace:"); end != std::string::npos)
+        text.erase(end);
+      std::string collapsed;
+      for (const char c : text)
+        if (!std::isspace(static_cast<unsigned char>(c)) || (!collapsed.empty() && collapsed.back() != ' '))
+          collapsed += std::isspace(static_cast<unsigned char>(c)) ? ' ' : c;
+      while (!collapsed.empty() && collapsed.back() == ' ')
+        collapsed.pop_back();
+      return collapsed;
     }
 
     std::string
@@ -149,6 +171,15 @@ namespace topofem
       {
         if (root)
           std::cerr << "topofem: error: " << located_message(e, scene) << std::endl;
+        return 1;
+      }
+    catch (const std::exception &e)
+      {
+        // A reader or library call that rejected the input without an InputError
+        // (found by benchmarks/fuzz): still a refusal, with what it said.
+        if (root)
+          std::cerr << "topofem: error: " << args[0] << ": the scene could not be read: " << essential_message(e.what())
+                    << std::endl;
         return 1;
       }
 

@@ -10,10 +10,10 @@ namespace topofem
     if (const auto p = name.find(key); p != std::string::npos)
       name.replace(p, key.size(), TOPOFEM_SOURCE_DIR);
     const std::filesystem::path path(name);
-    if (path.is_absolute() || std::filesystem::exists(path))
+    if (path.is_absolute() || path_exists(path))
       return path;
     const std::filesystem::path in_source = std::filesystem::path(TOPOFEM_SOURCE_DIR) / path;
-    return std::filesystem::exists(in_source) ? in_source : path;
+    return path_exists(in_source) ? in_source : path;
   }
 
   std::filesystem::path
@@ -22,9 +22,23 @@ namespace topofem
     if (name.empty())
       throw InputError(entry, "a file name is needed");
     const std::filesystem::path file = find_input_file(name);
-    if (!std::filesystem::is_regular_file(file))
+    if (!is_file(file))
       throw InputError(entry, "the file '" + name + "' does not exist (looked in the working directory and in " +
                                 TOPOFEM_SOURCE_DIR ")");
     return file;
+  }
+
+  bool
+  path_exists(const std::filesystem::path &path) noexcept
+  {
+    std::error_code error;
+    return std::filesystem::exists(path, error);
+  }
+
+  bool
+  is_file(const std::filesystem::path &path) noexcept
+  {
+    std::error_code error;
+    return std::filesystem::is_regular_file(path, error);
   }
 } // namespace topofem

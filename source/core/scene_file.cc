@@ -1,5 +1,6 @@
 #include <topofem/core/input_error.h>
 #include <topofem/core/scene_file.h>
+#include <topofem/core/input_file.h>
 
 #include <boost/property_tree/json_parser.hpp>
 #include <boost/property_tree/ptree.hpp>
@@ -238,7 +239,7 @@ namespace topofem
     std::ifstream in(file);
     if (!in)
       throw InputError("", "cannot open scene file '" + file.string() + "'" +
-                             (std::filesystem::exists(file) ? " (not readable)" : " (no such file)"));
+                             (path_exists(file) ? " (not readable)" : " (no such file)"));
     files_read.push_back(file);
 
     const std::size_t depth_at_start = subsections.size();
@@ -306,7 +307,7 @@ namespace topofem
             std::filesystem::path included = rest;
             if (included.is_relative())
               included = file.parent_path() / included;
-            if (!std::filesystem::exists(included))
+            if (!path_exists(included))
               throw InputError("", here + "included file '" + included.string() +
                                      "' does not exist");
             parse(included, subsections, entries, include_depth + 1);
@@ -376,6 +377,10 @@ namespace topofem
         try
           {
             prm.set(e.name, value);
+            // Patterns::Double accepts what strtod reads, also values beyond double
+            // precision ("1e-400"); reading them back would fail later, unlocated.
+            if (entry->second.rfind("[Double", 0) == 0)
+              (void)std::stod(value);
           }
         catch (...)
           {

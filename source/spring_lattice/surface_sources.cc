@@ -2,6 +2,7 @@
 // sphere, and surfaces read from files. Each becomes a thin or thick lattice.
 #include <topofem/core/input_error.h>
 #include <topofem/spring_lattice/lattice_source.h>
+#include <topofem/core/input_file.h>
 
 #include <cmath>
 #include <random>
@@ -341,7 +342,7 @@ namespace topofem::spring_lattice
         if (const auto p = f.find(key); p != std::string::npos)
           f.replace(p, key.size(), TOPOFEM_SOURCE_DIR);
         file = f;
-        if (!std::filesystem::is_regular_file(file))
+        if (!is_file(file))
           throw InputError("Spring lattice/Lattice/File/File name",
                            "the surface file '" + file.string() + "' does not exist");
         try

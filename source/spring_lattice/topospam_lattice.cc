@@ -1,6 +1,7 @@
 // Import of TopoSPAM's spring lattice (the `SpringLattice` CSV files).
 #include <topofem/core/input_error.h>
 #include <topofem/spring_lattice/lattice_source.h>
+#include <topofem/core/input_file.h>
 
 #include <fstream>
 #include <sstream>
@@ -66,7 +67,7 @@ namespace topofem::spring_lattice
           dir.replace(p, key.size(), TOPOFEM_SOURCE_DIR);
         directory = dir;
         for (const char *f : {"nodes_initial.csv", "springs.csv"})
-          if (!std::filesystem::is_regular_file(directory / f))
+          if (!is_file(directory / f))
             throw InputError("Spring lattice/Lattice/TopoSPAM/Directory",
                              "'" + (directory / f).string() + "' does not exist");
       }

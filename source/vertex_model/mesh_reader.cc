@@ -1,6 +1,7 @@
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 
 #include <topofem/vertex_model/initial_tissue.h>
+#include <topofem/core/input_file.h>
 
 #include <cmath>
 #include <fstream>
@@ -149,7 +150,7 @@ namespace topofem::vertex_model
   Tissue
   read_mesh_tissue(const std::filesystem::path &file, const bool dual)
   {
-    if (!std::filesystem::exists(file))
+    if (!path_exists(file))
       throw std::runtime_error("the mesh file '" + file.string() + "' does not exist");
     Mesh mesh;
     if (file.extension() == ".msh")

@@ -7,6 +7,7 @@
 #include <topofem/core/input_error.h>
 #include <topofem/vertex_model/initial_tissue.h>
 #include <topofem/vertex_model/vertex_model.h>
+#include <topofem/core/input_file.h>
 
 #include <cmath>
 #include <sstream>
@@ -28,10 +29,10 @@ namespace topofem::vertex_model
     find_file(const std::string &name)
     {
       const std::filesystem::path p(name);
-      if (p.is_absolute() || std::filesystem::exists(p))
+      if (p.is_absolute() || path_exists(p))
         return p;
       const std::filesystem::path in_source = std::filesystem::path(TOPOFEM_SOURCE_DIR) / p;
-      return std::filesystem::exists(in_source) ? in_source : p;
+      return path_exists(in_source) ? in_source : p;
     }
   } // namespace
 
@@ -332,7 +333,7 @@ namespace topofem::vertex_model
             if (prm.get("File name").empty())
               throw InputError(where + "File name", "a file name is needed for the source '" + source + "'");
             const std::filesystem::path file = find_file(prm.get("File name"));
-            if (!std::filesystem::exists(file))
+            if (!path_exists(file))
               throw InputError(where + "File name", "the file '" + prm.get("File name") +
                                                       "' does not exist (looked in the working directory and in " +
                                                       TOPOFEM_SOURCE_DIR ")");

@@ -43,6 +43,12 @@ expect unknown_field "set Output directory = out_unknown_field\nsubsection Outpu
 
 expect unwritable_output "set Output directory = /proc/topofem_no_such_dir/out\n" \
   "unwritable_output.prm:1" "cannot create the output directory"
+# Found by benchmarks/fuzz (both aborted the program before): a value the Double pattern accepts
+# but double precision cannot hold, and a file name the system rejects as too long.
+expect double_out_of_range "set Output directory = out_double_out_of_range\nsubsection Stokes\n  subsection Moving mesh\n    set Surface tension = 1e-400\n  end\nend\n" \
+  "double_out_of_range.prm:4" "'Stokes/Moving mesh/Surface tension'" "1e-400" "is not allowed"
+expect long_file_name "set Output directory = out_long_file_name\nsubsection Mesh\n  set Source = gmsh\n  subsection Gmsh\n    set File name = $(printf '1%.0s' $(seq 400)).msh\n  end\nend\n" \
+  "long_file_name.prm:5" "Gmsh/File name" "does not exist"
 
 # A good scene validates without running and without creating its output directory.
 printf 'set Output directory = out_valid\n' > valid.prm
@@ -68,5 +74,5 @@ else
   echo "ok   mpi: error printed once"
 fi
 
-echo "$((16 - failures)) passed, $failures failed"
+echo "$((18 - failures)) passed, $failures failed"
 [ $failures -eq 0 ]

@@ -14,4 +14,11 @@ namespace topofem
   // where it was looked for ("a file name is needed" for an empty name).
   std::filesystem::path
   existing_input_file(const std::string &entry, const std::string &name);
+
+  // std::filesystem::exists / is_regular_file that never throw: a name the
+  // system rejects (too long, say) is a file that does not exist.
+  bool
+  path_exists(const std::filesystem::path &path) noexcept;
+  bool
+  is_file(const std::filesystem::path &path) noexcept;
 } // namespace topofem

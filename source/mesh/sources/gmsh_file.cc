@@ -2,6 +2,7 @@
 
 #include <topofem/core/input_error.h>
 #include <topofem/mesh/mesh_source.h>
+#include <topofem/core/input_file.h>
 
 #include <gmsh.h>
 
@@ -39,7 +40,7 @@ namespace topofem
       prm.leave_subsection();
       if (file.empty())
         throw InputError("Gmsh/File name", "Source = gmsh needs a file name");
-      if (!std::filesystem::is_regular_file(file))
+      if (!is_file(file))
         throw InputError("Gmsh/File name", "mesh file '" + file + "' does not exist");
       const std::string extension = std::filesystem::path(file).extension();
       if (extension != ".msh" && extension != ".geo")
