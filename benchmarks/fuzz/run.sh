@@ -11,7 +11,7 @@ seconds=${1:-300}
 build=${2:-$top/build}
 out=$here/results
 mkdir -p "$out/corpus"
-command -v clang++ > /dev/null || { echo "fuzz: clang++ is missing (Debian package clang)" >&2; exit 1; }
+"$top/scripts/setup" --benchmarks > /dev/null
 
 # The declarations: parameters.json of a run (any scene writes one before it starts).
 decl=$out/parameters.json
