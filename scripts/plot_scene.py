@@ -212,13 +212,9 @@ def draw_field(ax, mesh, dim, args, fig):
 
 def draw_surface(ax, mesh, args, fig):
     pts = mesh.points
-    polygons, owner = [], []
-    for b in mesh.cells:
-        if b.type in ("triangle", "quad", "polygon") or b.type.startswith("polygon"):
-            for c in b.data:
-                polygons.append(pts[c])
-        elif b.type == "line":
-            continue
+    # The faces to draw (node index lists); springs and other lines are left out.
+    faces = [c for b in mesh.cells if b.type in ("triangle", "quad") or b.type.startswith("polygon") for c in b.data]
+    polygons = [pts[c] for c in faces]
     if not polygons:
         fail("the frame has no polygons to draw")
     values, label = None, ""
@@ -230,7 +226,7 @@ def draw_surface(ax, mesh, args, fig):
             break
         if k in mesh.point_data:
             nodal = magnitude(mesh.point_data[k])
-            values = np.array([nodal[c].mean() for b in mesh.cells if b.type != "line" for c in b.data])
+            values = np.array([nodal[c].mean() for c in faces])
             label = k
             break
     if args.field and values is None:

@@ -31,7 +31,7 @@ def entry(lines, name):
     return ""
 
 
-def resolved(prm, lines, name):
+def resolved(lines, name):
     """An entry of the scene, from its run's parameters.json (includes resolved) if it ran."""
     value = entry(lines, name)
     out = entry(lines, "Output directory")
@@ -67,7 +67,7 @@ def main():
     by_model = {}
     for prm in scenes:
         lines = open(prm).read().splitlines()
-        model = resolved(prm, lines, "Model") or "(scenes that have not run)"
+        model = resolved(lines, "Model") or "(scenes that have not run)"
         by_model.setdefault(model, []).append((prm, lines))
     md = ["# Scenes", "",
           "Every scene in `prm/` with what it shows, a picture of its result and the numbers its run",
@@ -82,7 +82,7 @@ def main():
         md += [f"## {model[0].upper() + model[1:]}", ""]
         for prm, lines in by_model[model]:
             scene = os.path.splitext(os.path.basename(prm))[0]
-            dim = resolved(prm, lines, "Dimension")
+            dim = resolved(lines, "Dimension")
             md += [f"### `{prm}`" + (f" ({dim}D)" if dim else ""), "", header_comment(lines), ""]
             image = f"images/scenes/{scene}.png"
             if os.path.exists(os.path.join(os.path.dirname(out), image)):

@@ -1709,27 +1709,31 @@ namespace topofem
           stats.add("Polarity error", d.polarity_error);
           stats.add("Polarity H1 error", d.polarity_h1_error);
         }
-      if (prm.postprocessors.defects)
+      const bool defect_levels = prm.refinement.at_defects || (prm.postprocessors.defects && prm.refinement.every > 0);
+      if (prm.postprocessors.defects || defect_levels)
         {
-          const Defects<dim> defects = find_defects_of(state, true);
-          if constexpr (dim == 2)
-            stats.add("Defects", double(defects.points.size()));
-          else
+          // One search serves both: the counts (lines traced) and the levels of the core cells.
+          const Defects<dim> defects = find_defects_of(state, prm.postprocessors.defects);
+          if (prm.postprocessors.defects)
             {
-              stats.add("Defect line faces", defects.pierced_faces);
-              stats.add("Defect lines", double(defects.lines.size()));
-              stats.add("Defect line length", defects.line_length());
+              if constexpr (dim == 2)
+                stats.add("Defects", double(defects.points.size()));
+              else
+                {
+                  stats.add("Defect line faces", defects.pierced_faces);
+                  stats.add("Defect lines", double(defects.lines.size()));
+                  stats.add("Defect line length", defects.line_length());
+                }
             }
-        }
-      if (prm.refinement.at_defects || (prm.postprocessors.defects && prm.refinement.every > 0))
-        {
-          const std::vector<bool> cores = find_defects_of(state, false).core_cells;
-          int                     level = std::numeric_limits<int>::max();
-          for (const auto &cell : triangulation->active_cell_iterators())
-            if (cell->is_locally_owned() && cores[cell->active_cell_index()])
-              level = std::min(level, cell->level());
-          level = Utilities::MPI::min(level, communicator);
-          stats.add("Min level at defects", level == std::numeric_limits<int>::max() ? -1. : double(level));
+          if (defect_levels)
+            {
+              int level = std::numeric_limits<int>::max();
+              for (const auto &cell : triangulation->active_cell_iterators())
+                if (cell->is_locally_owned() && defects.core_cells[cell->active_cell_index()])
+                  level = std::min(level, cell->level());
+              level = Utilities::MPI::min(level, communicator);
+              stats.add("Min level at defects", level == std::numeric_limits<int>::max() ? -1. : double(level));
+            }
         }
       if (moving_mesh)
         {
