@@ -63,6 +63,9 @@ if("fem" IN_LIST TOPOFEM_LIBRARIES)
   # read from a TopoFEM output or meshfree data (the compare area's readers).
   topofem_area_library(active_fluid active_fluid)
   target_link_libraries(topofem_active_fluid topofem_fem topofem_compare)
+  # The active nematic shares the anchoring kinds of the active fluid.
+  topofem_area_library(active_nematic active_nematic)
+  target_link_libraries(topofem_active_nematic topofem_fem topofem_active_fluid)
 endif()
 foreach(area vertex_model spring_lattice)
   if("${area}" IN_LIST TOPOFEM_LIBRARIES AND EXISTS ${CMAKE_SOURCE_DIR}/source/${area})

@@ -47,7 +47,7 @@ function(topofem_add_scene_test name scene)
 endfunction()
 
 # Test folders and the library each needs (a partial developer build skips the others).
-foreach(pair core:core mesh:fem stokes:fem fluid:fem active_fluid:active_fluid vertex_model:vertex_model spring_lattice:spring_lattice extreme:spring_lattice compare:compare)
+foreach(pair core:core mesh:fem stokes:fem fluid:fem active_fluid:active_fluid active_nematic:active_nematic vertex_model:vertex_model spring_lattice:spring_lattice extreme:spring_lattice compare:compare)
   string(REPLACE ":" ";" pair ${pair})
   list(GET pair 0 folder)
   list(GET pair 1 library)

@@ -30,6 +30,7 @@
 #include <topofem/core/input_error.h>
 #include <topofem/core/progress.h>
 #include <topofem/core/run_context.h>
+#include <topofem/fem/field_constraints.h>
 #include <topofem/fem/field_output.h>
 #include <topofem/fem/postprocessors.h>
 #include <topofem/mesh/moving_mesh.h>
@@ -424,29 +425,10 @@ namespace topofem
     owned_dofs    = dof_handler->locally_owned_dofs();
     relevant_dofs = DoFTools::extract_locally_relevant_dofs(*dof_handler);
 
-    field_constraints.clear();
-    field_constraints.reinit(relevant_dofs);
-    DoFTools::make_hanging_node_constraints(*dof_handler, field_constraints);
-    for (const PeriodicPair &pair : mesh.periodic_pairs())
-      DoFTools::make_periodicity_constraints(*dof_handler, pair.boundary_1, pair.boundary_2, pair.direction,
-                                             field_constraints);
-    field_constraints.close();
-
-    increment_constraints.clear();
-    increment_constraints.reinit(relevant_dofs);
-    increment_constraints.merge(field_constraints);
     std::set<types::boundary_id> anchored;
     for (const auto &[id, kind] : prm.polarity_bc.strong)
       anchored.insert(id);
-    if (!anchored.empty())
-      {
-        AffineConstraints<double> dirichlet(relevant_dofs);
-        for (const types::boundary_id id : anchored)
-          DoFTools::make_zero_boundary_constraints(*dof_handler, id, dirichlet);
-        dirichlet.close();
-        increment_constraints.merge(dirichlet, AffineConstraints<double>::left_object_wins);
-      }
-    increment_constraints.close();
+    make_field_constraints(*dof_handler, mesh.periodic_pairs(), anchored, field_constraints, increment_constraints);
 
     polarity.reinit(owned_dofs, relevant_dofs, communicator);
     molecular_field.reinit(owned_dofs, relevant_dofs, communicator);
@@ -468,10 +450,7 @@ namespace topofem
     // Mass matrices (with and without the anchoring rows) and the implicit
     // elastic operator B (Frank, plus the weak anchoring's W |p|^2 term).
     auto make_matrix = [&](TrilinosWrappers::SparseMatrix &matrix, const AffineConstraints<double> &constraints) {
-      DynamicSparsityPattern dsp(relevant_dofs);
-      DoFTools::make_sparsity_pattern(*dof_handler, dsp, constraints, false);
-      SparsityTools::distribute_sparsity_pattern(dsp, owned_dofs, communicator, relevant_dofs);
-      matrix.reinit(owned_dofs, owned_dofs, dsp, communicator);
+      reinit_field_matrix(matrix, *dof_handler, constraints, communicator);
     };
     make_matrix(mass, increment_constraints);
     make_matrix(field_mass, field_constraints);

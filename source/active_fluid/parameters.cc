@@ -4,6 +4,7 @@
 #include <topofem/core/input_error.h>
 #include <topofem/fem/expression.h>
 #include <topofem/fem/field_output.h>
+#include <topofem/fem/seeded_noise.h>
 #include <topofem/mesh/mesh.h>
 #include <topofem/stokes/stokes_solver.h>
 
@@ -202,36 +203,36 @@ namespace topofem
             {"zeta_eff", zeta_eff()}};
   }
 
+  std::map<unsigned int, Anchoring>
+  parse_anchoring(const std::string &entry, const std::string &text)
+  {
+    static const std::map<std::string, Anchoring> kinds = {{"initial", Anchoring::initial},
+                                                           {"normal", Anchoring::normal},
+                                                           {"tangent", Anchoring::tangent},
+                                                           {"angle", Anchoring::angle},
+                                                           {"vector", Anchoring::vector}};
+    std::map<unsigned int, Anchoring> result;
+    for (const std::string &item : split_list(text, ','))
+      {
+        const auto colon = item.find(':');
+        if (colon == std::string::npos)
+          throw InputError(entry, "'" + item + "' is not of the form 'id: kind'");
+        const auto ids  = parse_boundary_ids(entry, item.substr(0, colon));
+        std::vector<std::string> kind;
+        std::istringstream       words(item.substr(colon + 1));
+        for (std::string word; words >> word;)
+          kind.push_back(word);
+        if (ids.size() != 1 || kind.size() != 1 || !kinds.count(kind[0]))
+          throw InputError(entry, "'" + item +
+                                    "' is not of the form 'id: kind' with kind one of initial, "
+                                    "normal, tangent, angle, vector");
+        result[ids[0]] = kinds.at(kind[0]);
+      }
+    return result;
+  }
+
   namespace
   {
-    std::map<unsigned int, Anchoring>
-    parse_anchoring(const std::string &entry, const std::string &text)
-    {
-      static const std::map<std::string, Anchoring> kinds = {{"initial", Anchoring::initial},
-                                                             {"normal", Anchoring::normal},
-                                                             {"tangent", Anchoring::tangent},
-                                                             {"angle", Anchoring::angle},
-                                                             {"vector", Anchoring::vector}};
-      std::map<unsigned int, Anchoring> result;
-      for (const std::string &item : split_list(text, ','))
-        {
-          const auto colon = item.find(':');
-          if (colon == std::string::npos)
-            throw InputError(entry, "'" + item + "' is not of the form 'id: kind'");
-          const auto ids  = parse_boundary_ids(entry, item.substr(0, colon));
-          std::vector<std::string> kind;
-          std::istringstream       words(item.substr(colon + 1));
-          for (std::string word; words >> word;)
-            kind.push_back(word);
-          if (ids.size() != 1 || kind.size() != 1 || !kinds.count(kind[0]))
-            throw InputError(entry, "'" + item +
-                                      "' is not of the form 'id: kind' with kind one of initial, "
-                                      "normal, tangent, angle, vector");
-          result[ids[0]] = kinds.at(kind[0]);
-        }
-      return result;
-    }
-
     std::vector<PolarityDefect>
     parse_defects(const std::string &entry, const std::string &text)
     {
@@ -290,15 +291,7 @@ namespace topofem
             theta += d.charge * std::atan2(x[1] - d.y0, x[0] - d.x0) + d.phase;
           }
         if (random_amplitude > 0)
-          {
-            // A generator seeded by the seed and the rounded position: the same
-            // node gets the same number whatever the partition.
-            std::size_t key = seed;
-            for (unsigned int d = 0; d < dim; ++d)
-              key = key * 1000003u ^ std::hash<long long>()(std::llround(x[d] * 1e9));
-            std::mt19937_64 generator(key);
-            theta += random_amplitude * std::uniform_real_distribution<double>(-1, 1)(generator);
-          }
+          theta += random_amplitude * seeded_uniform(seed, x);
         p[0] = std::cos(theta);
         p[1] = std::sin(theta);
       }

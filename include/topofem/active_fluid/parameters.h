@@ -95,6 +95,10 @@ namespace topofem
     vector        // p = "Anchoring vector", normalised
   };
 
+  // 'id: kind, id: kind' (kinds initial, normal, tangent, angle, vector); entry names the scene entry.
+  std::map<unsigned int, Anchoring>
+  parse_anchoring(const std::string &entry, const std::string &text);
+
   template <int dim>
   struct PolarityBoundaryConditions
   {

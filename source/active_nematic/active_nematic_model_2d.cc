@@ -1,0 +1,11 @@
+#include "active_nematic_model.templates.h"
+
+namespace topofem
+{
+  template <>
+  std::unique_ptr<Model>
+  create_active_nematic_model<2>()
+  {
+    return std::make_unique<ActiveNematicModel<2>>();
+  }
+} // namespace topofem

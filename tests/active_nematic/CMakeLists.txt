@@ -1,0 +1,56 @@
+# Active nematic against theory (doc/active_nematic.md); every number is
+# recomputed by check_active_nematic.py from the run's parameters.json.
+set(S ${CMAKE_CURRENT_SOURCE_DIR})
+set(CHECK ${TOPOFEM_PYTHON} ${S}/check_active_nematic.py)
+topofem_shell_words(CHECK_SH ${CHECK})
+set(B ${CMAKE_CURRENT_BINARY_DIR})
+
+# Bulk equilibrium: S_eq of the Landau coefficients and f(S_eq), 2D and 3D.
+foreach(case equilibrium_2d equilibrium_3d)
+  topofem_add_scene_test(active_nematic_${case} ${S}/${case}.prm CHECK ${CHECK} equilibrium --tolerance 1e-8)
+endforeach()
+
+# Spontaneous flow in the free-slip channel: the threshold bracketed at 0.99 and
+# 1.01 x theory and interpolated within 1%, the growth rate above it (0.5%), and
+# the sign flips (flow aligning: extensile unstable; tumbling: contractile).
+topofem_add_scene_test(active_nematic_channel_aligning_below ${S}/channel_aligning_below.prm CHECK ${CHECK} decays)
+topofem_add_scene_test(active_nematic_channel_aligning_above ${S}/channel_aligning_above.prm
+  CHECK sh -c "${CHECK_SH} grows && ${CHECK_SH} threshold ${B}/active_nematic_channel_aligning_below")
+set_tests_properties(active_nematic_channel_aligning_above PROPERTIES DEPENDS active_nematic_channel_aligning_below)
+foreach(case channel_aligning_growth channel_tumbling_contractile channel_3d_growth)
+  topofem_add_scene_test(active_nematic_${case} ${S}/${case}.prm CHECK ${CHECK} growth-rate --tolerance 0.005)
+endforeach()
+foreach(case channel_aligning_contractile channel_tumbling_extensile)
+  topofem_add_scene_test(active_nematic_${case} ${S}/${case}.prm CHECK ${CHECK} decays)
+endforeach()
+
+# Passive +-1/2 annihilation without flow: t_a/d^2 rises with d (the logarithmic
+# drag: t_a = d^2 [ln(d/a) - 1/2] / (8 L1 Gamma)), local exponents in [2, 3],
+# equal travel of both defects (5%).
+topofem_add_scene_test(active_nematic_pair_dry_d4 ${S}/pair_dry_d4.prm)
+topofem_add_scene_test(active_nematic_pair_dry_d6 ${S}/pair_dry_d6.prm)
+topofem_add_scene_test(active_nematic_pair_dry_d8 ${S}/pair_dry_d8.prm
+  CHECK ${CHECK} annihilation ${B}/active_nematic_pair_dry_d4 ${B}/active_nematic_pair_dry_d6
+        --min-exponent 2 --max-exponent 3 --symmetry 0.05)
+set_tests_properties(active_nematic_pair_dry_d8 PROPERTIES DEPENDS "active_nematic_pair_dry_d4;active_nematic_pair_dry_d6")
+# Backflow: faster annihilation, the +1/2 travels further. Activity: extensile
+# drives the +1/2 towards its head (here the -1/2): earlier; contractile: later.
+# Every state: the power identity (to the Stokes tolerance); passive: F never rises.
+topofem_add_scene_test(active_nematic_pair_flow_d4 ${S}/pair_flow_d4.prm
+  CHECK sh -c "${CHECK_SH} backflow ${B}/active_nematic_pair_dry_d4 && ${CHECK_SH} power-identity --max 1e-7 && ${CHECK_SH} monotone-energy")
+set_tests_properties(active_nematic_pair_flow_d4 PROPERTIES DEPENDS active_nematic_pair_dry_d4)
+topofem_add_scene_test(active_nematic_pair_extensile_d4 ${S}/pair_extensile_d4.prm
+  CHECK sh -c "${CHECK_SH} activity ${B}/active_nematic_pair_flow_d4 --sign -1 && ${CHECK_SH} power-identity --max 1e-7")
+topofem_add_scene_test(active_nematic_pair_contractile_d4 ${S}/pair_contractile_d4.prm
+  CHECK sh -c "${CHECK_SH} activity ${B}/active_nematic_pair_flow_d4 --sign 1 && ${CHECK_SH} power-identity --max 1e-7")
+set_tests_properties(active_nematic_pair_extensile_d4 active_nematic_pair_contractile_d4 PROPERTIES DEPENDS active_nematic_pair_flow_d4)
+# Energy balance dF/dt = -Gamma |H|^2 - 2 eta |D|^2 + zeta int Q : grad v over each
+# step: second order in dt after the initial relaxation of the cores (t >= 0.3;
+# the first step is SBDF1), below 1e-3 at dt = 0.0125.
+topofem_add_scene_test(active_nematic_pair_extensile_d4_dt0.0125 ${S}/pair_extensile_d4_dt0.0125.prm
+  CHECK sh -c "${CHECK_SH} second-order ${B}/active_nematic_pair_extensile_d4 --min 3.5 --skip 0.3 && ${CHECK_SH} energy-balance --max 1e-3 --skip 0.3")
+set_tests_properties(active_nematic_pair_extensile_d4_dt0.0125 PROPERTIES DEPENDS active_nematic_pair_extensile_d4)
+# One and two processes agree.
+topofem_add_scene_test(active_nematic_pair_flow_d4_mpi2 ${S}/pair_flow_d4.prm NPROC 2
+  CHECK ${CHECK} same-as ${B}/active_nematic_pair_flow_d4 --max 1e-8)
+set_tests_properties(active_nematic_pair_flow_d4_mpi2 PROPERTIES DEPENDS active_nematic_pair_flow_d4)
