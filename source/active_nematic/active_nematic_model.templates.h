@@ -19,6 +19,7 @@
 #include <deal.II/numerics/vector_tools.h>
 
 #include <topofem/active_nematic/active_nematic_model.h>
+#include <topofem/active_nematic/maxwell_stress.h>
 #include <topofem/active_nematic/nematic_defects.h>
 #include <topofem/active_nematic/parameters.h>
 #include <topofem/core/atomic_file.h>
@@ -157,6 +158,8 @@ namespace topofem
       // with v_h it equals viscous dissipation - active power, exactly (to the
       // Stokes tolerance) for the discrete fields.
       double coupling_power = 0;
+      // Domain means of the solvent shear stress 2 eta D_xy and of the shear rate 2 D_xy.
+      double mean_solvent_shear_stress = 0, mean_shear_rate = 0;
       unsigned int stokes_iterations = 0;
       double
       energy_rate() const
@@ -169,6 +172,8 @@ namespace topofem
     {
       Vector      explicit_load; // (-(v.grad)Q + S(grad v, Q) + Gamma (-f'(Q) + s Q), phi) + anchoring
       Diagnostics diagnostics;
+      Vector                                 polymer_load; // viscoelastic gels: the Maxwell stress's explicit load
+      typename MaxwellStress<dim>::Moments polymer_moments;
     };
 
     void
@@ -196,7 +201,7 @@ namespace topofem
     void
     assemble_explicit_load(Evaluation &e);
     void
-    evaluate(const Vector &q, Evaluation &e);
+    evaluate(const Vector &q, Evaluation &e, double time);
     void
     write_output(double time, RunContext &context);
     void
@@ -222,6 +227,7 @@ namespace topofem
     std::unique_ptr<parallel::distributed::Triangulation<dim>> triangulation;
     std::unique_ptr<MappingQ<dim>>                             mapping;
     std::unique_ptr<StokesSolver<dim>>                         stokes;
+    std::unique_ptr<MaxwellStress<dim>>                        polymer; // viscoelastic gels only
     std::unique_ptr<FESystem<dim>>                             fe;
     std::unique_ptr<DoFHandler<dim>>                           dof_handler;
     IndexSet                                                   owned_dofs, relevant_dofs;
@@ -234,6 +240,7 @@ namespace topofem
     Vector anchoring_load; // W oint_weak Q0 : phi
     Vector order_ghosted, molecular_field;
     bool   stokes_matrix_assembled = false;
+    double assembled_polymer_viscosity = 0; // b eta_p in the assembled Stokes matrix
   };
 
 
@@ -252,6 +259,11 @@ namespace topofem
       throw InputError("Boundary conditions/Traction",
                        "the active nematic takes the Ericksen stress as a body force, which is exact only "
                        "without traction boundaries; use no-slip, free-slip, prescribed or periodic boundaries");
+    if (prm.physics.viscoelastic() && !prm.time.fixed_step)
+      throw InputError("Active nematic/Time stepping/Fixed time step",
+                       "viscoelastic gels (Polymer viscosity > 0) are advanced with a fixed step only");
+    if (!prm.physics.viscoelastic() && field_output.enabled() && field_output.wants("polymer stress"))
+      throw InputError("Active nematic/Output/Fields", "'polymer stress' needs 'Physics/Polymer viscosity' > 0");
     if (!prm.physics.flow)
       {
         for (const std::string field : {"velocity", "pressure", "vorticity"})
@@ -603,7 +615,15 @@ namespace topofem
     std::vector<dealii::Vector<double>>      q_values(quadrature.size(), dealii::Vector<double>(nc)),
       h_values(quadrature.size(), dealii::Vector<double>(nc));
     std::vector<std::vector<Tensor<1, dim>>> q_gradients(quadrature.size(), std::vector<Tensor<1, dim>>(nc));
+    std::vector<Tensor<2, dim>>              polymer_stress(quadrature.size());
 
+    const double implicit_polymer_viscosity =
+      polymer ? polymer->implicit_viscosity_factor() * physics.polymer_viscosity : 0.;
+    // The polymer's implicit viscosity changes with the step's weights (only
+    // at the first steps with a fixed dt): the matrix follows it.
+    if (implicit_polymer_viscosity != assembled_polymer_viscosity)
+      stokes_matrix_assembled = false;
+    assembled_polymer_viscosity = implicit_polymer_viscosity;
     typename StokesSolver<dim>::Data data;
     data.cell_extra_stress = true;
     data.cell_coefficients = [&](const typename Triangulation<dim>::active_cell_iterator &tria_cell,
@@ -614,13 +634,17 @@ namespace topofem
       values.get_function_values(order_ghosted, q_values);
       values.get_function_values(molecular_field, h_values);
       values.get_function_gradients(order_ghosted, q_gradients);
+      if (polymer)
+        polymer->explicit_stress(tria_cell, polymer_stress);
       for (unsigned int k = 0; k < quadrature.size(); ++k)
         {
           auto                &c = coefficients[k];
           const Tensor<2, dim> Q = nematic::tensor<dim>(q_values[k]);
           const Tensor<2, dim> H = nematic::tensor<dim>(h_values[k]);
-          c.viscosity            = physics.eta;
+          c.viscosity            = physics.eta + implicit_polymer_viscosity;
           c.extra_stress         = nematic::reversible_stress(H, Q, physics.xi);
+          if (polymer)
+            c.extra_stress += polymer_stress[k];
           if (physics.active())
             c.extra_stress -= physics.zeta * Q;
           // Ericksen: -(grad Q)^T : H = -sum_a H_a grad q_a
@@ -667,6 +691,7 @@ namespace topofem
     double       volume = 0, order_integral = 0;
     d.free_energy = d.kinetic_energy = d.max_velocity = 0;
     d.relaxational_dissipation = d.viscous_dissipation = d.active_power = d.coupling_power = 0;
+    d.mean_solvent_shear_stress = d.mean_shear_rate = 0;
     for (const auto &cell : dof_handler->active_cell_iterators())
       {
         if (cell->is_locally_owned())
@@ -720,7 +745,9 @@ namespace topofem
                 d.kinetic_energy += 0.5 * (v_values[k] * v_values[k]) * JxW;
                 d.max_velocity = std::max(d.max_velocity, v_values[k].norm());
                 d.relaxational_dissipation += physics.Gamma * scalar_product(H, H) * JxW;
-                d.viscous_dissipation += 2 * physics.eta * scalar_product(D, D) * JxW;
+                d.viscous_dissipation += 2 * (physics.eta + assembled_polymer_viscosity) * scalar_product(D, D) * JxW;
+                d.mean_solvent_shear_stress += 2 * physics.eta * D[0][1] * JxW;
+                d.mean_shear_rate += 2 * D[0][1] * JxW;
                 if (physics.active())
                   d.active_power += physics.zeta * scalar_product(Q, W) * JxW;
                 order_integral += nematic::scalar_order<dim>(scalar_product(Q, Q)) * JxW;
@@ -751,11 +778,14 @@ namespace topofem
     e.explicit_load.compress(VectorOperation::add);
     e.explicit_load.add(physics.Gamma, anchoring_load);
     field_constraints.set_zero(e.explicit_load);
-    const double sums[8] = {d.free_energy, d.kinetic_energy, d.relaxational_dissipation, d.viscous_dissipation,
-                            d.active_power, order_integral, volume, d.coupling_power};
-    double       total[8];
-    Utilities::MPI::sum(ArrayView<const double>(sums, 8), communicator, ArrayView<double>(total, 8));
-    d.coupling_power           = total[7];
+    const double sums[10] = {d.free_energy,    d.kinetic_energy, d.relaxational_dissipation,    d.viscous_dissipation,
+                             d.active_power,   order_integral,   volume,                        d.coupling_power,
+                             d.mean_shear_rate, d.mean_solvent_shear_stress};
+    double       total[10];
+    Utilities::MPI::sum(ArrayView<const double>(sums, 10), communicator, ArrayView<double>(total, 10));
+    d.coupling_power            = total[7];
+    d.mean_shear_rate           = total[8] / total[6];
+    d.mean_solvent_shear_stress = total[9] / total[6];
     d.free_energy              = total[0];
     d.kinetic_energy           = total[1];
     d.relaxational_dissipation = total[2];
@@ -768,11 +798,20 @@ namespace topofem
 
   template <int dim>
   void
-  ActiveNematicModel<dim>::evaluate(const Vector &q, Evaluation &e)
+  ActiveNematicModel<dim>::evaluate(const Vector &q, Evaluation &e, const double time)
   {
     compute_molecular_field(q);
     if (stokes)
-      solve_flow(e.diagnostics);
+      {
+        if (!velocity_bc.prescribed.empty())
+          stokes->set_boundary_time(time);
+        solve_flow(e.diagnostics);
+        if (polymer)
+          {
+            polymer->complete_step(stokes->get_dof_handler(), stokes->solution());
+            e.polymer_moments = polymer->assemble_load(stokes->get_dof_handler(), stokes->solution(), e.polymer_load);
+          }
+      }
     assemble_explicit_load(e);
     if (backflow_stabilisation > 0)
       {
@@ -815,6 +854,8 @@ namespace topofem
     flow_kind.push_back(DataComponentInterpretation::component_is_scalar);
     if (field_output.wants("velocity") || field_output.wants("pressure"))
       data_out.add_data_vector(stokes->get_dof_handler(), stokes->solution(), flow_names, flow_kind);
+    if (polymer && field_output.wants("polymer stress"))
+      polymer->add_to_output(data_out);
     Vorticity<dim> vorticity;
     if (field_output.wants("vorticity")) // (flow fields are refused at parse time without flow)
       data_out.add_data_vector(stokes->get_dof_handler(), stokes->solution(), vorticity);
@@ -869,6 +910,9 @@ namespace topofem
               << ")";
         log << ", Ericksen stress as the body force -(grad Q)^T : H";
       }
+    if (polymer)
+      log << ", upper-convected Maxwell stress (eta_p " << physics.polymer_viscosity << ", tau "
+          << physics.relaxation_time << "; relaxation and 2 eta_p D implicit with the flow)";
     if (physics.active())
       log << ", activity -zeta Q with zeta " << physics.zeta << (physics.zeta > 0 ? " (extensile)" : " (contractile)");
     else
@@ -901,10 +945,18 @@ namespace topofem
     if (prm.physics.flow)
       stokes = std::make_unique<StokesSolver<dim>>(*triangulation, *mapping, prm.velocity_degree, velocity_bc,
                                                    mesh.periodic_pairs(), stokes_parameters);
+    if (prm.physics.viscoelastic())
+      polymer = std::make_unique<MaxwellStress<dim>>(*triangulation, *mapping, prm.order_degree,
+                                                     prm.velocity_degree + 1, mesh.periodic_pairs(),
+                                                     prm.physics.polymer_viscosity, prm.physics.relaxation_time,
+                                                     "Active nematic/Physics/Initial polymer stress",
+                                                     prm.physics.initial_polymer_stress);
     fe          = std::make_unique<FESystem<dim>>(FE_Q<dim>(prm.order_degree), nc);
     dof_handler = std::make_unique<DoFHandler<dim>>(*triangulation);
     if (stokes)
       stokes->setup_dofs(0);
+    if (polymer)
+      polymer->setup(communicator);
     setup_space();
 
     // The initial Q at the nodes, then the anchored values.
@@ -991,15 +1043,29 @@ namespace topofem
                                          std::abs(d.active_power), 1e-300});
           residual               = std::abs(measured - predicted) / scale;
         }
-      stats.add("Energy balance residual", residual);
-      if (stokes)
+      // The Maxwell stress's elastic energy is not in F: no balance for gels.
+      if (!polymer)
+        stats.add("Energy balance residual", residual);
+      else
         {
-          const double scale = std::max({d.viscous_dissipation, std::abs(d.active_power), d.relaxational_dissipation,
-                                         1e-300});
-          stats.add("Power identity residual",
-                    std::abs(d.coupling_power - (d.viscous_dissipation - d.active_power)) / scale);
-          stats.add("Stokes iterations", d.stokes_iterations);
+          const auto &m = current.polymer_moments;
+          stats.add("Mean shear rate", d.mean_shear_rate);
+          stats.add("Mean shear stress", d.mean_solvent_shear_stress + m.mean_xy);
+          stats.add("Mean polymer stress xy", m.mean_xy);
+          stats.add("Mean normal stress difference", m.mean_normal_difference);
         }
+      // The identity needs the test function v_h to vanish where v is prescribed.
+      if (stokes && velocity_bc.prescribed.empty())
+        {
+          // With a Maxwell stress, the momentum equation adds its stabilised power.
+          const double polymer_power = polymer ? current.polymer_moments.explicit_power : 0.;
+          const double scale = std::max({d.viscous_dissipation, std::abs(d.active_power), d.relaxational_dissipation,
+                                         std::abs(polymer_power), 1e-300});
+          stats.add("Power identity residual",
+                    std::abs(d.coupling_power - (d.viscous_dissipation - d.active_power + polymer_power)) / scale);
+        }
+      if (stokes)
+        stats.add("Stokes iterations", d.stokes_iterations);
       if constexpr (dim == 2)
         if (defects_wanted)
           {
@@ -1028,7 +1094,7 @@ namespace topofem
       previous_rate   = d.energy_rate();
     };
 
-    evaluate(state, current);
+    evaluate(state, current, time);
     record(0, 0);
     write_output(time, context);
     double next_output = prm.output_interval;
@@ -1087,7 +1153,7 @@ namespace topofem
         Vector second_order_step; // the first step's trapezoidal rule (its error estimate)
         if (!second && !prm.time.fixed_step)
           {
-            evaluate(q_new, trial);
+            evaluate(q_new, trial, time + dt);
             // rhs = -dt Gamma K q^n + dt (E^0 + E*)/2, matrix M + dt Gamma K / 2
             rhs = Kq;
             rhs *= -dt * Gamma;
@@ -1144,6 +1210,9 @@ namespace topofem
         if (!std::isfinite(q_new.linfty_norm()))
           throw std::runtime_error("non-finite Q at t = " + std::to_string(time + dt) + " with dt " + std::to_string(dt) +
                                    ": use a smaller 'Time step' or the adaptive step (Fixed time step = false)");
+        if (polymer)
+          polymer->prepare_step(alpha, beta, c, w, dt, current.polymer_load,
+                                second ? previous.polymer_load : current.polymer_load);
         state_2 = state_1;
         state_1 = state;
         state   = q_new;
@@ -1153,7 +1222,7 @@ namespace topofem
         ++step;
         ++history;
         std::swap(previous, current);
-        evaluate(state, current);
+        evaluate(state, current, time);
         if (!std::isfinite(current.diagnostics.free_energy) || !std::isfinite(current.diagnostics.max_velocity))
           throw std::runtime_error("the flow or the free energy became non-finite at t = " + std::to_string(time));
         record(dt, error);

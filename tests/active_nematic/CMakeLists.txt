@@ -54,3 +54,30 @@ set_tests_properties(active_nematic_pair_extensile_d4_dt0.0125 PROPERTIES DEPEND
 topofem_add_scene_test(active_nematic_pair_flow_d4_mpi2 ${S}/pair_flow_d4.prm NPROC 2
   CHECK ${CHECK} same-as ${B}/active_nematic_pair_flow_d4 --max 1e-8)
 set_tests_properties(active_nematic_pair_flow_d4_mpi2 PROPERTIES DEPENDS active_nematic_pair_flow_d4)
+
+# Viscoelastic gel (upper-convected Maxwell stress): stress relaxation at rest
+# (second order in dt), oscillatory shear against the Maxwell moduli (0.5%) at
+# w tau = 0.5, 1, 2, and tau -> 0 approaching the viscous modulus at first order.
+topofem_add_scene_test(active_nematic_maxwell_relaxation ${S}/maxwell_relaxation.prm
+  CHECK ${CHECK} relaxation --tolerance 2e-3)
+topofem_add_scene_test(active_nematic_maxwell_relaxation_fine ${S}/maxwell_relaxation_fine.prm
+  CHECK ${CHECK} relaxation-order ${B}/active_nematic_maxwell_relaxation --min 3.5)
+set_tests_properties(active_nematic_maxwell_relaxation_fine PROPERTIES DEPENDS active_nematic_maxwell_relaxation)
+foreach(case w0.5 w1 w2)
+  topofem_add_scene_test(active_nematic_maxwell_shear_${case} ${S}/maxwell_shear_${case}.prm
+    CHECK ${CHECK} moduli --tolerance 0.005)
+endforeach()
+topofem_add_scene_test(active_nematic_maxwell_shear_tau0.1 ${S}/maxwell_shear_tau0.1.prm)
+topofem_add_scene_test(active_nematic_maxwell_shear_tau0.05 ${S}/maxwell_shear_tau0.05.prm
+  CHECK ${CHECK} viscous-limit ${B}/active_nematic_maxwell_shear_tau0.1 --min 0.9 --max 1.1)
+set_tests_properties(active_nematic_maxwell_shear_tau0.05 PROPERTIES DEPENDS active_nematic_maxwell_shear_tau0.1)
+# The viscoelastic active channel: the threshold of the total viscosity (bracket
+# 0.99/1.01, interpolated within 1%), and the growth rate of the Maxwell linear
+# theory, sigma = a zeta/(2 eta(sigma)) - ..., eta(sigma) = eta + eta_p/(1 + sigma tau)
+# (0.5%), fitted where the Maxwell transients exp(-t/tau) have died out.
+topofem_add_scene_test(active_nematic_viscoelastic_channel_below ${S}/viscoelastic_channel_below.prm CHECK ${CHECK} decays --skip 0.5)
+topofem_add_scene_test(active_nematic_viscoelastic_channel_above ${S}/viscoelastic_channel_above.prm
+  CHECK sh -c "${CHECK_SH} grows --skip 0.5 && ${CHECK_SH} threshold ${B}/active_nematic_viscoelastic_channel_below --skip 0.5")
+set_tests_properties(active_nematic_viscoelastic_channel_above PROPERTIES DEPENDS active_nematic_viscoelastic_channel_below)
+topofem_add_scene_test(active_nematic_viscoelastic_channel_growth ${S}/viscoelastic_channel_growth.prm
+  CHECK sh -c "${CHECK_SH} growth-rate --tolerance 0.005 --skip 0.5 && ${CHECK_SH} power-identity --max 1e-7")

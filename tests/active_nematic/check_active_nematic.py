@@ -32,11 +32,25 @@ Every theoretical number is computed here from the run's own parameters.json.
                               annihilation is later (extensile +1/2 driven away from its partner),
                               s = -1 earlier
   same-as OTHER_RUN --max r   the same steps and defect counts; F, kinetic energy, mean order to r
+  relaxation --tolerance r    Maxwell gel at rest: the mean polymer stress Sigma_xy(t) and normal
+                              stress difference against Sigma(0) exp(-t/tau), relative to Sigma(0)
+  relaxation-order OTHER_RUN --min q
+                              the largest relaxation error of OTHER_RUN (twice the step) over this
+                              run's is at least q
+  moduli --tolerance r        oscillatory shear (top plate velocity sin(w t)): G' and G'' from the
+                              mean shear stress fitted over the last two periods (a sin + b cos,
+                              against the fitted mean shear rate) against the Maxwell moduli with
+                              solvent, G' = eta_p w^2 tau/(1 + w^2 tau^2), G'' = eta w + eta_p w/(1 + w^2 tau^2)
+  viscous-limit OTHER_RUN --min a --max b
+                              tau -> 0: the distance of the fitted complex modulus from the viscous
+                              one, i w (eta + eta_p), of OTHER_RUN (larger tau) over this run's, divided
+                              by the ratio of their tau, lies in [a, b] (first order in tau)
 """
 import argparse
 import csv
 import json
 import math
+import re
 from fractions import Fraction
 import os
 import sys
@@ -57,6 +71,12 @@ def parameters(run):
         return node["value"]
 
     P = {k: float(get("Active nematic/Physics/" + k)) for k in ("eta", "Gamma", "xi", "zeta", "A", "B", "C", "L1", "L2")}
+    P["eta_p"] = float(get("Active nematic/Physics/Polymer viscosity"))
+    P["tau"] = float(get("Active nematic/Physics/Relaxation time"))
+    P["initial polymer stress"] = [float(v) for v in get("Active nematic/Physics/Initial polymer stress").split(";")
+                                   if v.strip()]
+    match = re.fullmatch(r"sin\(([0-9.]+) \* t\); 0; 0", get("Boundary conditions/Prescribed velocity").strip())
+    P["omega"] = float(match.group(1)) if match else None
     P["dim"] = int(raw["Dimension"]["value"])
     lower = [float(v) for v in get("Mesh/Box/Lower corner").split(",")][:P["dim"]]
     upper = [float(v) for v in get("Mesh/Box/Upper corner").split(",")][:P["dim"]]
@@ -85,14 +105,24 @@ def bulk_energy(P, S):
 
 
 def channel(P):
-    """(rate of the slowest mode, threshold zeta_c) of the free-slip channel."""
+    """(rate of the slowest mode, threshold zeta_c) of the free-slip channel. A Maxwell stress
+    (eta_p, tau) answers a mode growing as exp(sigma t) with the viscosity eta_p/(1 + sigma tau):
+    the rate solves the formula with eta(sigma) = eta + eta_p/(1 + sigma tau) (fixed point), and the
+    threshold (sigma = 0) is that of eta + eta_p."""
     S = equilibrium_order(P)
     q = math.pi / P["height"]
     # The director's flow alignment in the plane of the shear: xi (Qt_xx + Qt_zz) - S with
     # Qt = Q + I/d, i.e. xi - S in 2D and xi (S + 2)/3 - S in 3D.
     d = (P["xi"] if P["dim"] == 2 else P["xi"] * (S + 2) / 3) - S
-    rate = d * P["zeta"] / (2 * P["eta"]) - d * d * P["L1"] * q * q / (2 * P["eta"]) - P["Gamma"] * P["L1"] * q * q
-    threshold = P["L1"] * q * q * (2 * P["eta"] * P["Gamma"] + d * d) / d
+
+    def rate_at(eta):
+        return d * P["zeta"] / (2 * eta) - d * d * P["L1"] * q * q / (2 * eta) - P["Gamma"] * P["L1"] * q * q
+
+    rate = rate_at(P["eta"] + P["eta_p"])
+    for _ in range(500 if P["eta_p"] > 0 else 0):
+        rate = rate_at(P["eta"] + P["eta_p"] / (1 + rate * P["tau"]))
+    eta = P["eta"] + P["eta_p"]
+    threshold = P["L1"] * q * q * (2 * eta * P["Gamma"] + d * d) / d
     return rate, threshold
 
 
@@ -239,6 +269,47 @@ def main():
                     report(f"{column}: relative difference {diff:.2e} <= {a.max}", diff <= a.max)
             if "Defects" in s:
                 report("same defect counts", bool(np.all(s["Defects"] == o["Defects"])))
+    elif a.check in ("relaxation", "relaxation-order"):
+        def relaxation_error(r, Pr):
+            sr = read_statistics(os.path.join(r, "statistics"))
+            xx, yy, xy = Pr["initial polymer stress"]
+            decay = np.exp(-sr["Time"] / Pr["tau"])
+            return max(np.max(np.abs(sr["Mean polymer stress xy"] - xy * decay)) / abs(xy),
+                       np.max(np.abs(sr["Mean normal stress difference"] - (xx - yy) * decay)) / abs(xx - yy))
+        error = relaxation_error(run, P)
+        if a.check == "relaxation":
+            report(f"largest relative deviation from Sigma(0) exp(-t/tau): {error:.3e} <= {a.tolerance}",
+                   error <= a.tolerance)
+        else:
+            coarse = relaxation_error(a.others[0], parameters(a.others[0]))
+            report(f"relaxation error {coarse:.3e} -> {error:.3e} when dt halves: falls by {coarse / error:.3f} "
+                   f"(>= {a.min})", coarse / error >= a.min)
+    elif a.check in ("moduli", "viscous-limit"):
+        def moduli(r, Pr):
+            sr = read_statistics(os.path.join(r, "statistics"))
+            w, t = Pr["omega"], sr["Time"]
+            keep = t >= t[-1] - 4 * math.pi / w
+            basis = np.vstack([np.sin(w * t[keep]), np.cos(w * t[keep])]).T
+            (a_s, b_s), *_ = np.linalg.lstsq(basis, sr["Mean shear stress"][keep], rcond=None)
+            (a_r, b_r), *_ = np.linalg.lstsq(basis, sr["Mean shear rate"][keep], rcond=None)
+            # rate = a_r sin + b_r cos (b_r ~ 0); stress = (G''/w) rate + G'/w * (phase-shifted rate)
+            return -w * b_s / a_r, w * a_s / a_r
+        w, eta, eta_p, tau = P["omega"], P["eta"], P["eta_p"], P["tau"]
+        G1, G2 = moduli(run, P)
+        if a.check == "moduli":
+            T1 = eta_p * w * w * tau / (1 + (w * tau) ** 2)
+            T2 = eta * w + eta_p * w / (1 + (w * tau) ** 2)
+            for name, m, th in (("G'", G1, T1), ("G''", G2, T2)):
+                report(f"w tau = {w * tau:g}: {name} = {m:.6g} against {th:.6g}: relative {abs(m / th - 1):.2e} <= "
+                       f"{a.tolerance}", abs(m / th - 1) <= a.tolerance)
+        else:
+            Q = parameters(a.others[0])
+            O1, O2 = moduli(a.others[0], Q)
+            dev = math.hypot(G1, G2 - w * (eta + eta_p))
+            dev_other = math.hypot(O1, O2 - w * (Q["eta"] + Q["eta_p"]))
+            order = dev_other / dev / (Q["tau"] / tau)
+            report(f"distance from the viscous modulus {dev_other:.4g} (tau {Q['tau']:g}) -> {dev:.4g} (tau {tau:g}): "
+                   f"ratio / tau ratio = {order:.3f} in [{a.min}, {a.max}]", a.min <= order <= a.max)
     else:
         sys.exit(f"unknown check '{a.check}'")
     sys.exit(0 if ok else 1)

@@ -23,6 +23,17 @@ namespace topofem
     double L1 = 1, L2 = 0; // elasticity L1/2 |grad Q|^2 + L2/2 |div Q|^2
     bool   flow = true;    // false: v = 0 (relaxational dynamics), no Stokes problem
     nematic::LandauDeGennes bulk;
+    // Viscoelastic gel: an upper-convected Maxwell stress of viscosity eta_p
+    // and relaxation time tau (eta_p = 0: none, nothing is built).
+    double polymer_viscosity = 0, relaxation_time = 1;
+    // Its initial value (null: zero), components xx, yy, (zz,) xy, (xz, yz).
+    std::string initial_polymer_stress; // expressions, parsed by the model
+
+    bool
+    viscoelastic() const
+    {
+      return polymer_viscosity > 0;
+    }
 
     bool
     active() const

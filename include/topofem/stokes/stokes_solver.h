@@ -149,6 +149,14 @@ namespace topofem
     void
     assemble(const Data &data, bool matrix_too = true);
 
+    // Re-evaluates the prescribed boundary velocities at `time` (the matrix and
+    // its preconditioner stay; the next assembly lifts the new values).
+    void
+    set_boundary_time(const double time)
+    {
+      make_constraints(time);
+    }
+
     // The cell quadrature of the assembly (for cell_coefficients).
     dealii::QGauss<dim>
     quadrature() const

@@ -1,0 +1,269 @@
+#include <deal.II/base/quadrature_lib.h>
+#include <deal.II/dofs/dof_tools.h>
+#include <deal.II/fe/fe_q.h>
+#include <deal.II/fe/fe_values.h>
+#include <deal.II/lac/solver_cg.h>
+#include <deal.II/lac/solver_control.h>
+#include <deal.II/numerics/vector_tools.h>
+
+#include <topofem/active_nematic/maxwell_stress.h>
+#include <topofem/fem/expression.h>
+#include <topofem/fem/field_constraints.h>
+
+namespace topofem
+{
+  using namespace dealii;
+
+  namespace
+  {
+    // The symmetric tensor of the unrolled components (xx, yy, (zz,) xy, (xz, yz)).
+    template <int dim, typename Values>
+    Tensor<2, dim>
+    symmetric_tensor_of(const Values &values)
+    {
+      Tensor<2, dim> T;
+      for (unsigned int u = 0; u < MaxwellStress<dim>::n_components; ++u)
+        {
+          const auto ij   = SymmetricTensor<2, dim>::unrolled_to_component_indices(u);
+          T[ij[0]][ij[1]] = T[ij[1]][ij[0]] = values[u];
+        }
+      return T;
+    }
+  } // namespace
+
+  template <int dim>
+  MaxwellStress<dim>::MaxwellStress(const parallel::distributed::Triangulation<dim> &triangulation,
+                                    const Mapping<dim> &mapping, const unsigned int degree,
+                                    const unsigned int quadrature_degree, const std::vector<PeriodicPair> &periodic_pairs,
+                                    const double viscosity, const double relaxation_time, const std::string &entry,
+                                    const std::string &initial_text)
+    : mapping(mapping)
+    , periodic_pairs(periodic_pairs)
+    , quadrature_degree(quadrature_degree)
+    , eta_p(viscosity)
+    , tau(relaxation_time)
+    , fe(FE_Q<dim>(degree), n_components)
+    , dof_handler(triangulation)
+  {
+    if (!initial_text.empty())
+      initial = parse_expression<dim>(entry, initial_text, n_components);
+  }
+
+  template <int dim>
+  void
+  MaxwellStress<dim>::setup(const MPI_Comm comm)
+  {
+    communicator = comm;
+    dof_handler.distribute_dofs(fe);
+    owned    = dof_handler.locally_owned_dofs();
+    relevant = DoFTools::extract_locally_relevant_dofs(dof_handler);
+    make_field_constraints(dof_handler, periodic_pairs, {}, constraints, unused);
+    reinit_field_matrix(mass, dof_handler, constraints, communicator);
+    const QGauss<dim>  quadrature(quadrature_degree);
+    FEValues<dim>      values(mapping, fe, quadrature, update_values | update_JxW_values);
+    const unsigned int n = fe.n_dofs_per_cell();
+    FullMatrix<double> cell_mass(n, n);
+    std::vector<types::global_dof_index> dofs(n);
+    for (const auto &cell : dof_handler.active_cell_iterators())
+      if (cell->is_locally_owned())
+        {
+          values.reinit(cell);
+          cell_mass = 0;
+          for (unsigned int q = 0; q < quadrature.size(); ++q)
+            for (unsigned int i = 0; i < n; ++i)
+              for (unsigned int j = 0; j < n; ++j)
+                if (fe.system_to_component_index(i).first == fe.system_to_component_index(j).first)
+                  cell_mass(i, j) += values.shape_value(i, q) * values.shape_value(j, q) * values.JxW(q);
+          cell->get_dof_indices(dofs);
+          constraints.distribute_local_to_global(cell_mass, dofs, mass);
+        }
+    mass.compress(VectorOperation::add);
+    mass_preconditioner = std::make_unique<TrilinosWrappers::PreconditionJacobi>();
+    mass_preconditioner->initialize(mass);
+    state.reinit(owned, communicator);
+    state_1.reinit(owned, communicator);
+    ghosted.reinit(owned, relevant, communicator);
+    explicit_part.reinit(owned, relevant, communicator);
+    if (initial)
+      {
+        VectorTools::interpolate(mapping, dof_handler, *initial, state);
+        constraints.distribute(state);
+      }
+    ghosted       = state;
+    explicit_part = ghosted;
+  }
+
+  template <int dim>
+  void
+  MaxwellStress<dim>::explicit_stress(const typename Triangulation<dim>::active_cell_iterator &tria_cell,
+                                      std::vector<Tensor<2, dim>>                              &result) const
+  {
+    const QGauss<dim> quadrature(quadrature_degree);
+    FEValues<dim>     values(mapping, fe, quadrature, update_values);
+    const typename DoFHandler<dim>::active_cell_iterator cell(&dof_handler.get_triangulation(), tria_cell->level(),
+                                                              tria_cell->index(), &dof_handler);
+    values.reinit(cell);
+    std::vector<dealii::Vector<double>> sigma(quadrature.size(), dealii::Vector<double>(n_components));
+    values.get_function_values(explicit_part, sigma);
+    for (unsigned int q = 0; q < quadrature.size(); ++q)
+      result[q] = symmetric_tensor_of<dim>(sigma[q]);
+  }
+
+
+  template <int dim>
+  typename MaxwellStress<dim>::Moments
+  MaxwellStress<dim>::assemble_load(const DoFHandler<dim> &flow, const BlockVector &solution, Vector &load) const
+  {
+    const QGauss<dim> quadrature(quadrature_degree);
+    FEValues<dim>     values(mapping, fe, quadrature, update_values | update_gradients | update_JxW_values);
+    FEValues<dim>     flow_values(mapping, flow.get_fe(), quadrature, update_values | update_gradients);
+    const FEValuesExtractors::Vector velocity(0);
+    const unsigned int               n = fe.n_dofs_per_cell();
+    dealii::Vector<double>           cell_load(n);
+    std::vector<types::global_dof_index> dofs(n);
+    std::vector<dealii::Vector<double>>  sigma(quadrature.size(), dealii::Vector<double>(n_components));
+    std::vector<std::vector<Tensor<1, dim>>> sigma_gradients(quadrature.size(), std::vector<Tensor<1, dim>>(n_components));
+    std::vector<Tensor<1, dim>> v(quadrature.size());
+    std::vector<Tensor<2, dim>> grad_v(quadrature.size());
+    load.reinit(owned, communicator);
+    Moments moments;
+    double  volume = 0;
+    for (const auto &cell : dof_handler.active_cell_iterators())
+      if (cell->is_locally_owned())
+        {
+          values.reinit(cell);
+          const typename DoFHandler<dim>::active_cell_iterator flow_cell(&flow.get_triangulation(), cell->level(),
+                                                                         cell->index(), &flow);
+          flow_values.reinit(flow_cell);
+          values.get_function_values(ghosted, sigma);
+          values.get_function_gradients(ghosted, sigma_gradients);
+          flow_values[velocity].get_function_values(solution, v);
+          flow_values[velocity].get_function_gradients(solution, grad_v);
+          cell_load = 0;
+          for (unsigned int q = 0; q < quadrature.size(); ++q)
+            {
+              const Tensor<2, dim> Sigma = symmetric_tensor_of<dim>(sigma[q]);
+              const Tensor<2, dim> &W    = grad_v[q];
+              const Tensor<2, dim> rate  = W * Sigma + Sigma * transpose(W);
+              for (unsigned int i = 0; i < n; ++i)
+                {
+                  const unsigned int u  = fe.system_to_component_index(i).first;
+                  const auto         ij = SymmetricTensor<2, dim>::unrolled_to_component_indices(u);
+                  cell_load(i) += (rate[ij[0]][ij[1]] - v[q] * sigma_gradients[q][u]) * values.shape_value(i, q) *
+                                  values.JxW(q);
+                }
+              moments.mean_xy += Sigma[0][1] * values.JxW(q);
+              moments.mean_normal_difference += (Sigma[0][0] - Sigma[1][1]) * values.JxW(q);
+              volume += values.JxW(q);
+            }
+          cell->get_dof_indices(dofs);
+          constraints.distribute_local_to_global(cell_load, dofs, load);
+        }
+    load.compress(VectorOperation::add);
+    const double sums[3] = {moments.mean_xy, moments.mean_normal_difference, volume};
+    double       total[3];
+    Utilities::MPI::sum(ArrayView<const double>(sums, 3), communicator, ArrayView<double>(total, 3));
+    return {total[0] / total[2], total[1] / total[2], explicit_power};
+  }
+
+  template <int dim>
+  typename MaxwellStress<dim>::Vector
+  MaxwellStress<dim>::solve_mass(Vector &rhs) const
+  {
+    constraints.set_zero(rhs);
+    Vector        x(owned, communicator);
+    SolverControl control(1000, 1e-13 * rhs.l2_norm() + 1e-300);
+    SolverCG<Vector> cg(control);
+    cg.solve(mass, x, rhs, *mass_preconditioner);
+    constraints.distribute(x);
+    return x;
+  }
+
+
+  template <int dim>
+  void
+  MaxwellStress<dim>::prepare_step(const double alpha, const double beta, const double c, const double w,
+                                   const double dt, const Vector &load_n, const Vector &load_1)
+  {
+    // M A = [M (beta Sigma^n - c Sigma^(n-1)) + dt ((1 + w) E^n - w E^(n-1))] / (alpha + dt/tau)
+    Vector combination(state), rhs(owned, communicator);
+    combination *= beta;
+    if (c != 0)
+      combination.add(-c, state_1);
+    mass.vmult(rhs, combination);
+    rhs.add(dt * (1 + w), load_n);
+    if (w != 0)
+      rhs.add(-dt * w, load_1);
+    rhs *= 1 / (alpha + dt / tau);
+    explicit_part = solve_mass(rhs);
+    b             = (dt / tau) / (alpha + dt / tau);
+  }
+
+
+  template <int dim>
+  void
+  MaxwellStress<dim>::complete_step(const DoFHandler<dim> &flow, const BlockVector &solution)
+  {
+    // (Sigma, phi) = (A + b 2 eta_p D(v), phi)
+    const QGauss<dim> quadrature(quadrature_degree);
+    FEValues<dim>     values(mapping, fe, quadrature, update_values | update_JxW_values);
+    FEValues<dim>     flow_values(mapping, flow.get_fe(), quadrature, update_gradients);
+    const unsigned int n = fe.n_dofs_per_cell();
+    double             power = 0; // int A : grad v
+    std::vector<Tensor<2, dim>> grad_v(quadrature.size());
+    dealii::Vector<double>               cell_rhs(n);
+    std::vector<types::global_dof_index> dofs(n);
+    std::vector<dealii::Vector<double>>  a_values(quadrature.size(), dealii::Vector<double>(n_components));
+    std::vector<SymmetricTensor<2, dim>> D(quadrature.size());
+    Vector                               rhs(owned, communicator);
+    for (const auto &cell : dof_handler.active_cell_iterators())
+      if (cell->is_locally_owned())
+        {
+          values.reinit(cell);
+          const typename DoFHandler<dim>::active_cell_iterator flow_cell(&flow.get_triangulation(), cell->level(),
+                                                                         cell->index(), &flow);
+          flow_values.reinit(flow_cell);
+          values.get_function_values(explicit_part, a_values);
+          flow_values[FEValuesExtractors::Vector(0)].get_function_symmetric_gradients(solution, D);
+          flow_values[FEValuesExtractors::Vector(0)].get_function_gradients(solution, grad_v);
+          cell_rhs = 0;
+          for (unsigned int q = 0; q < quadrature.size(); ++q)
+            power += scalar_product(symmetric_tensor_of<dim>(a_values[q]), grad_v[q]) * values.JxW(q);
+          for (unsigned int q = 0; q < quadrature.size(); ++q)
+            for (unsigned int i = 0; i < n; ++i)
+              {
+                const unsigned int u  = fe.system_to_component_index(i).first;
+                const auto         ij = SymmetricTensor<2, dim>::unrolled_to_component_indices(u);
+                cell_rhs(i) += (a_values[q][u] + 2 * b * eta_p * D[q][ij[0]][ij[1]]) * values.shape_value(i, q) *
+                               values.JxW(q);
+              }
+          cell->get_dof_indices(dofs);
+          constraints.distribute_local_to_global(cell_rhs, dofs, rhs);
+        }
+    rhs.compress(VectorOperation::add);
+    explicit_power = Utilities::MPI::sum(power, communicator);
+    state_1        = state;
+    state          = solve_mass(rhs);
+    ghosted       = state;
+    explicit_part = state; // until the next step is prepared
+    b             = 0;
+  }
+
+
+  template <int dim>
+  void
+  MaxwellStress<dim>::add_to_output(DataOut<dim> &data_out)
+  {
+    std::vector<std::string> names;
+    const char               axis[] = "xyz";
+    for (unsigned int u = 0; u < n_components; ++u)
+      {
+        const auto ij = SymmetricTensor<2, dim>::unrolled_to_component_indices(u);
+        names.push_back(std::string("polymer_stress_") + axis[ij[0]] + axis[ij[1]]);
+      }
+    data_out.add_data_vector(dof_handler, ghosted, names);
+  }
+
+  template class MaxwellStress<2>;
+  template class MaxwellStress<3>;
+} // namespace topofem
