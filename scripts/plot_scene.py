@@ -39,6 +39,7 @@ import topofem_statistics  # noqa: E402
 # Headline statistics per model, in order of preference (the first two present are drawn).
 HEADLINES = {
     "active fluid": ["Surface mode cos", "Mode amplitude", "Frank energy", "Max velocity", "Velocity error"],
+    "active nematic": ["Defects", "Max velocity", "Free energy"],
     "Stokes": ["Relative volume change", "Surface mode cos", "Max nodal velocity"],
     "vertex model": ["Omega_z", "rotational order", "energy", "T1 total"],
     "spring lattice": ["energy", "max force"],
@@ -128,6 +129,8 @@ def scalar_field(mesh, name):
         if name not in data:
             fail(f"no point array '{name}' in the frame; there are: {', '.join(sorted(data))}")
         return (name if data[name].ndim == 1 else f"|{name}|"), magnitude(data[name])
+    if "order" in data:  # the nematic's scalar order S, under its director
+        return "scalar order S", data["order"]
     if "velocity" in data:
         return "|v|", magnitude(data["velocity"])
     if "polarity" in data:
@@ -140,7 +143,7 @@ def scalar_field(mesh, name):
 
 
 def arrow_field(mesh):
-    for k in ("polarity", "velocity"):
+    for k in ("polarity", "director", "velocity"):
         if k in mesh.point_data:
             return k, mesh.point_data[k]
     return None, None
@@ -200,9 +203,11 @@ def draw_field(ax, mesh, dim, args, fig):
         _, first = np.unique(keys, axis=0, return_index=True)
         chosen = used[first]
         a = arrows[chosen][:, [u, w]]
-        unit = 1.0 if arrows_name == "polarity" else max(np.abs(arrows[used]).max(), 1e-300)
+        unit = 1.0 if arrows_name in ("polarity", "director") else max(np.abs(arrows[used]).max(), 1e-300)
+        # A director has no head: it is drawn as a line segment.
+        heads = {"headwidth": 0, "headlength": 0, "headaxislength": 0} if arrows_name == "director" else {"headwidth": 3}
         ax.quiver(pts[chosen, u], pts[chosen, w], a[:, 0], a[:, 1], color="white", pivot="mid",
-                  angles="xy", scale_units="xy", scale=unit / (0.8 * spacing), width=0.003, headwidth=3)
+                  angles="xy", scale_units="xy", scale=unit / (0.8 * spacing), width=0.003, **heads)
     ax.set_aspect("equal")
     ax.set_xlabel("xyz"[u])
     ax.set_ylabel("xyz"[w])

@@ -11,7 +11,7 @@ import os
 import re
 import sys
 
-MODELS = ["active fluid", "Stokes", "vertex model", "spring lattice", "compare"]
+MODELS = ["active fluid", "active nematic", "Stokes", "vertex model", "spring lattice", "compare"]
 
 
 def header_comment(lines):
