@@ -33,6 +33,7 @@
 #include <topofem/fem/field_constraints.h>
 #include <topofem/fem/field_output.h>
 #include <topofem/fem/postprocessors.h>
+#include <topofem/fem/refinement.h>
 #include <topofem/mesh/moving_mesh.h>
 #include <topofem/mesh/mesh.h>
 #include <topofem/stokes/stokes_solver.h>
@@ -1213,41 +1214,9 @@ namespace topofem
                                        ghosted[0], indicators);
     parallel::distributed::GridRefinement::refine_and_coarsen_fixed_number(
       *triangulation, indicators, prm.refinement.refine_fraction, prm.refinement.coarsen_fraction);
-    if (prm.refinement.at_defects)
-      {
-        // Defect cores and their face neighbours: refined, never coarsened.
-        const std::vector<bool> cores = find_defects_of(state, false).core_cells;
-        for (const auto &cell : triangulation->active_cell_iterators())
-          if (cell->is_locally_owned() && cores[cell->active_cell_index()])
-            {
-              std::vector<typename Triangulation<dim>::active_cell_iterator> near{cell};
-              for (const unsigned int f : cell->face_indices())
-                if (!cell->at_boundary(f) || cell->has_periodic_neighbor(f))
-                  {
-                    const auto neighbor = cell->neighbor_or_periodic_neighbor(f);
-                    if (neighbor->is_active())
-                      near.push_back(neighbor);
-                    else
-                      for (unsigned int c = 0; c < neighbor->n_children(); ++c)
-                        if (neighbor->child(c)->is_active())
-                          near.push_back(neighbor->child(c));
-                  }
-              for (const auto &c : near)
-                if (c->is_locally_owned())
-                  {
-                    c->clear_coarsen_flag();
-                    c->set_refine_flag();
-                  }
-            }
-      }
-    for (const auto &cell : triangulation->active_cell_iterators())
-      if (cell->is_locally_owned())
-        {
-          if (cell->level() >= int(prm.refinement.maximum_level))
-            cell->clear_refine_flag();
-          if (cell->level() <= int(prm.refinement.minimum_level))
-            cell->clear_coarsen_flag();
-        }
+    if (prm.refinement.at_defects) // defect cores and their face neighbours: refined, never coarsened
+      refine_marked_cells_and_neighbours(*triangulation, find_defects_of(state, false).core_cells);
+    clamp_refinement_flags(*triangulation, prm.refinement.minimum_level, prm.refinement.maximum_level);
     parallel::distributed::SolutionTransfer<dim, Vector> transfer(*dof_handler);
     std::vector<const Vector *> old_states;
     for (const Vector &v : ghosted)

@@ -21,6 +21,45 @@ namespace topofem
     "frank energy|partition|defects";
 
   void
+  declare_field_refinement(ParameterHandler &prm, const std::string &field, const std::string &defect_cells)
+  {
+    prm.enter_subsection("Mesh refinement");
+    prm.declare_entry("Refine every", "0", Patterns::Integer(0),
+                      "Adapt the mesh to the field (Kelly indicator of " + field + ") every N steps; 0: never.");
+    prm.declare_entry("Refine fraction", "0.3", Patterns::Double(0, 1), "Fraction of cells refined.");
+    prm.declare_entry("Coarsen fraction", "0.1", Patterns::Double(0, 1), "Fraction of cells coarsened.");
+    prm.declare_entry("Minimum level", "0", Patterns::Integer(0), "No cell is coarsened below this level.");
+    prm.declare_entry("Maximum level", "8", Patterns::Integer(0), "No cell is refined beyond this level.");
+    prm.declare_entry("Refine at defects", "false", Patterns::Bool(),
+                      "Besides the Kelly fraction, refine every cell that holds a defect (2D: a cell "
+                      "around which " + defect_cells + ") and its face neighbours, up to 'Maximum level', "
+                      "and never coarsen them, so that the cores are resolved at the finest level. The "
+                      "statistics get 'Min level at defects' (the coarsest defect cell; -1 without defects).");
+    prm.leave_subsection();
+  }
+
+  PolarityRefinement
+  parse_field_refinement(ParameterHandler &prm, const std::string &section)
+  {
+    PolarityRefinement refinement;
+    prm.enter_subsection("Mesh refinement");
+    refinement.every            = prm.get_integer("Refine every");
+    refinement.refine_fraction  = prm.get_double("Refine fraction");
+    refinement.coarsen_fraction = prm.get_double("Coarsen fraction");
+    refinement.minimum_level    = prm.get_integer("Minimum level");
+    refinement.maximum_level    = prm.get_integer("Maximum level");
+    refinement.at_defects       = prm.get_bool("Refine at defects");
+    if (refinement.at_defects && refinement.every == 0)
+      throw InputError(section + "Mesh refinement/Refine at defects",
+                       "needs 'Refine every' > 0 (the mesh is adapted only every N steps)");
+    if (refinement.refine_fraction + refinement.coarsen_fraction > 1)
+      throw InputError(section + "Mesh refinement/Refine fraction",
+                       "refine and coarsen fractions must add up to at most 1");
+    prm.leave_subsection();
+    return refinement;
+  }
+
+  void
   declare_active_fluid_parameters(ParameterHandler &prm)
   {
     Mesh<2>::declare_parameters(prm);
@@ -134,22 +173,7 @@ namespace topofem
                       "number >= 0.");
     prm.leave_subsection();
 
-    prm.enter_subsection("Mesh refinement");
-    prm.declare_entry("Refine every", "0", Patterns::Integer(0),
-                      "Adapt the mesh to the polarity (Kelly indicator of p) every N steps; 0: never.");
-    prm.declare_entry("Refine fraction", "0.3", Patterns::Double(0, 1), "Fraction of cells refined.");
-    prm.declare_entry("Coarsen fraction", "0.1", Patterns::Double(0, 1), "Fraction of cells coarsened.");
-    prm.declare_entry("Minimum level", "0", Patterns::Integer(0), "No cell is coarsened below this level.");
-    prm.declare_entry("Maximum level", "8", Patterns::Integer(0), "No cell is refined beyond this level.");
-    prm.declare_entry("Refine at defects", "false", Patterns::Bool(),
-                      "Besides the Kelly fraction, refine every cell that holds a defect (2D: a cell "
-                      "around which p winds by +-2 pi; 3D: a cell with a face that a line defect "
-                      "pierces) and its face neighbours, up to 'Maximum level', and never coarsen "
-                      "them, so that the cores are resolved at the finest level. The statistics get "
-                      "'Min level at defects' (the coarsest defect cell; -1 without defects), as do "
-                      "adaptive runs with 'Postprocessors/Count defects'.");
-    prm.leave_subsection();
-
+    declare_field_refinement(prm, "p", "p winds by +-2 pi; 3D: a cell with a face that a line defect pierces");
     CheckpointParameters::declare_parameters(
       prm, "the end time, 'Maximum steps', the output, the postprocessors and the checkpoint settings");
     StokesSolverParameters::declare_parameters(prm);
@@ -437,20 +461,7 @@ namespace topofem
 
     checkpoint.parse_parameters(prm);
 
-    prm.enter_subsection("Mesh refinement");
-    refinement.every            = prm.get_integer("Refine every");
-    refinement.refine_fraction  = prm.get_double("Refine fraction");
-    refinement.coarsen_fraction = prm.get_double("Coarsen fraction");
-    refinement.minimum_level    = prm.get_integer("Minimum level");
-    refinement.maximum_level    = prm.get_integer("Maximum level");
-    refinement.at_defects       = prm.get_bool("Refine at defects");
-    if (refinement.at_defects && refinement.every == 0)
-      throw InputError(section + "Mesh refinement/Refine at defects",
-                       "needs 'Refine every' > 0 (the mesh is adapted only every N steps)");
-    if (refinement.refine_fraction + refinement.coarsen_fraction > 1)
-      throw InputError(section + "Mesh refinement/Refine fraction",
-                       "refine and coarsen fractions must add up to at most 1");
-    prm.leave_subsection();
+    refinement = parse_field_refinement(prm, section);
 
     prm.enter_subsection("Output");
     output_interval = prm.get_double("Interval");

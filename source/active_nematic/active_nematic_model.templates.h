@@ -3,6 +3,8 @@
 // and _3d.cc. See active_nematic_model.h for the equations and discretisation.
 #include <deal.II/base/quadrature_lib.h>
 #include <deal.II/base/timer.h>
+#include <deal.II/distributed/grid_refinement.h>
+#include <deal.II/distributed/solution_transfer.h>
 #include <deal.II/dofs/dof_tools.h>
 #include <deal.II/fe/fe_q.h>
 #include <deal.II/fe/fe_system.h>
@@ -16,6 +18,7 @@
 #include <deal.II/lac/trilinos_sparse_matrix.h>
 #include <deal.II/lac/trilinos_vector.h>
 #include <deal.II/numerics/data_out.h>
+#include <deal.II/numerics/error_estimator.h>
 #include <deal.II/numerics/vector_tools.h>
 
 #include <topofem/active_nematic/active_nematic_model.h>
@@ -29,6 +32,7 @@
 #include <topofem/fem/field_constraints.h>
 #include <topofem/fem/field_output.h>
 #include <topofem/fem/postprocessors.h>
+#include <topofem/fem/refinement.h>
 #include <topofem/mesh/mesh.h>
 #include <topofem/stokes/stokes_solver.h>
 
@@ -204,6 +208,10 @@ namespace topofem
     evaluate(const Vector &q, Evaluation &e, double time);
     void
     write_output(double time, RunContext &context);
+    // Kelly on Q (and the defect cells), then the states move to the new mesh
+    // (the first is the present one); the spaces and matrices are set up again.
+    void
+    adapt_mesh(const std::vector<Vector *> &states, double time);
     void
     report_startup(std::ostream &log) const;
     std::array<double, 2>
@@ -825,6 +833,48 @@ namespace topofem
 
   template <int dim>
   void
+  ActiveNematicModel<dim>::adapt_mesh(const std::vector<Vector *> &states, const double time)
+  {
+    std::vector<Vector> ghosted(states.size(), Vector(owned_dofs, relevant_dofs, communicator));
+    for (unsigned int k = 0; k < states.size(); ++k)
+      ghosted[k] = *states[k];
+    const auto           &refinement = prm.refinement;
+    dealii::Vector<float> indicators(triangulation->n_active_cells());
+    KellyErrorEstimator<dim>::estimate(*mapping, *dof_handler, QGauss<dim - 1>(prm.order_degree + 1), {}, ghosted[0],
+                                       indicators);
+    parallel::distributed::GridRefinement::refine_and_coarsen_fixed_number(
+      *triangulation, indicators, refinement.refine_fraction, refinement.coarsen_fraction);
+    if constexpr (dim == 2)
+      if (refinement.at_defects) // defect cores and their face neighbours: refined, never coarsened
+        refine_marked_cells_and_neighbours(*triangulation, nematic_defect_cells(*dof_handler, ghosted[0]));
+    clamp_refinement_flags(*triangulation, refinement.minimum_level, refinement.maximum_level);
+    parallel::distributed::SolutionTransfer<dim, Vector> transfer(*dof_handler);
+    std::vector<const Vector *>                          old_states;
+    for (const Vector &v : ghosted)
+      old_states.push_back(&v);
+    triangulation->prepare_coarsening_and_refinement();
+    transfer.prepare_for_coarsening_and_refinement(old_states);
+    triangulation->execute_coarsening_and_refinement();
+    if (stokes)
+      {
+        stokes->setup_dofs(time);
+        stokes_matrix_assembled = false;
+      }
+    setup_space();
+    for (Vector *v : states)
+      v->reinit(owned_dofs, communicator);
+    std::vector<Vector *> targets(states);
+    transfer.interpolate(targets);
+    for (Vector *v : states)
+      {
+        apply_strong_anchoring(*v);
+        field_constraints.distribute(*v);
+      }
+  }
+
+
+  template <int dim>
+  void
   ActiveNematicModel<dim>::write_output(const double t, RunContext &context)
   {
     if (!field_output.enabled())
@@ -1088,6 +1138,21 @@ namespace topofem
             if (step > 0 && prm.stop_at_defects >= 0 && defects.size() == std::size_t(prm.stop_at_defects))
               stop_now = true;
           }
+      if (prm.refinement.every > 0)
+        {
+          stats.add("Cells", double(triangulation->n_global_active_cells()));
+          if constexpr (dim == 2)
+            if (prm.refinement.at_defects)
+              {
+                const std::vector<bool> cores = nematic_defect_cells(*dof_handler, order_ghosted);
+                int                     level = std::numeric_limits<int>::max();
+                for (const auto &cell : triangulation->active_cell_iterators())
+                  if (cell->is_locally_owned() && cores[cell->active_cell_index()])
+                    level = std::min(level, cell->level());
+                level = Utilities::MPI::min(level, communicator);
+                stats.add("Min level at defects", level == std::numeric_limits<int>::max() ? -1. : double(level));
+              }
+        }
       stats.add("Wall time", wall.wall_time());
       stats.end_row();
       previous_energy = d.free_energy;
@@ -1235,6 +1300,20 @@ namespace topofem
                 next_output += prm.output_interval;
           }
         progress.report(step, time, dt, last);
+        if (prm.refinement.every > 0 && step % prm.refinement.every == 0 && !last)
+          {
+            std::vector<Vector *> states{&state};
+            if (history >= 1)
+              states.push_back(&state_1);
+            if (history >= 2)
+              states.push_back(&state_2);
+            adapt_mesh(states, time);
+            for (Vector *v : {&rhs, &increment, &scratch})
+              v->reinit(owned_dofs, communicator);
+            if (history >= 1)
+              evaluate(state_1, previous, time - dt_1);
+            evaluate(state, current, time);
+          }
         if (stop_now)
           {
             log << "  the defect count reached " << prm.stop_at_defects << " at t = " << time << std::endl;

@@ -25,31 +25,54 @@ namespace topofem
     }
   } // namespace
 
+  namespace
+  {
+    // The charge of the cell (0: no defect) and the vertex values of (q_1, q_2).
+    double
+    cell_charge(const DoFHandler<2>::active_cell_iterator &cell, const TrilinosWrappers::MPI::Vector &q,
+                std::vector<types::global_dof_index> &dofs, double (&q1)[4], double (&q2)[4])
+    {
+      const FiniteElement<2> &fe = cell->get_fe();
+      cell->get_dof_indices(dofs);
+      for (unsigned int v = 0; v < 4; ++v)
+        {
+          q1[v] = q[dofs[fe.component_to_system_index(0, v)]];
+          q2[v] = q[dofs[fe.component_to_system_index(1, v)]];
+        }
+      // Vertices in counter-clockwise order (deal.II numbers them lexicographically).
+      const unsigned int loop[4] = {0, 1, 3, 2};
+      double             winding = 0;
+      for (unsigned int k = 0; k < 4; ++k)
+        {
+          const unsigned int a = loop[k], b = loop[(k + 1) % 4];
+          winding += wrapped(std::atan2(q2[b], q1[b]) - std::atan2(q2[a], q1[a]));
+        }
+      return std::round(winding / (2 * M_PI)) / 2;
+    }
+  } // namespace
+
+  std::vector<bool>
+  nematic_defect_cells(const DoFHandler<2> &dof_handler, const TrilinosWrappers::MPI::Vector &q)
+  {
+    std::vector<bool>                    marked(dof_handler.get_triangulation().n_active_cells(), false);
+    std::vector<types::global_dof_index> dofs(dof_handler.get_fe().n_dofs_per_cell());
+    double                               q1[4], q2[4];
+    for (const auto &cell : dof_handler.active_cell_iterators())
+      if (cell->is_locally_owned())
+        marked[cell->active_cell_index()] = cell_charge(cell, q, dofs, q1, q2) != 0;
+    return marked;
+  }
+
   std::vector<NematicDefectPoint>
   find_nematic_defects(const DoFHandler<2> &dof_handler, const TrilinosWrappers::MPI::Vector &q, const MPI_Comm communicator)
   {
-    const FiniteElement<2> &fe = dof_handler.get_fe();
-    std::vector<types::global_dof_index> dofs(fe.n_dofs_per_cell());
+    std::vector<types::global_dof_index> dofs(dof_handler.get_fe().n_dofs_per_cell());
     std::vector<double>                  local; // x, y, charge per defect
-    // Vertices in counter-clockwise order (deal.II numbers them lexicographically).
-    const unsigned int loop[4] = {0, 1, 3, 2};
     for (const auto &cell : dof_handler.active_cell_iterators())
       if (cell->is_locally_owned())
         {
-          cell->get_dof_indices(dofs);
-          double q1[4], q2[4];
-          for (unsigned int v = 0; v < 4; ++v)
-            {
-              q1[v] = q[dofs[fe.component_to_system_index(0, v)]];
-              q2[v] = q[dofs[fe.component_to_system_index(1, v)]];
-            }
-          double winding = 0;
-          for (unsigned int k = 0; k < 4; ++k)
-            {
-              const unsigned int a = loop[k], b = loop[(k + 1) % 4];
-              winding += wrapped(std::atan2(q2[b], q1[b]) - std::atan2(q2[a], q1[a]));
-            }
-          const double charge = std::round(winding / (2 * M_PI)) / 2;
+          double       q1[4], q2[4];
+          const double charge = cell_charge(cell, q, dofs, q1, q2);
           if (charge == 0)
             continue;
           // Newton for the zero of the bilinear interpolant in reference coordinates.

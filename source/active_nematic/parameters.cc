@@ -126,6 +126,7 @@ namespace topofem
                       "and the initial and anchored orders; or a number >= 0.");
     prm.leave_subsection();
 
+    declare_field_refinement(prm, "Q", "the director turns by +-pi or +-2 pi; 2D only");
     StokesSolverParameters::declare_parameters(prm);
     FieldOutput<2>::declare_parameters(prm, active_nematic_fields, "Q, order, director");
     prm.enter_subsection("Output");
@@ -407,6 +408,13 @@ namespace topofem
                                        std::pair{"Backflow stabilisation", &time.backflow_stabilisation}})
       *target = number_or(section + "Time stepping/" + name, prm.get(name), "auto", -1);
     prm.leave_subsection();
+
+    refinement = parse_field_refinement(prm, section);
+    if (refinement.at_defects && dim == 3)
+      throw InputError(section + "Mesh refinement/Refine at defects", "is available in 2D only");
+    if (refinement.every > 0 && physics.viscoelastic())
+      throw InputError(section + "Mesh refinement/Refine every",
+                       "adaptive meshes are not supported with a Maxwell stress (Polymer viscosity > 0)");
 
     prm.enter_subsection("Output");
     output_interval = prm.get_double("Interval");

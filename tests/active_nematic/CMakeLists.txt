@@ -81,3 +81,14 @@ topofem_add_scene_test(active_nematic_viscoelastic_channel_above ${S}/viscoelast
 set_tests_properties(active_nematic_viscoelastic_channel_above PROPERTIES DEPENDS active_nematic_viscoelastic_channel_below)
 topofem_add_scene_test(active_nematic_viscoelastic_channel_growth ${S}/viscoelastic_channel_growth.prm
   CHECK sh -c "${CHECK_SH} growth-rate --tolerance 0.005 --skip 0.5 && ${CHECK_SH} power-identity --max 1e-7")
+# Adaptive mesh: the cores reach the finest level (that of pair_dry_d4) and the
+# pair annihilates within 5% of the uniform mesh's time.
+topofem_add_scene_test(active_nematic_pair_dry_d4_adaptive ${S}/pair_dry_d4_adaptive.prm
+  CHECK ${CHECK} adaptive-annihilation ${B}/active_nematic_pair_dry_d4 --tolerance 0.05 --level 5)
+set_tests_properties(active_nematic_pair_dry_d4_adaptive PROPERTIES DEPENDS active_nematic_pair_dry_d4)
+topofem_add_scene_test(active_nematic_pair_flow_d4_adaptive ${S}/pair_flow_d4_adaptive.prm
+  CHECK sh -c "${CHECK_SH} adaptive-annihilation ${B}/active_nematic_pair_flow_d4 --tolerance 0.05 --level 5 && ${CHECK_SH} power-identity --max 1e-7")
+set_tests_properties(active_nematic_pair_flow_d4_adaptive PROPERTIES DEPENDS active_nematic_pair_flow_d4)
+topofem_add_scene_test(active_nematic_pair_flow_d4_adaptive_mpi2 ${S}/pair_flow_d4_adaptive.prm NPROC 2
+  CHECK ${CHECK} same-as ${B}/active_nematic_pair_flow_d4_adaptive --max 1e-8)
+set_tests_properties(active_nematic_pair_flow_d4_adaptive_mpi2 PROPERTIES DEPENDS active_nematic_pair_flow_d4_adaptive)

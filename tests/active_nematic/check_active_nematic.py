@@ -31,6 +31,10 @@ Every theoretical number is computed here from the run's own parameters.json.
                               a pair with activity against the same pair passive: s = +1, the
                               annihilation is later (extensile +1/2 driven away from its partner),
                               s = -1 earlier
+  adaptive-annihilation UNIFORM_RUN --tolerance r --level L
+                              an adaptive pair run: the defect cells are at level L (the finest)
+                              in the last row before annihilation, and t_a is within r of the
+                              uniform run's
   same-as OTHER_RUN --max r   the same steps and defect counts; F, kinetic energy, mean order to r
   relaxation --tolerance r    Maxwell gel at rest: the mean polymer stress Sigma_xy(t) and normal
                               stress difference against Sigma(0) exp(-t/tau), relative to Sigma(0)
@@ -165,6 +169,7 @@ def main():
     parser.add_argument("--max-exponent", type=float)
     parser.add_argument("--symmetry", type=float)
     parser.add_argument("--sign", type=int)
+    parser.add_argument("--level", type=int)
     a = parser.parse_args()
     run = a.run
     if a.check in ("energy-balance", "second-order") and a.skip is None:
@@ -258,6 +263,14 @@ def main():
         later = t > t_passive
         report(f"zeta = {P['zeta']:g}: t_a = {t:g}, passive {t_passive:g}: {'later' if later else 'earlier'} "
                f"(expected {'later' if a.sign > 0 else 'earlier'})", later == (a.sign > 0))
+    elif a.check == "adaptive-annihilation":
+        t, *_ = annihilation(run)
+        t_uniform, *_ = annihilation(a.others[0])
+        with_defects = np.nonzero(s["Defects"] > 0)[0]
+        level = int(s["Min level at defects"][with_defects[-1]])
+        report(f"defect cells at level {level} before annihilation (finest {a.level})", level == a.level)
+        report(f"t_a = {t:g} against {t_uniform:g} on the uniform mesh: relative {abs(t / t_uniform - 1):.3f} <= "
+               f"{a.tolerance}", abs(t / t_uniform - 1) <= a.tolerance)
     elif a.check == "same-as":
         o = read_statistics(os.path.join(a.others[0], "statistics"))
         report(f"same number of steps ({len(s['Time'])}, {len(o['Time'])})", len(s["Time"]) == len(o["Time"]))

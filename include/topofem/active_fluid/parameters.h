@@ -136,6 +136,15 @@ namespace topofem
     bool         at_defects       = false; // refine defect cells and their neighbours to the maximum level
   };
 
+  // Subsection "Mesh refinement" of a fluid model whose order-parameter field
+  // is named `field` (in the documentation); `defect_cells` completes "a cell
+  // around which ..." for 'Refine at defects'.
+  void
+  declare_field_refinement(dealii::ParameterHandler &prm, const std::string &field, const std::string &defect_cells);
+  // Reads it (prm inside the model's subsection); section prefixes entry names in errors.
+  PolarityRefinement
+  parse_field_refinement(dealii::ParameterHandler &prm, const std::string &section);
+
   template <int dim>
   struct ActiveFluidPostprocessors
   {

@@ -25,6 +25,10 @@ namespace topofem
   find_nematic_defects(const dealii::DoFHandler<2> &dof_handler, const dealii::TrilinosWrappers::MPI::Vector &q,
                        MPI_Comm communicator);
 
+  // Flags (by active cell index) of the locally owned cells that hold a defect; q ghosted.
+  std::vector<bool>
+  nematic_defect_cells(const dealii::DoFHandler<2> &dof_handler, const dealii::TrilinosWrappers::MPI::Vector &q);
+
   // Distance of two points with the minimum-image convention along the
   // periodic directions (period[d] > 0).
   double

@@ -108,6 +108,7 @@ namespace topofem
     InitialOrder<dim>            initial;
     OrderBoundaryConditions<dim> order_bc;
     NematicTimeStepping          time;
+    PolarityRefinement           refinement;
     double                       output_interval = 0;
     bool                         count_defects   = false;
     int                          stop_at_defects = -1; // >= 0: stop once the count is this (after step 0)
