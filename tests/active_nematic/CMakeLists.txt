@@ -92,3 +92,8 @@ set_tests_properties(active_nematic_pair_flow_d4_adaptive PROPERTIES DEPENDS act
 topofem_add_scene_test(active_nematic_pair_flow_d4_adaptive_mpi2 ${S}/pair_flow_d4_adaptive.prm NPROC 2
   CHECK ${CHECK} same-as ${B}/active_nematic_pair_flow_d4_adaptive --max 1e-8)
 set_tests_properties(active_nematic_pair_flow_d4_adaptive_mpi2 PROPERTIES DEPENDS active_nematic_pair_flow_d4_adaptive)
+# The second elastic constant: the channel threshold with L = L1 + L2/2.
+topofem_add_scene_test(active_nematic_channel_l2_below ${S}/channel_l2_below.prm CHECK ${CHECK} decays)
+topofem_add_scene_test(active_nematic_channel_l2_above ${S}/channel_l2_above.prm
+  CHECK sh -c "${CHECK_SH} grows && ${CHECK_SH} threshold ${B}/active_nematic_channel_l2_below")
+set_tests_properties(active_nematic_channel_l2_above PROPERTIES DEPENDS active_nematic_channel_l2_below)

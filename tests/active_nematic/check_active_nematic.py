@@ -7,11 +7,12 @@ Every theoretical number is computed here from the run's own parameters.json.
                               (2D sqrt(-2A/C); 3D (-B + sqrt(B^2 - 24AC))/(4C)) and the final
                               free energy per volume against f(S_eq), relative
   growth-rate --tolerance r   channel (free-slip walls, strong planar anchoring, x periodic):
-                              d ln|v|/dt against sigma = a zeta/(2 eta) - a^2 L1 q^2/(2 eta)
-                              - Gamma L1 q^2, q = pi/h, a = xi - S (2D), xi (S + 2)/3 - S (3D)
+                              d ln|v|/dt against sigma = a zeta/(2 eta) - a^2 L q^2/(2 eta)
+                              - Gamma L q^2, q = pi/h, a = xi - S (2D), xi (S + 2)/3 - S (3D),
+                              L = L1 + L2/2
   decays | grows              the sign of the measured rate
   threshold OTHER_RUN         zeta at the interpolated zero of the rate of this and another run
-                              against zeta_c = L1 q^2 (2 eta Gamma + a^2)/a, 1%
+                              against zeta_c = L q^2 (2 eta Gamma + a^2)/a, 1%
   energy-balance --max r [--skip t]
                               the per-step energy residual (from time t on)
   monotone-energy             F never increases (passive runs)
@@ -119,14 +120,18 @@ def channel(P):
     # Qt = Q + I/d, i.e. xi - S in 2D and xi (S + 2)/3 - S in 3D.
     d = (P["xi"] if P["dim"] == 2 else P["xi"] * (S + 2) / 3) - S
 
+    # The mode delta Q_xy(y) (delta Q_xz(z) in 3D) feels L2 |div Q|^2/2 through (div Q)_x = d_y Q_xy,
+    # half of its |grad Q|^2 weight (|grad Q|^2 counts Q_xy and Q_yx): L = L1 + L2/2.
+    L = P["L1"] + P["L2"] / 2
+
     def rate_at(eta):
-        return d * P["zeta"] / (2 * eta) - d * d * P["L1"] * q * q / (2 * eta) - P["Gamma"] * P["L1"] * q * q
+        return d * P["zeta"] / (2 * eta) - d * d * L * q * q / (2 * eta) - P["Gamma"] * L * q * q
 
     rate = rate_at(P["eta"] + P["eta_p"])
     for _ in range(500 if P["eta_p"] > 0 else 0):
         rate = rate_at(P["eta"] + P["eta_p"] / (1 + rate * P["tau"]))
     eta = P["eta"] + P["eta_p"]
-    threshold = P["L1"] * q * q * (2 * eta * P["Gamma"] + d * d) / d
+    threshold = L * q * q * (2 * eta * P["Gamma"] + d * d) / d
     return rate, threshold
 
 
