@@ -14,6 +14,9 @@ namespace topofem::spring_lattice
     using dealii::Patterns::Integer;
     using dealii::Patterns::Selection;
     const double big = Double::max_double_value;
+    const char  *may_change_on_restart =
+      "'Relaxer/Maximum iterations' (a relaxation stopped by the cap continues when it is raised), "
+      "the output and the checkpoint settings";
   } // namespace
 
   SpringLatticeModel::SpringLatticeModel(const unsigned int dimension)
@@ -106,6 +109,9 @@ namespace topofem::spring_lattice
       prm.declare_entry("Convergence plot", "true", Bool(),
                         "Draw convergence.png from convergence.csv (needs /usr/bin/python3 with matplotlib).");
       prm.leave_subsection();
+
+      // "Every steps" counts relaxer iterations over all stages.
+      CheckpointParameters::declare_parameters(prm, may_change_on_restart);
     }
     prm.leave_subsection();
   }
@@ -184,8 +190,14 @@ namespace topofem::spring_lattice
     frame_interval   = prm.get_integer("Frame interval");
     convergence_plot = prm.get_bool("Convergence plot");
     prm.leave_subsection();
+    checkpoint_parameters.parse_parameters(prm);
 
     prm.leave_subsection();
+
+    fingerprint = parameter_fingerprint(prm, {"Model", "Dimension", root},
+                                        {root + "Relaxer/Maximum iterations", root + "Output/", root + "Checkpoint/"});
+    resume_from = checkpoint::resume_point(prm.get("Output directory"), checkpoint_parameters.resume, fingerprint,
+                                           root + "Checkpoint/Resume", may_change_on_restart);
 
     // Build the lattice now: a pattern with non-positive stretches somewhere
     // on it is an input error, to be reported before anything is written.

@@ -3,12 +3,17 @@
 #include <topofem/core/progress.h>
 #include <topofem/core/run_context.h>
 #include <topofem/core/time_series.h>
+#include <topofem/spring_lattice/checkpoint.h>
 #include <topofem/spring_lattice/curvature.h>
 #include <topofem/spring_lattice/model.h>
 #include <topofem/spring_lattice/vtk_output.h>
 
+#include <deal.II/base/mpi.h>
+
+#include <chrono>
 #include <cstdlib>
 #include <iomanip>
+#include <sstream>
 
 namespace topofem::spring_lattice
 {
@@ -134,21 +139,80 @@ fig.tight_layout(); fig.savefig("convergence.png", dpi=100)
       write_vtp(context.output_path(name), lattice_polydata(lattice, unflatten(y), deformation, nullptr));
       series.add_frame(time, name);
     };
-    if (root)
-      write_vtp(context.output_path("lattice_reference.vtp"),
-                lattice_polydata(lattice, lattice.reference, deformation, nullptr));
-    write_frame(0., x);
-
     // Stages: one for purely elastic springs; with intrinsic viscosity the rest
     // lengths relax towards the current lengths between force-balanced stages.
     const unsigned int n_stages =
       relaxation_time > 0. ? 1 + static_cast<unsigned int>(std::ceil(end_time / stage_time_step - 1e-9)) : 1;
     std::vector<IterationRecord> history;
     RelaxationResult             result;
-    for (unsigned int stage = 0; stage < n_stages; ++stage)
+    unsigned int                 first_stage = 0;
+    LatticeCheckpoint            resumed;
+    if (resume_from)
+      {
+        resumed = read_checkpoint(*resume_from);
+        if (resumed.rest_lengths.size() != lattice.springs.size() || resumed.stage >= n_stages)
+          throw std::runtime_error("the checkpoint " + resume_from->string() + " does not fit this lattice");
+        first_stage      = resumed.stage;
+        total_iterations = resumed.total_iterations;
+        history          = resumed.history;
+        for (std::size_t s = 0; s < lattice.springs.size(); ++s)
+          lattice.springs[s].rest_length = resumed.rest_lengths[s];
+        series.restore(resumed.frames);
+        frame = resumed.frames.size();
+        std::istringstream statistics(resumed.statistics);
+        context.statistics().restore(statistics);
+        log << "  resumed from the checkpoint " << resume_from->string() << " at stage " << first_stage
+            << ", iteration " << resumed.relaxation.result.iterations << std::endl;
+      }
+    else
+      {
+        if (root)
+          write_vtp(context.output_path("lattice_reference.vtp"),
+                    lattice_polydata(lattice, lattice.reference, deformation, nullptr));
+        write_frame(0., x);
+      }
+
+    // Checkpoints between relaxer iterations: every N iterations (counted over
+    // all stages), every T wall seconds, and at the end of the last stage.
+    using Clock                  = std::chrono::steady_clock;
+    Clock::time_point last_write = Clock::now();
+    const auto checkpoint_due = [&](const unsigned int stage, const unsigned int k, const bool done) {
+      const CheckpointParameters &c = checkpoint_parameters;
+      if (!c.enabled())
+        return false;
+      if (done)
+        return stage + 1 == n_stages;
+      if (c.every_steps > 0 && (total_iterations + k) % c.every_steps == 0)
+        return true;
+      // The processes agree on the wall time, so that they write together.
+      return c.every_seconds > 0 &&
+             dealii::Utilities::MPI::max(std::chrono::duration<double>(Clock::now() - last_write).count(),
+                                         context.communicator()) >= c.every_seconds;
+    };
+    const auto write_checkpoint_of = [&](const unsigned int stage, const RelaxationState &state) {
+      const unsigned int          iteration = total_iterations + state.result.iterations;
+      const std::filesystem::path directory =
+        checkpoint::begin(context.output_directory(), iteration, context.communicator());
+      if (root)
+        {
+          LatticeCheckpoint c{stage, total_iterations, {}, history, state, series.frames(), {}};
+          for (const Spring &s : lattice.springs)
+            c.rest_lengths.push_back(s.rest_length);
+          std::ostringstream statistics;
+          context.statistics().save(statistics);
+          c.statistics = statistics.str();
+          write_checkpoint(directory, c);
+          write_fingerprint(directory / "parameters.txt", fingerprint);
+        }
+      checkpoint::commit(context.output_directory(), directory, context.communicator());
+      last_write = Clock::now();
+    };
+
+    for (unsigned int stage = first_stage; stage < n_stages; ++stage)
       {
         const double time = stage * stage_time_step;
-        if (stage > 0)
+        const bool   resumes_this_stage = resume_from && stage == first_stage;
+        if (stage > 0 && !resumes_this_stage)
           {
             const double f = 1. - std::exp(-stage_time_step / relaxation_time);
             for (Spring &s : lattice.springs)
@@ -173,6 +237,10 @@ fig.tight_layout(); fig.savefig("convergence.png", dpi=100)
           if (k > 0)
             write_frame(frame_time(k), y);
         };
+        stage_rules.checkpoint_due = [&](unsigned int k, bool done) { return checkpoint_due(stage, k, done); };
+        stage_rules.on_checkpoint  = [&](const RelaxationState &state) { write_checkpoint_of(stage, state); };
+        if (resumes_this_stage)
+          stage_rules.resume = &resumed.relaxation;
         result = relaxer_->minimize(energy, x, stage_rules);
         for (auto r : result.history)
           {

@@ -32,3 +32,4 @@ topofem_add_unit_test(lattice_benchmark ${CMAKE_SOURCE_DIR}/benchmarks/spring_la
 target_include_directories(test_lattice_benchmark PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 topofem_add_unit_test(lattice_viscosity viscosity.cc LIBRARIES ${libs})
 topofem_add_unit_test(lattice_gradient gradient.cc LIBRARIES ${libs})
+topofem_add_unit_test(lattice_resume resume.cc LIBRARIES ${libs})

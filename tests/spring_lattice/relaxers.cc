@@ -13,24 +13,7 @@ namespace
   Relaxed
   dome(const std::string &relaxer_settings, const std::string &label)
   {
-    return relax(R"(
-      subsection Lattice
-        set Shape = disk
-        set Spacing = 0.2
-        set Thickness = 0.1
-      end
-      subsection Spontaneous deformation
-        subsection Principal stretches
-          set lp = 1 + 0.5 * r^2
-        end
-      end
-      subsection Initial shape
-        set Normal displacement = 0.1 * (1 - r^2)
-      end
-      subsection Relaxer
-        set Force tolerance = 1e-8
-        set Maximum iterations = 300000
-)" + relaxer_settings + "\nend", label);
+    return relax(dome_scene("0.2", "1e-8", "set Maximum iterations = 300000\n" + relaxer_settings), label);
   }
 } // namespace
 

@@ -3,6 +3,7 @@
 // pattern of spontaneous deformation (physics.md §3). The run:
 //   build_lattice -> set_rest_lengths -> perturb -> relax (per stage) ->
 //   curvatures -> output.
+#include <topofem/core/checkpoint.h>
 #include <topofem/core/model.h>
 #include <topofem/spring_lattice/deformation.h>
 #include <topofem/spring_lattice/lattice_source.h>
@@ -87,6 +88,9 @@ namespace topofem::spring_lattice
     double                              relaxation_time = 0., stage_time_step = 0., end_time = 0.;
     unsigned int                        frame_interval   = 0;
     bool                                convergence_plot = true;
+    CheckpointParameters                checkpoint_parameters;
+    ParameterFingerprint                fingerprint;
+    std::optional<std::filesystem::path> resume_from;
     // Built and checked by parse_parameters (bad stretches are input errors).
     Lattice     lattice;
     Deformation deformation;

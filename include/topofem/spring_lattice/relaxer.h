@@ -8,22 +8,14 @@
 #include <topofem/spring_lattice/energy.h>
 
 #include <functional>
+#include <iosfwd>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
 
 namespace topofem::spring_lattice
 {
-  struct StoppingRules
-  {
-    unsigned int max_iterations   = 100000;
-    double       force_tolerance  = 1e-8; // stop when max_i |dE/dx_i| <= this
-    double       energy_tolerance = 0.;   // stop when |E_k - E_k-1| <= this |E_k| (0: off)
-    // Called every `frame_interval` iterations (0: never) with the iteration and x.
-    unsigned int                                                  frame_interval = 0;
-    std::function<void(unsigned int, const std::vector<double> &)> on_frame;
-  };
-
   struct IterationRecord
   {
     unsigned int iteration;
@@ -45,6 +37,49 @@ namespace topofem::spring_lattice
     double                       max_force   = 0.;
     double                       seconds     = 0.;
     std::vector<IterationRecord> history; // entry 0 is the initial state
+  };
+
+  // Iteration records as 6 doubles each, and back (checkpoints).
+  std::vector<double>
+  history_to_vector(const std::vector<IterationRecord> &history);
+  std::vector<IterationRecord>
+  history_from_vector(const std::vector<double> &values);
+
+  // A relaxation between two iterations, complete enough to continue it
+  // exactly (checkpoints): the iterate with its energy and gradient, the
+  // result so far, the monitor's bookkeeping and the relaxer's own memory
+  // (L-BFGS pairs, FIRE velocity and step, ...) under the names the relaxer
+  // registered with RelaxationMonitor::keep().
+  struct RelaxationState
+  {
+    std::vector<double>                        x, gradient;
+    double                                     energy = 0.;
+    RelaxationResult                           result;
+    std::vector<double>                        monitor; // previous and best energy, initial energy, window
+    std::map<std::string, std::vector<double>> memory;
+
+    // Binary, exact: the doubles as stored. read() throws std::runtime_error
+    // naming the file on anything malformed.
+    void
+    write(std::ostream &out) const;
+    void
+    read(std::istream &in, const std::string &file);
+  };
+
+  struct StoppingRules
+  {
+    unsigned int max_iterations   = 100000;
+    double       force_tolerance  = 1e-8; // stop when max_i |dE/dx_i| <= this
+    double       energy_tolerance = 0.;   // stop when |E_k - E_k-1| <= this |E_k| (0: off)
+    // Called every `frame_interval` iterations (0: never) with the iteration and x.
+    unsigned int                                                  frame_interval = 0;
+    std::function<void(unsigned int, const std::vector<double> &)> on_frame;
+    // Checkpoints: after each recorded iteration k, on_checkpoint(state) is
+    // called if checkpoint_due(k, done) says so (done: a stopping rule holds).
+    std::function<bool(unsigned int, bool)>        checkpoint_due;
+    std::function<void(const RelaxationState &)> on_checkpoint;
+    // If set, the relaxation continues from this state instead of starting at x.
+    const RelaxationState *resume = nullptr;
   };
 
   class Relaxer
@@ -77,10 +112,32 @@ namespace topofem::spring_lattice
   public:
     RelaxationMonitor(const StoppingRules &rules, RelaxationResult &result);
 
-    // Records iteration k; returns true if a stopping rule holds (result is then final).
+    // Registers a part of the relaxer's memory, saved in checkpoints and
+    // restored by begin(); call before begin().
+    void
+    keep(const std::string &name, double &value);
+    void
+    keep(const std::string &name, unsigned int &value);
+    void
+    keep(const std::string &name, std::vector<double> &values);
+    void
+    keep(const std::string &name, std::vector<std::vector<double>> &values);
+
+    // Starts the relaxation: evaluates energy and gradient (rigid motion
+    // removed) at x and records iteration 0, or restores x, energy, gradient,
+    // evaluations and the registered memory from the rules' resume state.
+    // Returns the next iteration to take, or 0 if a stopping rule holds
+    // already (result is then final).
+    unsigned int
+    begin(const Objective &f, std::vector<double> &x, double &energy, std::vector<double> &gradient,
+          unsigned int &evaluations);
+
+    // Records iteration k; returns true if a stopping rule holds (result is
+    // then final). `converged_reason`, if given, is a relaxer's own
+    // convergence test that held at k.
     bool
     record(unsigned int k, double energy, const std::vector<double> &gradient, double step,
-           unsigned int evaluations, const std::vector<double> &x);
+           unsigned int evaluations, const std::vector<double> &x, const char *converged_reason = nullptr);
 
     // Ends the run without convergence (e.g. a failed line search).
     void
@@ -91,9 +148,22 @@ namespace topofem::spring_lattice
     // force tolerance is then below what double precision resolves.
     static constexpr unsigned int stagnation_window = 500;
 
+    static constexpr const char *iteration_cap_reason = "iteration cap reached";
+
   private:
     bool
     stagnated(double energy);
+
+    // The stopping rules at the last recorded iteration (sets result.reason).
+    bool
+    stops(unsigned int k, double energy, double max_force, const char *converged_reason);
+
+    RelaxationState
+    save(double energy, const std::vector<double> &gradient, const std::vector<double> &x,
+         bool done) const;
+
+    std::map<std::string, std::function<void(std::vector<double> &)>>       save_memory;
+    std::map<std::string, std::function<void(const std::vector<double> &)>> restore_memory;
 
     const StoppingRules &rules;
     RelaxationResult    &result;

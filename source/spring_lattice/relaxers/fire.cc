@@ -48,16 +48,18 @@ namespace topofem::spring_lattice
         RelaxationMonitor   monitor(rules, result);
         const std::size_t   n = x.size();
         std::vector<double> g, v(n, 0.);
-        double              e = f.value_and_gradient(x, g);
-        f.remove_rigid_motion(x, g);
-        unsigned int evals = 1;
-        if (monitor.record(0, e, g, 0., evals, x))
-          return result;
         const double  alpha0 = 0.1, f_inc = 1.1, f_dec = 0.5, f_alpha = 0.99;
         const unsigned n_min = 5;
         double        dt = dt0, alpha = alpha0;
         unsigned int  since_restart = 0;
-        for (unsigned int k = 1;; ++k)
+        monitor.keep("velocity", v), monitor.keep("time step", dt), monitor.keep("alpha", alpha);
+        monitor.keep("steps since restart", since_restart);
+        double       e     = 0.;
+        unsigned int evals = 0;
+        const unsigned int next = monitor.begin(f, x, e, g, evals);
+        if (next == 0)
+          return result;
+        for (unsigned int k = next;; ++k)
           {
             // Semi-implicit Euler: v += dt F, then the FIRE mixing, then x += dt v.
             double power = 0., v2 = 0., f2 = 0.;

@@ -42,13 +42,14 @@ namespace topofem::spring_lattice
         RelaxationResult  result;
         RelaxationMonitor monitor(rules, result);
         std::vector<double> g, trial(x.size()), g_trial;
-        double              e     = f.value_and_gradient(x, g);
-        unsigned int        evals = 1;
-        f.remove_rigid_motion(x, g);
-        double alpha = initial_step;
-        if (monitor.record(0, e, g, 0., evals, x))
+        double              alpha = initial_step;
+        monitor.keep("step", alpha);
+        double       e     = 0.;
+        unsigned int evals = 0;
+        const unsigned int next = monitor.begin(f, x, e, g, evals);
+        if (next == 0)
           return result;
-        for (unsigned int k = 1;; ++k)
+        for (unsigned int k = next;; ++k)
           {
             double g2 = 0.;
             for (double v : g)

@@ -63,10 +63,11 @@ namespace topofem::spring_lattice
         RelaxationResult    result;
         RelaxationMonitor   monitor(rules, result);
         std::vector<double> g, v(n, 0.), r(n), p(n), q(n), u(3 * m);
-        double              e = f.value_and_gradient(x, g);
-        f.remove_rigid_motion(x, g);
-        unsigned int evals = 1;
-        if (monitor.record(0, e, g, 0., evals, x))
+        monitor.keep("velocity", v); // the warm start of the next solve
+        double             e     = 0.;
+        unsigned int       evals = 0;
+        const unsigned int next  = monitor.begin(f, x, e, g, evals);
+        if (next == 0)
           return result;
         // y = (gamma 1 + eta B^T B) z with the spring directions u.
         const auto apply = [&](const std::vector<double> &z, std::vector<double> &y) {
@@ -87,7 +88,7 @@ namespace topofem::spring_lattice
             s += a[i] * b[i];
           return s;
         };
-        for (unsigned int k = 1;; ++k)
+        for (unsigned int k = next;; ++k)
           {
             for (std::size_t s = 0; s < m; ++s)
               {

@@ -54,18 +54,20 @@ namespace topofem::spring_lattice
         RelaxationMonitor   monitor(rules, result);
         const std::size_t   n = x.size();
         std::vector<double> g, d(n), trial(n), g_trial;
-        double              e = f.value_and_gradient(x, g);
-        f.remove_rigid_motion(x, g);
-        unsigned int evals = 1;
-        if (monitor.record(0, e, g, 0., evals, x))
-          return result;
         // Ring buffer of the last `memory` pairs; slot (first + m) % memory is
         // the m-th oldest. Buffers are reused, so no allocation per iteration.
         std::vector<std::vector<double>> S(memory), Y(memory);
         std::vector<double>              rho(memory), alpha_k(memory);
         unsigned int                     first = 0, count = 0;
-        const auto slot = [&](unsigned int m) { return (first + m) % memory; };
-        for (unsigned int k = 1;; ++k)
+        monitor.keep("s", S), monitor.keep("y", Y), monitor.keep("rho", rho);
+        monitor.keep("first", first), monitor.keep("count", count);
+        const auto   slot  = [&](unsigned int m) { return (first + m) % memory; };
+        double       e     = 0.;
+        unsigned int evals = 0;
+        const unsigned int next = monitor.begin(f, x, e, g, evals);
+        if (next == 0)
+          return result;
+        for (unsigned int k = next;; ++k)
           {
             // Two-loop recursion: d = -H g.
             d = g;

@@ -56,13 +56,13 @@ namespace topofem::spring_lattice
         RelaxationResult    result;
         RelaxationMonitor   monitor(rules, result);
         std::vector<double> g;
-        double              e = f.value_and_gradient(x, g);
-        f.remove_rigid_motion(x, g);
-        unsigned int evals = 1;
-        if (monitor.record(0, e, g, 0., evals, x))
+        double              e     = 0.;
+        unsigned int        evals = 0;
+        const unsigned int  next  = monitor.begin(f, x, e, g, evals);
+        if (next == 0)
           return result;
         const double h = dt / gamma;
-        for (unsigned int k = 1;; ++k)
+        for (unsigned int k = next;; ++k)
           {
             double mean_step = 0., step2 = 0.;
             for (std::size_t i = 0; i + 2 < x.size(); i += 3)
@@ -77,14 +77,9 @@ namespace topofem::spring_lattice
             e = f.value_and_gradient(x, g);
             f.remove_rigid_motion(x, g);
             ++evals;
-            if (monitor.record(k, e, g, std::sqrt(step2), evals, x))
+            if (monitor.record(k, e, g, std::sqrt(step2), evals, x,
+                               mean_step <= mean_step_stop ? "mean displacement per step below tolerance" : nullptr))
               return result;
-            if (mean_step <= mean_step_stop)
-              {
-                result.converged = true;
-                result.reason    = "mean displacement per step below tolerance";
-                return result;
-              }
           }
       }
 
