@@ -125,8 +125,11 @@ namespace topofem
           {
             data->particles = std::make_shared<compare::ParticleData>(compare::read_meshfree(data->file));
             const compare::ParticleData &p = *data->particles;
-            if (p.size() == 0)
-              throw compare::DataError(data->file.string() + ": the file has no points");
+            // Moving least squares (bind) needs 3 (dim + 1) (dim + 2) / 2 neighbours; found by
+            // benchmarks/fuzz: fewer escaped bind() as a DataError when the run had started.
+            if (const std::size_t needed = 3 * (dim + 1) * (dim + 2) / 2; p.size() < needed)
+              throw compare::DataError(data->file.string() + ": " + std::to_string(p.size()) +
+                                       " particles; moving least squares needs at least " + std::to_string(needed));
             data->field = choose_field(p.fields, field, data->file.string());
             check_components<dim>(p.field(data->field), data->file.string() + ": the field '" + data->field + "'");
             // Planar data for a 3D scene, or spatial data for a 2D scene, are refused.
@@ -216,7 +219,14 @@ namespace topofem
             << "], which is not periodic there: the data would be extrapolated";
           throw InputError(data->entry, s.str());
         }
-    return std::make_shared<compare::MeshfreeFunction<dim>>(p, data->field, dim, box, periodic);
+    try
+      {
+        return std::make_shared<compare::MeshfreeFunction<dim>>(p, data->field, dim, box, periodic);
+      }
+    catch (const compare::DataError &e)
+      {
+        throw InputError(data->entry, e.what());
+      }
   }
 
   template class PolarityFile<2>;

@@ -41,7 +41,11 @@ namespace topofem::compare
           a[(*at)[1]] = (*at)[2];
         if (!a.count("timestep") || !a.count("file"))
           throw DataError(file.string() + ": a <DataSet> without timestep or file");
-        frames.emplace_back(std::stod(a["timestep"]), file.parent_path() / a["file"]);
+        // Not std::stod: it throws std::invalid_argument on timestep="x" (tests/core/fuzz_regressions).
+        const auto t = internal::finite_number(a["timestep"]);
+        if (!t)
+          throw DataError(file.string() + ": a <DataSet> with timestep=\"" + a["timestep"] + "\", not a finite number");
+        frames.emplace_back(*t, file.parent_path() / a["file"]);
       }
     if (frames.empty())
       throw DataError(file.string() + ": no <DataSet> frames (not a .pvd time series?)");
@@ -125,6 +129,7 @@ namespace topofem::compare
                       std::to_string(share.count) + " does not exist");
 
     // A share of a parallel record's pieces, if there are enough of them.
+    internal::check_vtk_xml_files(frame_file, ext == ".pvtu");
     const std::vector<std::filesystem::path> pieces =
       ext == ".pvtu" ? internal::piece_sources(internal::read_text(frame_file), frame_file.parent_path())
                      : std::vector<std::filesystem::path>();

@@ -64,7 +64,7 @@ namespace topofem::compare
     // pieces only, and VTK 9.1 does not pass a summary file's FieldData on:
     // so the time is also looked up in the XML text.
     std::optional<double>
-    time_from_xml(const std::filesystem::path &file)
+    time_from_xml(const std::filesystem::path &file, const bool follow_pieces = true)
     {
       static const std::regex time(
         R"re(<DataArray[^>]*Name="(TimeValue|TIME)"[^>]*format="ascii"[^>]*>\s*([-+0-9.eE]+))re",
@@ -72,11 +72,18 @@ namespace topofem::compare
       std::smatch m;
       const std::string s = internal::read_text(file).substr(0, 65536);
       if (std::regex_search(s, m, time))
-        return std::stod(m[2]);
-      // A parallel record without the time: its first piece may have it.
-      if (const auto pieces = internal::piece_sources(s, file.parent_path()); !pieces.empty())
+        {
+          // The pattern admits "e", "+-" and 1e999, on which std::stod would throw.
+          if (const auto t = internal::finite_number(m[2]))
+            return t;
+          throw DataError(file.string() + ": the " + std::string(m[1]) + " value '" + std::string(m[2]) +
+                          "' is not a finite number");
+        }
+      // A parallel record without the time: its first piece may have it (one level only: pieces
+      // that name each other as pieces would recurse without end).
+      if (const auto pieces = internal::piece_sources(s, file.parent_path()); follow_pieces && !pieces.empty())
         if (const auto &first = pieces.front(); first != file && std::ifstream(first))
-          return time_from_xml(first);
+          return time_from_xml(first, false);
       return std::nullopt;
     }
 
@@ -99,6 +106,7 @@ namespace topofem::compare
       reader = vtkSmartPointer<vtkXMLUnstructuredGridReader>::New();
     else
       throw DataError(file.string() + ": a VTK XML point set ends in .vtp, .pvtp, .vtu or .pvtu");
+    internal::check_vtk_xml_files(file, ext == ".pvtp" || ext == ".pvtu");
     reader->SetFileName(file.c_str());
     reader->Update();
     vtkPointSet *poly = vtkPointSet::SafeDownCast(reader->GetOutputDataObject(0));
@@ -194,6 +202,9 @@ namespace topofem::compare
           }
         std::smatch m;
         const std::string base = std::regex_match(h, m, indices) ? std::string(m[1]) : h;
+        if (base.empty()) // "[0]", "_[1]": components of no field (found by benchmarks/fuzz)
+          throw DataError(file.string() + ":1: column " + std::to_string(c + 1) + " ('" + h +
+                          "') has component indices but no field name");
         column_field[c]        = {base, n_components[base]++};
       }
     if (position[0] < 0 || position[1] < 0)
@@ -287,6 +298,10 @@ namespace topofem::compare
         const auto        line = 1 + std::count(s.begin(), s.begin() + at, '\n');
         throw DataError(file.string() + ":" + std::to_string(line) + ": not valid JSON (" + e.what() + ")");
       }
+    catch (const nlohmann::json::exception &e) // found by benchmarks/fuzz: out_of_range on 1e393994613
+      {
+        throw DataError(file.string() + ": not a readable JSON frame (" + e.what() + ")");
+      }
     for (const char *key : {"vertex_pos_a", "cell_vertex_ids"})
       if (!frame.contains(key))
         throw DataError(file.string() + ": no '" + std::string(key) +
@@ -333,6 +348,8 @@ namespace topofem::compare
     for (const char *key : {"Num_cells", "Num_vertices"})
       if (frame.contains(key))
         {
+          if (!frame[key].is_number_unsigned()) // get<> would throw json's type_error
+            throw DataError(file.string() + ": " + key + " = " + frame[key].dump() + " is not a count");
           const std::size_t expected = frame[key].get<std::size_t>();
           const std::size_t found    = key[4] == 'c' ? data.polygons.size() : data.points.size();
           if (expected != found)

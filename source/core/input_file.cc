@@ -1,6 +1,10 @@
 #include <topofem/core/input_error.h>
 #include <topofem/core/input_file.h>
 
+#include <cctype>
+#include <fstream>
+#include <sstream>
+
 namespace topofem
 {
   std::filesystem::path
@@ -40,5 +44,34 @@ namespace topofem
   {
     std::error_code error;
     return std::filesystem::is_regular_file(path, error);
+  }
+
+  std::string
+  ply_header_problem(const std::filesystem::path &file)
+  {
+    std::string extension = file.extension().string();
+    for (char &c : extension)
+      c = std::tolower(static_cast<unsigned char>(c));
+    if (extension != ".ply")
+      return "";
+    std::ifstream in(file, std::ios::binary);
+    bool          element = false;
+    unsigned int  number  = 0;
+    // As CGAL reads the header: the first word of each line after the first two.
+    for (std::string line, word; std::getline(in, line);)
+      {
+        std::istringstream words(line);
+        if (++number <= 2 || !(words >> word))
+          continue;
+        std::string type;
+        std::size_t count;
+        if (word == "end_header")
+          break;
+        if (word == "element" && words >> type >> count)
+          element = true;
+        else if (word == "property" && !element)
+          return file.string() + ":" + std::to_string(number) + ": a PLY 'property' before any 'element' line";
+      }
+    return "";
   }
 } // namespace topofem

@@ -2,6 +2,8 @@
 // 4.1): the 3-node triangles (element type 2) and the nodes they use.
 #include <topofem/spring_lattice/lattice_source.h>
 
+#include <array>
+#include <cmath>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -11,81 +13,123 @@ namespace topofem::spring_lattice
 {
   namespace
   {
-    [[noreturn]] void
-    bad(const std::filesystem::path &file, const std::string &what)
+    // The file's lines with their numbers; every problem is a std::runtime_error naming the file
+    // and line. (Before, kept in tests/core/fuzz_regressions/spring_lattice: std::stol threw
+    // std::invalid_argument, a negative count std::length_error, huge counts allocated without bound
+    // or looped past the end of the file, and a failed read left counts uninitialised.)
+    class Lines
     {
-      throw std::runtime_error("'" + file.string() + "' is not a readable gmsh ASCII mesh: " + what);
-    }
+    public:
+      explicit Lines(const std::filesystem::path &file)
+        : file(file)
+        , in(file)
+      {
+        if (!in)
+          throw std::runtime_error("cannot open '" + file.string() + "'");
+      }
 
-    std::string
-    next_line(std::istream &in)
-    {
-      std::string line;
-      while (std::getline(in, line))
-        if (line.find_first_not_of(" \t\r") != std::string::npos)
-          return line;
-      return "";
-    }
+      [[noreturn]] void
+      bad(const std::string &what) const
+      {
+        throw std::runtime_error("'" + file.string() + "' is not a readable gmsh ASCII mesh: line " +
+                                 std::to_string(number) + ": " + what);
+      }
+
+      // The next line (any), false at the end of the file.
+      bool
+      next_any(std::string &line)
+      {
+        if (!std::getline(in, line))
+          return false;
+        ++number;
+        return true;
+      }
+
+      // The next non-blank line; the end of the file is an error (`what` was expected).
+      std::istringstream
+      next(const std::string &what)
+      {
+        std::string line;
+        while (next_any(line))
+          if (line.find_first_not_of(" \t\r") != std::string::npos)
+            return std::istringstream(line);
+        ++number;
+        bad("the file ends where " + what + " was expected");
+      }
+
+      // n whole numbers from the next line (a count must be >= 0).
+      template <std::size_t n>
+      std::array<long, n>
+      numbers(const std::string &what, const bool counts = false)
+      {
+        std::istringstream  ss = next(what);
+        std::array<long, n> v{};
+        for (long &x : v)
+          if (!(ss >> x) || (counts && x < 0))
+            bad(what + " expected");
+        return v;
+      }
+
+    private:
+      std::filesystem::path file;
+      std::ifstream         in;
+      unsigned int          number = 0;
+    };
   } // namespace
 
   SampledSurface
   read_gmsh_surface(const std::filesystem::path &file, const double scale)
   {
-    std::ifstream in(file);
-    if (!in)
-      throw std::runtime_error("cannot open '" + file.string() + "'");
-    double                                    version = 0.;
-    std::map<long, Vec3>                      nodes;
-    std::vector<std::array<long, 3>>          triangles;
-    for (std::string line; std::getline(in, line);)
+    Lines                            lines(file);
+    double                           version = 0.;
+    std::map<long, Vec3>             nodes;
+    std::vector<std::array<long, 3>> triangles;
+    auto node = [&](const long id, std::istringstream ss) {
+      Vec3 x;
+      if (!(ss >> x[0] >> x[1] >> x[2]) || !std::isfinite(x.norm()))
+        lines.bad("three finite node coordinates expected");
+      nodes[id] = scale * x;
+    };
+    for (std::string line; lines.next_any(line);)
       {
         if (line.rfind("$MeshFormat", 0) == 0)
           {
-            std::istringstream ss(next_line(in));
+            std::istringstream ss = lines.next("the format version");
             int                binary = 0;
-            ss >> version >> binary;
+            if (!(ss >> version >> binary))
+              lines.bad("'version file-type data-size' expected");
             if (binary != 0)
-              bad(file, "binary files are not supported");
+              lines.bad("binary files are not supported");
             if (version < 2 || version >= 5)
-              bad(file, "format version " + std::to_string(version));
+              lines.bad("format version " + std::to_string(version) + " (2.2 and 4.1 are read)");
           }
+        else if (line.rfind("$Nodes", 0) == 0 && version == 0.)
+          lines.bad("$Nodes before $MeshFormat");
         else if (line.rfind("$Nodes", 0) == 0)
           {
             if (version < 4)
               {
-                const long n = std::stol(next_line(in));
+                const long n = lines.numbers<1>("the number of nodes", true)[0];
                 for (long k = 0; k < n; ++k)
                   {
-                    std::istringstream ss(next_line(in));
+                    std::istringstream ss = lines.next("a node");
                     long               id;
-                    Vec3               x;
-                    if (!(ss >> id >> x[0] >> x[1] >> x[2]))
-                      bad(file, "bad node line");
-                    nodes[id] = scale * x;
+                    if (!(ss >> id))
+                      lines.bad("'id x y z' expected");
+                    node(id, std::move(ss));
                   }
               }
             else
               {
-                std::istringstream head(next_line(in));
-                long               blocks, n;
-                head >> blocks >> n;
+                const long blocks = lines.numbers<4>("'numEntityBlocks numNodes minTag maxTag'", true)[0];
                 for (long b = 0; b < blocks; ++b)
                   {
-                    std::istringstream bh(next_line(in));
-                    int                dim, tag, parametric;
-                    long               count;
-                    bh >> dim >> tag >> parametric >> count;
-                    std::vector<long> ids(count);
-                    for (long &id : ids)
-                      id = std::stol(next_line(in));
+                    const long        count = lines.numbers<4>("'entityDim entityTag parametric numNodesInBlock'", true)[3];
+                    std::vector<long> ids;
+                    for (long k = 0; k < count; ++k)
+                      ids.push_back(lines.numbers<1>("a node tag")[0]);
                     for (long id : ids)
-                      {
-                        std::istringstream ss(next_line(in));
-                        Vec3               x;
-                        if (!(ss >> x[0] >> x[1] >> x[2]))
-                          bad(file, "bad node coordinates");
-                        nodes[id] = scale * x;
-                      }
+                      node(id, lines.next("node coordinates"));
                   }
               }
           }
@@ -93,45 +137,42 @@ namespace topofem::spring_lattice
           {
             if (version < 4)
               {
-                const long n = std::stol(next_line(in));
+                const long n = lines.numbers<1>("the number of elements", true)[0];
                 for (long k = 0; k < n; ++k)
                   {
-                    std::istringstream ss(next_line(in));
+                    std::istringstream ss = lines.next("an element");
                     long               id;
                     int                type, ntags;
-                    ss >> id >> type >> ntags;
-                    for (int t = 0; t < ntags; ++t)
-                      ss >> id;
+                    if (!(ss >> id >> type >> ntags) || ntags < 0)
+                      lines.bad("'id type number-of-tags ...' expected");
+                    for (int t = 0; t < ntags && ss >> id; ++t)
+                      ;
                     if (type == 2)
                       {
                         std::array<long, 3> v;
                         if (!(ss >> v[0] >> v[1] >> v[2]))
-                          bad(file, "bad triangle");
+                          lines.bad("bad triangle");
                         triangles.push_back(v);
                       }
                   }
               }
             else
               {
-                std::istringstream head(next_line(in));
-                long               blocks, n;
-                head >> blocks >> n;
+                const long blocks = lines.numbers<4>("'numEntityBlocks numElements minTag maxTag'", true)[0];
                 for (long b = 0; b < blocks; ++b)
                   {
-                    std::istringstream bh(next_line(in));
-                    int                dim, tag, type;
-                    long               count;
-                    bh >> dim >> tag >> type >> count;
-                    for (long k = 0; k < count; ++k)
+                    const auto head = lines.numbers<4>("'entityDim entityTag elementType numElementsInBlock'", true);
+                    for (long k = 0; k < head[3]; ++k)
                       {
-                        std::istringstream ss(next_line(in));
-                        long               id;
+                        std::istringstream  ss = lines.next("an element");
+                        long                id;
                         std::array<long, 3> v;
-                        ss >> id;
-                        if (type == 2)
+                        if (!(ss >> id))
+                          lines.bad("an element tag expected");
+                        if (head[2] == 2)
                           {
                             if (!(ss >> v[0] >> v[1] >> v[2]))
-                              bad(file, "bad triangle");
+                              lines.bad("bad triangle");
                             triangles.push_back(v);
                           }
                       }
@@ -139,8 +180,11 @@ namespace topofem::spring_lattice
               }
           }
       }
+    const auto bad = [&](const std::string &what) {
+      throw std::runtime_error("'" + file.string() + "' is not a readable gmsh ASCII mesh: " + what);
+    };
     if (triangles.empty())
-      bad(file, "no 3-node triangles (element type 2)");
+      bad("no 3-node triangles (element type 2)");
 
     SampledSurface       s;
     std::map<long, unsigned int> index;
@@ -151,7 +195,7 @@ namespace topofem::spring_lattice
           {
             const auto it = nodes.find(t[k]);
             if (it == nodes.end())
-              bad(file, "triangle with unknown node " + std::to_string(t[k]));
+              bad("triangle with unknown node " + std::to_string(t[k]));
             auto [pos, inserted] = index.emplace(t[k], s.points.size());
             if (inserted)
               {
@@ -168,6 +212,8 @@ namespace topofem::spring_lattice
       }
     for (unsigned int i = 0; i < s.points.size(); ++i)
       {
+        if (s.normals[i].norm() == 0.) // its triangles have no area: no normal (was NaN)
+          bad("node " + std::to_string(i) + " lies on degenerate triangles only (zero area)");
         s.normals[i] /= s.normals[i].norm();
         s.arc_length.push_back(s.points[i].norm());
       }

@@ -1,4 +1,5 @@
 // Reading triangulated surfaces with CGAL (OFF, STL, OBJ, PLY).
+#include <topofem/core/input_file.h>
 #include <topofem/spring_lattice/lattice_source.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -17,6 +18,8 @@ namespace topofem::spring_lattice
     using Mesh   = CGAL::Surface_mesh<Kernel::Point_3>;
     if (file.extension() == ".msh")
       return read_gmsh_surface(file, scale);
+    if (const std::string problem = ply_header_problem(file); !problem.empty())
+      throw std::runtime_error(problem);
     Mesh mesh;
     if (!CGAL::Polygon_mesh_processing::IO::read_polygon_mesh(file.string(), mesh) || mesh.is_empty())
       throw std::runtime_error("cannot read a polygon surface from '" + file.string() + "'");

@@ -3,7 +3,10 @@
 #include <topofem/spring_lattice/lattice_source.h>
 #include <topofem/core/input_file.h>
 
+#include <cmath>
+#include <cstdlib>
 #include <fstream>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -11,29 +14,67 @@ namespace topofem::spring_lattice
 {
   namespace
   {
-    // Rows of a CSV file with a header line, as strings.
-    std::vector<std::vector<std::string>>
+    // Rows of a CSV file with a header line, as strings, with their file and line for messages.
+    struct Row
+    {
+      std::string              where; // "file:line"
+      std::vector<std::string> cells;
+
+      // Cell k as a number / a node index; std::runtime_error naming the file, line and column
+      // otherwise (std::stod and std::stoul threw std::invalid_argument; an empty file crashed:
+      // tests/core/fuzz_regressions/spring_lattice).
+      double
+      number(const std::size_t k) const
+      {
+        const std::string &c   = cells[k];
+        char              *end = nullptr;
+        const double       x   = std::strtod(c.c_str(), &end);
+        if (c.empty() || end != c.c_str() + c.size() || !std::isfinite(x))
+          throw std::runtime_error(where + ": column " + std::to_string(k + 1) + ": '" + c + "' is not a finite number");
+        return x;
+      }
+      unsigned int
+      index(const std::size_t k) const
+      {
+        const std::string &c   = cells[k];
+        char              *end = nullptr;
+        const long long    i   = std::strtoll(c.c_str(), &end, 10);
+        if (c.empty() || end != c.c_str() + c.size() || i < 0 || i > std::numeric_limits<int>::max())
+          throw std::runtime_error(where + ": column " + std::to_string(k + 1) + ": '" + c +
+                                   "' is not an index (0, 1, 2, ...)");
+        return i;
+      }
+    };
+
+    std::vector<Row>
     read_csv(const std::filesystem::path &file, const std::size_t min_columns)
     {
       std::ifstream in(file);
       if (!in)
         throw std::runtime_error("cannot open '" + file.string() + "'");
-      std::vector<std::vector<std::string>> rows;
-      std::string                           line;
+      std::vector<Row> rows;
+      std::string      line;
       std::getline(in, line); // header
       for (unsigned int number = 2; std::getline(in, line); ++number)
         {
-          if (line.empty() || line == "\r")
+          if (!line.empty() && line.back() == '\r')
+            line.pop_back();
+          if (line.empty())
             continue;
-          std::vector<std::string> cells;
-          std::stringstream        ss(line);
+          Row row{file.string() + ":" + std::to_string(number), {}};
+          std::stringstream ss(line);
           for (std::string c; std::getline(ss, c, ',');)
-            cells.push_back(c);
-          if (cells.size() < min_columns)
-            throw std::runtime_error(file.string() + ":" + std::to_string(number) + ": expected " +
-                                     std::to_string(min_columns) + " columns");
-          rows.push_back(std::move(cells));
+            {
+              c.erase(0, c.find_first_not_of(" \t"));
+              c.erase(c.find_last_not_of(" \t") + 1);
+              row.cells.push_back(c);
+            }
+          if (row.cells.size() < min_columns)
+            throw std::runtime_error(row.where + ": expected " + std::to_string(min_columns) + " columns");
+          rows.push_back(std::move(row));
         }
+      if (rows.empty())
+        throw std::runtime_error(file.string() + ": no rows after the header line");
       return rows;
     }
 
@@ -94,11 +135,10 @@ namespace topofem::spring_lattice
     Lattice    lattice;
     for (std::size_t k = 0; k < nodes.size(); ++k)
       {
-        if (std::stoul(nodes[k][0]) != k)
-          throw std::runtime_error("nodes_initial.csv: IDs must be 0, 1, 2, ... in order");
-        lattice.reference.push_back(
-          Vec3{{std::stod(nodes[k][1]), std::stod(nodes[k][2]), std::stod(nodes[k][3])}});
-        lattice.layer.push_back(std::stoul(nodes[k][4]));
+        if (nodes[k].index(0) != k)
+          throw std::runtime_error(nodes[k].where + ": IDs must be 0, 1, 2, ... in order");
+        lattice.reference.push_back(Vec3{{nodes[k].number(1), nodes[k].number(2), nodes[k].number(3)}});
+        lattice.layer.push_back(nodes[k].index(4));
         lattice.normal.push_back(Vec3{{0., 0., 1.}});
       }
     // Layers: bottom nodes first, then the top ones in the same order.
@@ -107,7 +147,8 @@ namespace topofem::spring_lattice
     lattice.n_surface    = lattice.n_layers == 2 ? n / 2 : n;
     for (unsigned int i = 0; i < n; ++i)
       if (lattice.layer[i] != (i < lattice.n_surface ? 0u : 1u))
-        throw std::runtime_error("nodes_initial.csv: expected the bottom layer first");
+        throw std::runtime_error(nodes[i].where + ": expected the bottom layer (layer 0) first, then as many top "
+                                 "nodes (layer 1)");
     for (unsigned int i = 0; i < n; ++i)
       {
         const Vec3 &x = lattice.reference[i];
@@ -119,16 +160,19 @@ namespace topofem::spring_lattice
     for (const auto &row : springs)
       {
         Spring s;
-        s.i           = std::stoul(row[0]);
-        s.j           = std::stoul(row[1]);
-        s.stiffness   = std::stod(row[2]);
-        s.rest_length = std::stod(row[3]);
-        const std::string &t = row[5];
+        s.i           = row.index(0);
+        s.j           = row.index(1);
+        s.stiffness   = row.number(2);
+        s.rest_length = row.number(3);
+        const std::string &t = row.cells[5];
         s.type = t.rfind("inplane", 0) == 0 ? SpringType::in_plane :
                  t.rfind("edge", 0) == 0    ? SpringType::vertical :
                                               SpringType::diagonal;
         if (s.i >= n || s.j >= n)
-          throw std::runtime_error("springs.csv: node index out of range");
+          throw std::runtime_error(row.where + ": node index out of range (the lattice has " + std::to_string(n) +
+                                   " nodes)");
+        if (s.i == s.j)
+          throw std::runtime_error(row.where + ": a spring joins node " + std::to_string(s.i) + " to itself");
         lattice.springs.push_back(s);
       }
     // The triangles of the bottom layer: in-plane triangles of mutual neighbours.
@@ -166,9 +210,9 @@ namespace topofem::spring_lattice
       forces->clear();
     for (const auto &r : rows)
       {
-        x.push_back(Vec3{{std::stod(r[1]), std::stod(r[2]), std::stod(r[3])}});
+        x.push_back(Vec3{{r.number(1), r.number(2), r.number(3)}});
         if (forces)
-          forces->push_back(Vec3{{std::stod(r[4]), std::stod(r[5]), std::stod(r[6])}});
+          forces->push_back(Vec3{{r.number(4), r.number(5), r.number(6)}});
       }
     return x;
   }

@@ -29,7 +29,9 @@ namespace topofem::vertex_model
         const int n = type == 2 ? 3 : (type == 3 ? 4 : 0);
         std::vector<long> e(n);
         for (long &v : e)
-          line >> v;
+          if (!(line >> v))
+            throw std::runtime_error(where + "an element of type " + std::to_string(type) + " needs " +
+                                     std::to_string(n) + " node tags");
         if (n > 0)
           elements.push_back(e);
       };
@@ -37,6 +39,8 @@ namespace topofem::vertex_model
       auto block_count = [&]() {
         long blocks = 0, n = 0, lo = 0, hi = 0;
         in >> blocks >> n >> lo >> hi;
+        if (!in || blocks < 0)
+          throw std::runtime_error(where + "'numEntityBlocks numItems minTag maxTag' expected");
         return blocks;
       };
       while (in >> section)
@@ -57,11 +61,12 @@ namespace topofem::vertex_model
               for (long b = 0; b < blocks; ++b)
                 {
                   long dim, tag, parametric, count, lo;
-                  in >> dim >> tag >> parametric >> count;
-                  std::vector<long> tags(count);
-                  for (long &t : tags)
-                    in >> t;
-                  for (long i = 0; i < count; ++i)
+                  if (!(in >> dim >> tag >> parametric >> count) || count < 0)
+                    throw std::runtime_error(where + "'entityDim entityTag parametric numNodesInBlock' expected in $Nodes");
+                  std::vector<long> tags;
+                  for (long i = 0, t; i < count && in >> t; ++i)
+                    tags.push_back(t);
+                  for (long i = 0; i < count && in; ++i)
                     {
                       Vec3 x;
                       in >> x.x >> x.y >> x.z;
@@ -75,7 +80,7 @@ namespace topofem::vertex_model
             {
               long n = 0;
               in >> n;
-              for (long i = 0; i < n; ++i)
+              for (long i = 0; i < n && in; ++i)
                 {
                   long id;
                   Vec3 x;
@@ -89,7 +94,8 @@ namespace topofem::vertex_model
               for (long b = 0; b < blocks; ++b)
                 {
                   long dim, tag, type, count;
-                  in >> dim >> tag >> type >> count;
+                  if (!(in >> dim >> tag >> type >> count))
+                    throw std::runtime_error(where + "'entityDim entityTag elementType numElementsInBlock' expected in $Elements");
                   std::string line;
                   std::getline(in, line);
                   for (long i = 0; i < count && std::getline(in, line); ++i)
@@ -113,8 +119,8 @@ namespace topofem::vertex_model
                   long               id, tags;
                   int                type;
                   l >> id >> type >> tags;
-                  for (long k = 0, t; k < tags; ++k)
-                    l >> t;
+                  for (long k = 0, t; k < tags && l >> t; ++k)
+                    ;
                   element(type, l);
                 }
             }
@@ -155,6 +161,8 @@ namespace topofem::vertex_model
     Mesh mesh;
     if (file.extension() == ".msh")
       mesh = read_gmsh(file);
+    else if (const std::string problem = ply_header_problem(file); !problem.empty())
+      throw std::runtime_error(problem);
     else if (!CGAL::IO::read_polygon_mesh(file.string(), mesh) || mesh.is_empty())
       throw std::runtime_error("cannot read '" + file.string() +
                                "' as a polygon mesh (formats: OFF, OBJ, PLY, STL, VTP, GOCAD; gmsh .msh)");

@@ -79,8 +79,11 @@ namespace topofem::vertex_model
       if (!(s >> n_cells) || n_cells < 4)
         fail("a number of cells (>= 4)");
     }
+    if (!(merge_tolerance > 0))
+      throw std::runtime_error("the merge tolerance must be > 0 (it is " + std::to_string(merge_tolerance) + ")");
     PointMerger                            merger(merge_tolerance);
-    std::vector<std::vector<unsigned int>> cells(n_cells);
+    // Not allocated up front: the count is the file's word (found by benchmarks/fuzz: 10^15 cells).
+    std::vector<std::vector<unsigned int>> cells;
     for (long c = 0; c < n_cells; ++c)
       {
         next_line("the vertex count of cell " + std::to_string(c));
@@ -96,6 +99,9 @@ namespace topofem::vertex_model
             Vec3               p;
             if (!(v >> p.x >> p.y >> p.z))
               fail("three coordinates 'x y z'");
+            // The merger's grid index is a long (found by benchmarks/fuzz: 1e10 overflowed it).
+            if (std::max({std::abs(p.x), std::abs(p.y), std::abs(p.z)}) / merge_tolerance > 1e15)
+              fail("coordinates below 1e15 merge tolerances (" + std::to_string(1e15 * merge_tolerance) + ")");
             corners.push_back(p);
           }
         // Orient counter-clockwise about the outward direction of the centre.
@@ -107,8 +113,9 @@ namespace topofem::vertex_model
           vector_area += cross(corners[i] - centre, corners[(i + 1) % n] - centre);
         if (dot(vector_area, centre) < 0)
           std::reverse(corners.begin(), corners.end());
+        cells.emplace_back();
         for (const Vec3 &p : corners)
-          cells[c].push_back(merger.index(p));
+          cells.back().push_back(merger.index(p));
       }
     // TopoSPAM reads the announced number of cells and ignores the rest (one
     // shipped file, thomson256.txt, has three stray lines at its end): so do

@@ -21,4 +21,10 @@ namespace topofem
   path_exists(const std::filesystem::path &path) noexcept;
   bool
   is_file(const std::filesystem::path &path) noexcept;
+
+  // For CGAL's readers of polygon meshes: "" if `file` is not a .ply file or its header is one
+  // CGAL 5.5 reads safely, else what is wrong, naming the file and line. (Its PLY reader indexes an
+  // empty list when a "property" line comes before every "element" line: found by benchmarks/fuzz.)
+  std::string
+  ply_header_problem(const std::filesystem::path &file);
 } // namespace topofem
