@@ -20,3 +20,11 @@ set_tests_properties(core_tutorial PROPERTIES TIMEOUT 600)
 # and the cause; solution.pvd indexes only complete frames.
 add_test(NAME core_disk_full COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/disk_full.sh $<TARGET_FILE:topofem>
                                      ${CMAKE_CURRENT_BINARY_DIR}/disk_full ${CMAKE_SOURCE_DIR})
+
+# The inputs benchmarks/fuzz found to crash, hang or escape a file reader (fuzz_regressions/):
+# each, named by a scene, is refused with exit code 1 and a message naming the scene's line and
+# entry and the data file; no signal, no sanitizer report, nothing written.
+add_test(NAME core_fuzz_regressions
+         COMMAND ${TOPOFEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_regressions.py $<TARGET_FILE:topofem>
+                 ${CMAKE_CURRENT_BINARY_DIR}/fuzz_regressions)
+set_tests_properties(core_fuzz_regressions PROPERTIES TIMEOUT 600)
