@@ -23,6 +23,11 @@ namespace topofem
                       "(z,) t separated by ';'.");
     prm.declare_entry("Free-slip boundaries", "", Patterns::Anything(),
                       "Comma-separated boundary ids with v.n = 0 and zero tangential traction.");
+    prm.declare_entry("Navier-slip boundaries", "", Patterns::Anything(),
+                      "Comma-separated boundary ids with v.n = 0 and the tangential traction "
+                      "-'Slip friction coefficient' v_t (Navier's slip law; slip length eta / friction).");
+    prm.declare_entry("Slip friction coefficient", "1", Patterns::Double(0),
+                      "beta of the Navier-slip boundaries: (sigma n)_t = -beta v_t (0: free slip).");
     prm.declare_entry("Traction boundaries", "", Patterns::Anything(),
                       "Comma-separated boundary ids with (sigma - p I) n = 'Traction'. Every "
                       "boundary not listed anywhere (and not periodic) is traction-free.");
@@ -53,6 +58,8 @@ namespace topofem
     read_ids("Prescribed velocity boundaries", prescribed);
     read_ids("Free-slip boundaries", free_slip);
     read_ids("Traction boundaries", traction);
+    read_ids("Navier-slip boundaries", navier_slip);
+    slip_friction = prm.get_double("Slip friction coefficient");
 
     const std::string velocity = first_components(prm.get("Prescribed velocity"), dim);
     // Checked with dim components; evaluated with a zero pressure component appended.
@@ -68,6 +75,16 @@ namespace topofem
       return t;
     };
     prm.leave_subsection();
+  }
+
+  template <int dim>
+  void
+  VelocityBoundaryConditions<dim>::refuse_navier_slip(const std::string &model) const
+  {
+    if (!navier_slip.empty())
+      throw InputError("Boundary conditions/Navier-slip boundaries",
+                       "the " + model + " does not support Navier slip yet (its energy balance lacks the wall "
+                       "friction's dissipation); use no-slip or free-slip boundaries, or the Stokes model");
   }
 
   void

@@ -140,6 +140,19 @@ namespace topofem
       }
     };
 
+    // Poiseuille flow with Navier slip on the walls, (sigma n)_t = -beta v_t with
+    // beta = eta = 1: u = (y(1-y) + 1, 0), p = -2x. At y = 0, eta u' = 1 = beta u;
+    // at y = 1, -eta u' = 1 = beta u. Exact in Q2/Q1.
+    class SlipPoiseuille : public Poiseuille<2>
+    {
+    public:
+      double
+      value(const Point<2> &x, const unsigned int c) const override
+      {
+        return Poiseuille<2>::value(x, c) + (c == 0 ? 1 : 0);
+      }
+    };
+
     // Plane Couette flow: u = (y, 0[, 0]), p = 0.
     template <int dim>
     class Couette : public ExactStokesSolution<dim>
@@ -330,6 +343,10 @@ TOPOFEM_REGISTER(ExactSolutionRegistry<2>, "stream function", "u = curl psi, psi
                  [] { return std::unique_ptr<ExactStokesSolution<2>>(new StreamFunction()); })
 TOPOFEM_REGISTER(ExactSolutionRegistry<2>, "Poiseuille", "u = (y(1-y), 0), p = -2x: plane Poiseuille flow, exact in Q2/Q1.",
                  [] { return std::unique_ptr<ExactStokesSolution<2>>(new Poiseuille<2>()); })
+TOPOFEM_REGISTER(ExactSolutionRegistry<2>, "Navier-slip Poiseuille",
+                 "u = (y(1-y) + 1, 0), p = -2x: plane Poiseuille flow with Navier slip on the walls y = 0, 1 "
+                 "(Slip friction coefficient = 1, Viscosity = 1), exact in Q2/Q1.",
+                 [] { return std::unique_ptr<ExactStokesSolution<2>>(new SlipPoiseuille()); })
 TOPOFEM_REGISTER(ExactSolutionRegistry<3>, "Poiseuille", "u = (y(1-y), 0, 0), p = -2x: plane Poiseuille flow, exact in Q2/Q1.",
                  [] { return std::unique_ptr<ExactStokesSolution<3>>(new Poiseuille<3>()); })
 TOPOFEM_REGISTER(ExactSolutionRegistry<2>, "Couette", "u = (y, 0), p = 0: plane Couette flow.",

@@ -152,14 +152,14 @@ namespace topofem
                                                    *boundary_conditions.prescribed_velocity,
                                                    constraints, velocity_mask);
       }
-    if (!boundary_conditions.free_slip.empty())
-      VectorTools::compute_no_normal_flux_constraints(dof_handler, 0, boundary_conditions.free_slip,
-                                                      constraints, mapping);
+    if (const auto ids = boundary_conditions.no_normal_flux(); !ids.empty())
+      VectorTools::compute_no_normal_flux_constraints(dof_handler, 0, ids, constraints, mapping);
 
     // The pressure is fixed only by traction (or natural) boundaries.
     std::set<types::boundary_id> constrained = boundary_conditions.no_slip;
     constrained.insert(boundary_conditions.prescribed.begin(), boundary_conditions.prescribed.end());
     constrained.insert(boundary_conditions.free_slip.begin(), boundary_conditions.free_slip.end());
+    constrained.insert(boundary_conditions.navier_slip.begin(), boundary_conditions.navier_slip.end());
     for (const PeriodicPair &pair : periodic_pairs)
       {
         constrained.insert(pair.boundary_1);
@@ -222,8 +222,14 @@ namespace topofem
           if (cell->at_boundary(f) && !periodic.count(cell->face(f)->boundary_id()))
             {
               const types::boundary_id id = cell->face(f)->boundary_id();
-              // Traction (and natural) boundaries leave translations free.
-              if (!boundary_conditions.free_slip.count(id))
+              // Traction (and natural) boundaries leave translations free; wall friction does not.
+              const bool navier_slip = boundary_conditions.navier_slip.count(id);
+              if (navier_slip && boundary_conditions.slip_friction > 0)
+                {
+                  std::fill(free.begin(), free.end(), 0.0);
+                  continue;
+                }
+              if (!boundary_conditions.free_slip.count(id) && !navier_slip)
                 {
                   if (boundary_conditions.no_slip.count(id) || boundary_conditions.prescribed.count(id))
                     std::fill(free.begin(), free.end(), 0.0);
@@ -537,6 +543,31 @@ namespace topofem
                         cell_preconditioner(j, i) = cell_preconditioner(i, j);
                     }
 
+          // Navier slip: + beta (P phi_i).(P phi_j) on the wall, P = I - n n.
+          if (matrix_too && boundary_conditions.slip_friction > 0 && !boundary_conditions.navier_slip.empty())
+            for (const unsigned int f : cell->face_indices())
+              if (cell->face(f)->at_boundary() &&
+                  boundary_conditions.navier_slip.count(cell->face(f)->boundary_id()))
+                {
+                  fe_face_values.reinit(cell, f);
+                  for (unsigned int q = 0; q < face_quadrature.size(); ++q)
+                    {
+                      const Tensor<1, dim> &n        = fe_face_values.normal_vector(q);
+                      const double          beta_JxW = boundary_conditions.slip_friction * fe_face_values.JxW(q);
+                      for (const unsigned int i : velocity_dofs)
+                        for (const unsigned int j : velocity_dofs)
+                          {
+                            const double phi_i = fe_face_values.shape_value(i, q), phi_j = fe_face_values.shape_value(j, q);
+                            // (P e_a).(P e_b) = delta_ab - n_a n_b for the components a, b of i, j.
+                            const double projection = (component[i] == component[j] ? 1.0 : 0.0) -
+                                                      n[component[i]] * n[component[j]];
+                            const double a = beta_JxW * projection * phi_i * phi_j;
+                            cell_matrix(i, j) += a;
+                            if (with_preconditioner_matrix)
+                              cell_preconditioner(i, j) += a;
+                          }
+                    }
+                }
           if (!boundary_conditions.traction.empty())
             for (const unsigned int f : cell->face_indices())
               if (cell->face(f)->at_boundary() &&

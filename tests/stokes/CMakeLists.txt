@@ -24,7 +24,7 @@ topofem_add_scene_test(stokes_pipe_poiseuille_gmsh ${S}/pipe_poiseuille_gmsh.prm
   CHECK sh -c "${CHECK_SH} 'u L2 rate' --min 2.8 --rows 1 && ${CHECK_SH} 'u H1 rate' --min 1.8 --rows 1 && ${CHECK_SH} 'p L2 error' --max 1e-9")
 
 # Flows in the discrete space: exact to round-off on every level.
-foreach(case poiseuille poiseuille_traction couette_3d periodic_free_slip cylinder_rotation_free_slip)
+foreach(case poiseuille poiseuille_traction poiseuille_navier_slip couette_3d periodic_free_slip cylinder_rotation_free_slip)
   topofem_add_scene_test(stokes_${case} ${S}/${case}.prm CHECK ${ROUND_OFF})
 endforeach()
 

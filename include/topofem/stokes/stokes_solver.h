@@ -42,6 +42,23 @@ namespace topofem
     parse_parameters(dealii::ParameterHandler &prm);
 
     std::set<dealii::types::boundary_id> no_slip, prescribed, free_slip, traction;
+    // Navier slip: v.n = 0 and tangential traction -slip_friction v_t.
+    std::set<dealii::types::boundary_id> navier_slip;
+    double                               slip_friction = 0;
+
+    // For models whose energy identities lack the wall friction's dissipation:
+    // InputError naming the entry if Navier-slip boundaries are listed.
+    void
+    refuse_navier_slip(const std::string &model) const;
+
+    // The boundaries with v.n = 0 (free slip and Navier slip).
+    std::set<dealii::types::boundary_id>
+    no_normal_flux() const
+    {
+      std::set<dealii::types::boundary_id> ids = free_slip;
+      ids.insert(navier_slip.begin(), navier_slip.end());
+      return ids;
+    }
     // dim + 1 components (the last, pressure, is ignored); time is the variable t.
     std::shared_ptr<dealii::Function<dim>> prescribed_velocity;
     // Traction t(x, n) on traction boundaries: (sigma - p I) n = t.
