@@ -26,6 +26,7 @@
 #include <topofem/active_nematic/nematic_defects.h>
 #include <topofem/active_nematic/parameters.h>
 #include <topofem/core/atomic_file.h>
+#include <topofem/core/checkpoint.h>
 #include <topofem/core/input_error.h>
 #include <topofem/core/progress.h>
 #include <topofem/core/run_context.h>
@@ -33,10 +34,12 @@
 #include <topofem/fem/field_output.h>
 #include <topofem/fem/postprocessors.h>
 #include <topofem/fem/refinement.h>
+#include <topofem/fem/serialized_vectors.h>
 #include <topofem/mesh/mesh.h>
 #include <topofem/stokes/stokes_solver.h>
 
 #include <cmath>
+#include <fstream>
 #include <iomanip>
 #include <limits>
 #include <optional>
@@ -216,6 +219,28 @@ namespace topofem
     report_startup(std::ostream &log) const;
     std::array<double, 2>
     periods() const;
+
+    // The loop variables of run() that a checkpoint keeps.
+    struct RunState
+    {
+      unsigned int step = 0, history = 0, rejected = 0; // history: accepted steps since the start
+      double       time = 0, dt = 0, dt_1 = 0, dt_2 = 0;
+      double       previous_energy = 0, previous_rate = 0, next_output = 0;
+      double       wall_time     = 0;     // of the run up to the checkpoint
+      bool         adapted       = false; // the mesh was adapted after the last step
+      bool         adapt_pending = false; // the last step skipped a due mesh adaptation (the run's last)
+      std::vector<NematicDefectPoint> last_defects;
+      std::ostringstream              defect_table; // defects.csv so far
+    };
+    // Triangulation with q^n, q^(n-1), q^(n-2) and the flow, the scalars (17
+    // digits), the defect tracker, the statistics table and the output index,
+    // into <output>/checkpoint-<step>/, published atomically as <output>/checkpoint.
+    void
+    write_checkpoint(RunContext &context, const RunState &run, const std::vector<const Vector *> &states);
+    // The reverse, onto the coarse mesh; sets up the spaces. `flow`: the flow saved (if any).
+    void
+    read_checkpoint(const std::filesystem::path &directory, RunContext &context, RunState &run,
+                    const std::vector<Vector *> &states, std::optional<TrilinosWrappers::MPI::BlockVector> &flow);
     // The cell quadrature shared by Q and the flow.
     QGauss<dim>
     cell_quadrature() const
@@ -249,6 +274,8 @@ namespace topofem
     Vector order_ghosted, molecular_field;
     bool   stokes_matrix_assembled = false;
     double assembled_polymer_viscosity = 0; // b eta_p in the assembled Stokes matrix
+    // The checkpoint this run continues from (Resume), if any.
+    std::optional<std::filesystem::path> resume_from;
   };
 
 
@@ -292,6 +319,15 @@ namespace topofem
     backflow_stabilisation = prm.time.backflow_stabilisation >= 0 ? prm.time.backflow_stabilisation
                              : !prm.physics.flow                   ? 0.
                                                                    : std::pow(std::abs(prm.physics.xi) + S_max, 2) / (2 * prm.physics.eta * prm.physics.Gamma);
+
+    // What a restart may change: the end, the step budget, output,
+    // postprocessors and the checkpoint settings; nothing that alters the state.
+    prm.fingerprint = parameter_fingerprint(
+      handler, {"Model", "Dimension", "Mesh/", "Boundary conditions/", "Active nematic/"},
+      {"Active nematic/Time stepping/End time", "Active nematic/Time stepping/Maximum steps", "Active nematic/Output/",
+       "Active nematic/Postprocessors/", "Active nematic/Checkpoint/"});
+    resume_from = checkpoint::resume_point(handler.get("Output directory"), prm.checkpoint.resume, prm.fingerprint,
+                                           "Active nematic/Checkpoint/Resume", active_nematic_restart_may_change);
   }
 
 
@@ -984,13 +1020,98 @@ namespace topofem
 
   template <int dim>
   void
+  ActiveNematicModel<dim>::write_checkpoint(RunContext &context, const RunState &run,
+                                            const std::vector<const Vector *> &states)
+  {
+    const auto directory = checkpoint::write(context.output_directory(), run.step, communicator,
+                                             [&](const std::filesystem::path &directory) {
+      // The FE vectors: q^n, q^(n-1), q^(n-2) (zero before they exist), then the flow.
+      SerializedVectors<dim, Vector> order_vectors(*dof_handler);
+      order_vectors.prepare(states, [&] { return Vector(owned_dofs, relevant_dofs, communicator); });
+      using BlockVector = TrilinosWrappers::MPI::BlockVector;
+      std::optional<SerializedVectors<dim, BlockVector>> flow_vectors;
+      if (stokes)
+        {
+          flow_vectors.emplace(stokes->get_dof_handler());
+          flow_vectors->prepare({&stokes->solution()}, [&] {
+            return BlockVector(stokes->owned_partitioning(), stokes->relevant_partitioning(), communicator);
+          });
+        }
+      triangulation->save((directory / "mesh").string());
+      if (!context.is_root())
+        return;
+      checkpoint::verify_triangulation_data(directory / "mesh", triangulation->n_global_active_cells());
+      write_file_atomically(directory / "state.txt", [&](std::ostream &out) {
+        out << std::setprecision(17) << run.step << ' ' << run.history << ' ' << run.rejected << ' ' << run.time << ' '
+            << run.dt << ' ' << run.dt_1 << ' ' << run.dt_2 << ' ' << run.previous_energy << ' ' << run.previous_rate
+            << ' ' << run.next_output << ' ' << run.wall_time << ' ' << run.adapted << ' ' << run.adapt_pending << '\n'
+            << run.last_defects.size() << '\n';
+        for (const NematicDefectPoint &d : run.last_defects)
+          out << d.x << ' ' << d.y << ' ' << d.charge << ' ' << d.vx << ' ' << d.vy << '\n';
+      });
+      write_file_atomically(directory / "defects.csv", [&](std::ostream &out) { out << run.defect_table.str(); });
+      write_file_atomically(directory / "statistics.txt", [&](std::ostream &out) { context.statistics().save(out); });
+      write_file_atomically(directory / "output.txt", [&](std::ostream &out) { field_output.save(out); });
+      write_fingerprint(directory / "parameters.txt", prm.fingerprint);
+    });
+    context.log() << "  checkpoint at t = " << run.time << ", step " << run.step << ": " << directory.string()
+                  << std::endl;
+  }
+
+
+  template <int dim>
+  void
+  ActiveNematicModel<dim>::read_checkpoint(const std::filesystem::path &directory, RunContext &context, RunState &run,
+                                           const std::vector<Vector *> &states,
+                                           std::optional<TrilinosWrappers::MPI::BlockVector> &flow)
+  {
+    std::ifstream in(directory / "state.txt");
+    std::size_t   n_defects = 0;
+    in >> run.step >> run.history >> run.rejected >> run.time >> run.dt >> run.dt_1 >> run.dt_2 >>
+      run.previous_energy >> run.previous_rate >> run.next_output >> run.wall_time >> run.adapted >>
+      run.adapt_pending >> n_defects;
+    run.last_defects.resize(in ? n_defects : 0);
+    for (NematicDefectPoint &d : run.last_defects)
+      in >> d.x >> d.y >> d.charge >> d.vx >> d.vy;
+    std::ifstream defects(directory / "defects.csv");
+    run.defect_table << defects.rdbuf();
+    if (!in || !defects)
+      throw std::runtime_error("the checkpoint " + directory.string() + " is unreadable (state.txt, defects.csv)");
+
+    triangulation->load((directory / "mesh").string());
+    checkpoint::verify_triangulation_data(directory / "mesh", triangulation->n_global_active_cells());
+    if (stokes)
+      stokes->setup_dofs(run.time);
+    setup_space();
+    for (Vector *v : states)
+      v->reinit(owned_dofs, communicator);
+    SerializedVectors<dim, Vector>(*dof_handler).load(states);
+    if (stokes)
+      {
+        flow.emplace(stokes->owned_partitioning(), communicator);
+        SerializedVectors<dim, TrilinosWrappers::MPI::BlockVector>(stokes->get_dof_handler()).load({&*flow});
+      }
+    std::ifstream statistics(directory / "statistics.txt"), output(directory / "output.txt");
+    context.statistics().restore(statistics);
+    field_output.restore(output, context);
+    context.log() << "  resumed from the checkpoint " << directory.string() << " at t = " << run.time << ", step "
+                  << run.step << std::endl;
+  }
+
+
+  template <int dim>
+  void
   ActiveNematicModel<dim>::run(RunContext &context)
   {
     std::ostream &log = context.log();
     communicator      = context.communicator();
     triangulation     = std::make_unique<parallel::distributed::Triangulation<dim>>(
       communicator, parallel_consistent_smoothing<dim>());
-    mesh.create(*triangulation);
+    // A checkpoint's refinement is loaded onto the coarse mesh.
+    if (resume_from)
+      mesh.create_coarse(*triangulation);
+    else
+      mesh.create(*triangulation);
     mapping = std::make_unique<MappingQ<dim>>(mesh.mapping_degree(prm.velocity_degree));
     if (prm.physics.flow)
       stokes = std::make_unique<StokesSolver<dim>>(*triangulation, *mapping, prm.velocity_degree, velocity_bc,
@@ -1003,11 +1124,12 @@ namespace topofem
                                                      prm.physics.initial_polymer_stress);
     fe          = std::make_unique<FESystem<dim>>(FE_Q<dim>(prm.order_degree), nc);
     dof_handler = std::make_unique<DoFHandler<dim>>(*triangulation);
-    if (stokes)
+    if (stokes && !resume_from)
       stokes->setup_dofs(0);
     if (polymer)
       polymer->setup(communicator);
-    setup_space();
+    if (!resume_from)
+      setup_space();
 
     // The initial Q at the nodes, then the anchored values.
     struct Initial : public Function<dim>
@@ -1039,24 +1161,38 @@ namespace topofem
           throw std::runtime_error("Active nematic/Initial order/Defects: the charges add up to " +
                                    std::to_string(total) + "; on a doubly periodic domain they must add up to 0");
       }
-    Vector state(owned_dofs, communicator), state_1(owned_dofs, communicator), state_2(owned_dofs, communicator);
-    VectorTools::interpolate(*mapping, *dof_handler, initial, state);
-    apply_strong_anchoring(state);
-    field_constraints.distribute(state);
+    Vector   state, state_1, state_2;
+    RunState run;
+    // The flow of the checkpoint (the Stokes solver's initial guess).
+    std::optional<TrilinosWrappers::MPI::BlockVector> checkpoint_flow;
+    if (resume_from)
+      read_checkpoint(*resume_from, context, run, {&state, &state_1, &state_2}, checkpoint_flow);
+    else
+      {
+        for (Vector *v : {&state, &state_1, &state_2})
+          v->reinit(owned_dofs, communicator);
+        VectorTools::interpolate(*mapping, *dof_handler, initial, state);
+        apply_strong_anchoring(state);
+        field_constraints.distribute(state);
+        run.dt = prm.time.initial_step;
+        run.defect_table << "step,time,x,y,charge,vx,vy\n";
+      }
     report_startup(log);
 
-    Statistics  &stats = context.statistics();
-    Progress     progress(log, 0, prm.time.end_time);
-    Timer        wall;
-    unsigned int step = 0, history = 0, rejected = 0;
-    double       time = 0, dt = prm.time.initial_step, dt_1 = 0, dt_2 = 0;
-    progress.set_step_budget(0, prm.time.maximum_steps);
+    Statistics   &stats = context.statistics();
+    unsigned int &step = run.step, &history = run.history, &rejected = run.rejected;
+    double       &time = run.time, &dt = run.dt, &dt_1 = run.dt_1, &dt_2 = run.dt_2;
+    double       &previous_energy = run.previous_energy, &previous_rate = run.previous_rate;
+    double       &next_output = run.next_output;
+    Progress      progress(log, time, prm.time.end_time);
+    Timer         wall;
+    const double  wall_before = run.wall_time;
+    progress.set_step_budget(step, std::max(step, prm.time.maximum_steps));
     Evaluation current, previous, trial; // trial: at the first adaptive step's SBDF1 state
-    double     previous_energy = 0, previous_rate = 0;
     const bool defects_wanted  = dim == 2 && prm.count_defects;
-    std::vector<NematicDefectPoint> last_defects;
-    std::ostringstream              defect_table;
-    defect_table << "step,time,x,y,charge,vx,vy\n" << std::setprecision(12);
+    std::vector<NematicDefectPoint> &last_defects = run.last_defects;
+    std::ostringstream              &defect_table = run.defect_table;
+    defect_table << std::setprecision(12);
     const std::array<double, 2> period = periods();
     bool                        stop_now = false; // Stop at defect count reached
 
@@ -1153,19 +1289,72 @@ namespace topofem
                 stats.add("Min level at defects", level == std::numeric_limits<int>::max() ? -1. : double(level));
               }
         }
-      stats.add("Wall time", wall.wall_time());
+      stats.add("Wall time", wall_before + wall.wall_time());
       stats.end_row();
       previous_energy = d.free_energy;
       previous_rate   = d.energy_rate();
     };
 
-    evaluate(state, current, time);
-    record(0, 0);
-    write_output(time, context);
-    double next_output = prm.output_interval;
+    Vector rhs, increment, scratch;
+    // Mesh adaptation (states q^n and those of the history), the spaces set up
+    // again, then the evaluations at q^(n-1) and q^n on the new mesh.
+    auto adapt = [&]() {
+      std::vector<Vector *> states{&state};
+      if (history >= 1)
+        states.push_back(&state_1);
+      if (history >= 2)
+        states.push_back(&state_2);
+      adapt_mesh(states, time);
+      for (Vector *v : {&state_1, &state_2})
+        if (v->size() != dof_handler->n_dofs())
+          v->reinit(owned_dofs, communicator);
+      for (Vector *v : {&rhs, &increment, &scratch})
+        v->reinit(owned_dofs, communicator);
+      if (history >= 1)
+        evaluate(state_1, previous, time - dt_1);
+      evaluate(state, current, time);
+    };
+    const auto  &checkpoints     = prm.checkpoint;
+    unsigned int last_checkpoint = resume_from ? step : std::numeric_limits<unsigned int>::max();
+    double       last_checkpoint_wall = 0;
+    auto         save = [&](const bool adapted, const bool adapt_pending) {
+      run.wall_time     = wall_before + wall.wall_time();
+      run.adapted       = adapted;
+      run.adapt_pending = adapt_pending;
+      write_checkpoint(context, run, {&state, &state_1, &state_2});
+      last_checkpoint      = step;
+      last_checkpoint_wall = wall.wall_time();
+    };
+
+    if (!resume_from)
+      {
+        for (Vector *v : {&rhs, &increment, &scratch})
+          v->reinit(owned_dofs, communicator);
+        evaluate(state, current, time);
+        record(0, 0);
+        write_output(time, context);
+        next_output = prm.output_interval;
+      }
+    else if (run.adapt_pending)
+      adapt(); // as the uninterrupted run did after this step
+    else
+      {
+        // The evaluations as after a mesh adaptation. The Stokes solves start
+        // from zero after an adaptation (setup_dofs): so does the resumed run
+        // if the checkpoint's step adapted the mesh (then bit for bit), else
+        // from the checkpoint's flow (the solve of q^(n-1) started from that
+        // of q^(n-2) in the uninterrupted run: equal to the Stokes tolerance).
+        for (Vector *v : {&rhs, &increment, &scratch})
+          v->reinit(owned_dofs, communicator);
+        if (checkpoint_flow && !run.adapted)
+          stokes->set_solution(*checkpoint_flow);
+        if (history >= 1)
+          evaluate(state_1, previous, time - dt_1);
+        evaluate(state, current, time);
+      }
+    checkpoint_flow.reset();
 
     const double end = prm.time.end_time;
-    Vector       rhs(owned_dofs, communicator), increment(owned_dofs, communicator), scratch(owned_dofs, communicator);
     while (time < end * (1 - 1e-12) && step < prm.time.maximum_steps)
       {
         dt = std::min({dt, prm.time.maximum_step, end - time});
@@ -1300,28 +1489,28 @@ namespace topofem
                 next_output += prm.output_interval;
           }
         progress.report(step, time, dt, last);
-        if (prm.refinement.every > 0 && step % prm.refinement.every == 0 && !last)
-          {
-            std::vector<Vector *> states{&state};
-            if (history >= 1)
-              states.push_back(&state_1);
-            if (history >= 2)
-              states.push_back(&state_2);
-            adapt_mesh(states, time);
-            for (Vector *v : {&rhs, &increment, &scratch})
-              v->reinit(owned_dofs, communicator);
-            if (history >= 1)
-              evaluate(state_1, previous, time - dt_1);
-            evaluate(state, current, time);
-          }
+        const bool adaptation_due = prm.refinement.every > 0 && step % prm.refinement.every == 0;
+        if (adaptation_due && !last)
+          adapt();
+        if (!prm.time.fixed_step)
+          dt *= std::min(2.0, std::max(0.2, 0.9 * std::pow(std::max(error, 1e-10), -1.0 / 3)));
+        // Checkpoints once the step is complete (the wall-time criterion is
+        // decided collectively: the processes' clocks differ).
+        const bool by_steps = checkpoints.every_steps > 0 && step % checkpoints.every_steps == 0;
+        const bool by_wall  = checkpoints.every_seconds > 0 &&
+                             Utilities::MPI::max(wall.wall_time() - last_checkpoint_wall, communicator) >=
+                               checkpoints.every_seconds;
+        if (by_steps || by_wall)
+          save(adaptation_due && !last, adaptation_due && last);
         if (stop_now)
           {
             log << "  the defect count reached " << prm.stop_at_defects << " at t = " << time << std::endl;
             break;
           }
-        if (!prm.time.fixed_step)
-          dt *= std::min(2.0, std::max(0.2, 0.9 * std::pow(std::max(error, 1e-10), -1.0 / 3)));
       }
+    // A final checkpoint, from which a run with a later end time continues.
+    if (checkpoints.enabled() && last_checkpoint != step)
+      save(false, prm.refinement.every > 0 && step > 0 && step % prm.refinement.every == 0);
     log << "  " << step << " steps, F " << current.diagnostics.free_energy;
     if (stokes)
       log << ", max |v| " << current.diagnostics.max_velocity;

@@ -14,6 +14,8 @@ namespace topofem
 {
   using namespace dealii;
 
+  const std::string active_nematic_restart_may_change =
+    "the end time, 'Maximum steps', the output, the postprocessors and the checkpoint settings";
   const std::string active_nematic_fields =
     "Q|order|director|velocity|pressure|vorticity|molecular field|free energy|polymer stress|defects";
 
@@ -127,6 +129,7 @@ namespace topofem
     prm.leave_subsection();
 
     declare_field_refinement(prm, "Q", "the director turns by +-pi or +-2 pi; 2D only");
+    CheckpointParameters::declare_parameters(prm, active_nematic_restart_may_change);
     StokesSolverParameters::declare_parameters(prm);
     FieldOutput<2>::declare_parameters(prm, active_nematic_fields, "Q, order, director");
     prm.enter_subsection("Output");
@@ -428,6 +431,17 @@ namespace topofem
       throw InputError(section + "Postprocessors/Count defects",
                        "defect detection of the nematic is implemented in 2D only");
     prm.leave_subsection();
+    checkpoint.parse_parameters(prm);
+    // The Maxwell stress's history (Sigma^n, Sigma^(n-1) and the step's A, b)
+    // is not checkpointed.
+    if (physics.viscoelastic())
+      for (const auto &[entry, set] : {std::pair{"Every steps", checkpoint.every_steps > 0},
+                                       std::pair{"Every wall seconds", checkpoint.every_seconds > 0},
+                                       std::pair{"Resume", checkpoint.resume != CheckpointParameters::Resume::never}})
+        if (set)
+          throw InputError(section + "Checkpoint/" + entry,
+                           "checkpoints are not supported with a Maxwell stress (Physics/Polymer viscosity > 0): "
+                           "leave 'Every steps' = 0, 'Every wall seconds' = 0 and 'Resume' = false for gels");
     prm.leave_subsection();
   }
 

@@ -32,13 +32,7 @@ assert len({r["Cells"] for r in a}) > 1, "the mesh never changed: the test would
 print(f"ok   restart: {len(a)} rows x {len(cells)} columns identical (cells {a[0]['Cells']} -> {a[-1]['Cells']})")
 PY
 # The scalars of the final checkpoints, but the wall time (11th on line 1).
-scalars() { awk 'NR == 1 { $11 = "" } { print }' "$1/checkpoint/state.txt"; }
-if [ "$(scalars out_full)" = "$(scalars out_restart)" ]; then
-  echo "ok   final checkpoint scalars identical: $(scalars out_full | head -c 160)"
-else
-  echo "FAIL: final checkpoint scalars differ"; scalars out_full; scalars out_restart
-  failures=$((failures + 1))
-fi
+restart_same_scalars out_full out_restart 11
 
 # The refusals are the same on any number of processes: checked serially only.
 [ $# -gt 0 ] && restart_finish
@@ -47,11 +41,7 @@ scene changed out_restart 24 '  subsection Physics\n    set eta = 2\n  end\n  su
 restart_refused changed "changed.prm:" "entry 'Active fluid/Checkpoint/Resume'" "Active fluid/Physics/eta: checkpoint '1', scene '2'"
 # Resume = true with no checkpoint: refused, nothing written.
 scene none out_none 4 '  subsection Checkpoint\n    set Resume = true\n  end'
-if ! "${run[@]}" none.prm > none.log 2>&1 && grep -qF "holds no complete checkpoint" none.log && [ ! -e out_none ]; then
-  echo "ok   no checkpoint refused: $(head -c 300 none.log)"
-else
-  echo "FAIL: Resume = true without a checkpoint"; cat none.log; failures=$((failures + 1))
-fi
+restart_no_checkpoint none out_none
 # Resume = auto without a checkpoint starts from the initial state; a
 # checkpoint after every step by wall time (1e-9 s), only the last one kept.
 scene auto out_auto 2 '  subsection Checkpoint\n    set Resume = auto\n    set Every steps = 0\n    set Every wall seconds = 1e-9\n  end'

@@ -5,6 +5,7 @@
 
 #include <topofem/active_fluid/parameters.h>
 #include <topofem/active_nematic/q_tensor.h>
+#include <topofem/core/checkpoint.h>
 
 #include <array>
 #include <map>
@@ -93,6 +94,8 @@ namespace topofem
   };
 
   extern const std::string active_nematic_fields;
+  // What a restart from a checkpoint may change (for the messages).
+  extern const std::string active_nematic_restart_may_change;
 
   void
   declare_active_nematic_parameters(dealii::ParameterHandler &prm);
@@ -112,5 +115,8 @@ namespace topofem
     double                       output_interval = 0;
     bool                         count_defects   = false;
     int                          stop_at_defects = -1; // >= 0: stop once the count is this (after step 0)
+    CheckpointParameters         checkpoint;
+    // The entries a restart must not change (set by the model's parse_parameters).
+    ParameterFingerprint         fingerprint;
   };
 } // namespace topofem
