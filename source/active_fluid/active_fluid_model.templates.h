@@ -273,6 +273,9 @@ namespace topofem
     // <output>/checkpoint-<step>/, published atomically as <output>/checkpoint.
     void
     write_checkpoint(RunContext &context, const RunState &run_state);
+    // Its files, into `directory` (checkpoint::write publishes them).
+    void
+    write_checkpoint_files(const std::filesystem::path &directory, RunContext &context, const RunState &run_state);
     // The reverse, onto the coarse mesh; sets up the spaces.
     void
     read_checkpoint(const std::filesystem::path &directory, RunContext &context, RunState &run_state);
@@ -1388,8 +1391,20 @@ namespace topofem
   void
   ActiveFluidModel<dim>::write_checkpoint(RunContext &context, const RunState &run_state)
   {
-    const std::filesystem::path directory =
-      checkpoint::begin(context.output_directory(), run_state.step, communicator);
+    const auto directory = checkpoint::write(context.output_directory(), run_state.step, communicator,
+                                             [&](const std::filesystem::path &directory) {
+                                               write_checkpoint_files(directory, context, run_state);
+                                             });
+    context.log() << "  checkpoint at t = " << time << ", step " << run_state.step << ": " << directory.string()
+                  << std::endl;
+  }
+
+
+  template <int dim>
+  void
+  ActiveFluidModel<dim>::write_checkpoint_files(const std::filesystem::path &directory, RunContext &context,
+                                                const RunState &run_state)
+  {
     // FE vectors: deal.II's serialization with the triangulation (ghosted
     // copies, in the order of checkpointed_vectors(); then h; then v, Pi).
     if (moving_mesh) // first: read_checkpoint restores it first
@@ -1411,6 +1426,7 @@ namespace topofem
 
     if (context.is_root())
       {
+        checkpoint::verify_triangulation_data(directory / "mesh", triangulation->n_global_active_cells());
         // Scalars with 17 digits (exact round trip), the statistics table and the output index.
         write_file_atomically(directory / "state.txt", [&](std::ostream &out) {
           const Diagnostics &d = current.diagnostics;
@@ -1426,9 +1442,6 @@ namespace topofem
         write_file_atomically(directory / "output.txt", [&](std::ostream &out) { field_output.save(out); });
         write_fingerprint(directory / "parameters.txt", prm.fingerprint);
       }
-    checkpoint::commit(context.output_directory(), directory, communicator);
-    context.log() << "  checkpoint at t = " << time << ", step " << run_state.step << ": " << directory.string()
-                  << std::endl;
   }
 
 
@@ -1447,6 +1460,7 @@ namespace topofem
       throw std::runtime_error("the checkpoint " + directory.string() + " is unreadable (state.txt)");
 
     triangulation->load((directory / "mesh").string());
+    checkpoint::verify_triangulation_data(directory / "mesh", triangulation->n_global_active_cells());
     if (moving_mesh) // the geometry, before anything is assembled on it
       moving_mesh->deserialize();
     stokes->setup_dofs(time);

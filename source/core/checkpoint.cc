@@ -181,6 +181,67 @@ namespace topofem
       MPI_Barrier(communicator);
     }
 
+    std::filesystem::path
+    write(const std::filesystem::path &output_directory, const unsigned long step, MPI_Comm communicator,
+          const std::function<void(const std::filesystem::path &directory)> &write_files)
+    {
+      const std::filesystem::path directory = begin(output_directory, step, communicator);
+      std::string                 failure;
+      try
+        {
+          write_files(directory);
+        }
+      catch (const std::exception &e)
+        {
+          failure = e.what();
+        }
+      if (dealii::Utilities::MPI::max(failure.empty() ? 0 : 1, communicator) == 0)
+        {
+          commit(output_directory, directory, communicator);
+          return directory;
+        }
+      std::error_code error;
+      if (dealii::Utilities::MPI::this_mpi_process(communicator) == 0)
+        std::filesystem::remove_all(directory, error); // never published: no reader can miss it
+      MPI_Barrier(communicator);
+      const auto kept = latest(output_directory);
+      throw std::runtime_error(
+        "writing the checkpoint of step " + std::to_string(step) + " into '" + directory.string() + "' failed: " +
+        (failure.empty() ? "another process could not write its part" : failure) +
+        ". Nothing of it is published: " +
+        (kept ? "the last complete checkpoint '" + kept->string() + "' stays, and Resume = auto continues from it" :
+                "there is no earlier complete checkpoint"));
+    }
+
+    void
+    verify_triangulation_data(const std::filesystem::path &base, const unsigned long long n_global_active_cells)
+    {
+      // <base>.info: a line of names, then "version nproc n_fixed n_variable n_coarse_cells".
+      const std::filesystem::path info = base.string() + ".info", data = base.string() + "_fixed.data";
+      std::ifstream               in(info);
+      std::string                 names;
+      unsigned int                version = 0, processes = 0, n_fixed = 0;
+      if (!std::getline(in, names) || !(in >> version >> processes >> n_fixed))
+        throw std::runtime_error("'" + info.string() + "' is unreadable or truncated");
+      if (n_fixed == 0)
+        return;
+      // The header of the fixed-size data: n_fixed + 1 cumulative sizes per
+      // cell (the cell status first); the cells' data follow.
+      std::ifstream             fixed(data, std::ios::binary);
+      std::vector<unsigned int> cumulative(n_fixed + 1);
+      fixed.read(reinterpret_cast<char *>(cumulative.data()), cumulative.size() * sizeof(unsigned int));
+      std::error_code          error;
+      const unsigned long long actual   = std::filesystem::file_size(data, error);
+      const unsigned long long expected = cumulative.size() * sizeof(unsigned int) +
+                                          n_global_active_cells * static_cast<unsigned long long>(cumulative.back());
+      if (!fixed || error || actual != expected)
+        throw std::runtime_error("'" + data.string() + "' holds " + (error ? std::string("no") : std::to_string(actual)) +
+                                 " bytes, " + (fixed ? std::to_string(expected) : std::string("a header and the data")) +
+                                 " expected for " + std::to_string(n_global_active_cells) +
+                                 " cells: it is truncated (the disk is full, a quota or file size limit is "
+                                 "reached, or the directory is not writable)");
+    }
+
     std::optional<std::filesystem::path>
     resume_point(const std::filesystem::path &output_directory, const CheckpointParameters::Resume resume,
                  const ParameterFingerprint &fingerprint, const std::string &entry, const std::string &may_change)

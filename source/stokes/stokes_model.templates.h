@@ -645,22 +645,22 @@ namespace topofem
     // The state after the solve of `step`: mesh, displacement and flow (deal.II's serialization
     // with the triangulation), the loop's scalars, the statistics and the output index.
     auto write_checkpoint = [&]() {
-      const std::filesystem::path directory = checkpoint::begin(context.output_directory(), step, communicator);
-      moving_mesh.prepare_for_serialization(); // first: restored first
-      parallel::distributed::SolutionTransfer<dim, BlockVector> flow_transfer(solver.get_dof_handler());
-      flow_transfer.prepare_for_serialization(solver.solution());
-      triangulation.save((directory / "mesh").string());
-      if (context.is_root())
-        {
-          write_file_atomically(directory / "state.txt", [&](std::ostream &out) {
-            out << std::setprecision(17) << t << ' ' << step << ' ' << next_output << ' ' << initial_volume << ' '
-                << wall_before + wall.wall_time() << '\n';
-          });
-          write_file_atomically(directory / "statistics.txt", [&](std::ostream &out) { stats.save(out); });
-          write_file_atomically(directory / "output.txt", [&](std::ostream &out) { field_output.save(out); });
-          write_fingerprint(directory / "parameters.txt", fingerprint);
-        }
-      checkpoint::commit(context.output_directory(), directory, communicator);
+      const auto directory = checkpoint::write(context.output_directory(), step, communicator, [&](const auto &directory) {
+        moving_mesh.prepare_for_serialization(); // first: restored first
+        parallel::distributed::SolutionTransfer<dim, BlockVector> flow_transfer(solver.get_dof_handler());
+        flow_transfer.prepare_for_serialization(solver.solution());
+        triangulation.save((directory / "mesh").string());
+        if (!context.is_root())
+          return;
+        checkpoint::verify_triangulation_data(directory / "mesh", triangulation.n_global_active_cells());
+        write_file_atomically(directory / "state.txt", [&](std::ostream &out) {
+          out << std::setprecision(17) << t << ' ' << step << ' ' << next_output << ' ' << initial_volume << ' '
+              << wall_before + wall.wall_time() << '\n';
+        });
+        write_file_atomically(directory / "statistics.txt", [&](std::ostream &out) { stats.save(out); });
+        write_file_atomically(directory / "output.txt", [&](std::ostream &out) { field_output.save(out); });
+        write_fingerprint(directory / "parameters.txt", fingerprint);
+      });
       log << "  checkpoint at t = " << t << ", step " << step << ": " << directory.string() << std::endl;
     };
     unsigned int last_checkpoint      = std::numeric_limits<unsigned int>::max();
@@ -672,6 +672,7 @@ namespace topofem
         if (!in)
           throw std::runtime_error("the checkpoint " + resume_from->string() + " is unreadable (state.txt)");
         triangulation.load((*resume_from / "mesh").string());
+        checkpoint::verify_triangulation_data(*resume_from / "mesh", triangulation.n_global_active_cells());
         moving_mesh.deserialize(); // the geometry, before anything is assembled on it
         set_time(t);
         solver.setup_dofs(t);

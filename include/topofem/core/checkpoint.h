@@ -12,6 +12,7 @@
 #include <deal.II/base/parameter_handler.h>
 
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <optional>
 #include <string>
@@ -83,6 +84,24 @@ namespace topofem
     void
     commit(const std::filesystem::path &output_directory, const std::filesystem::path &directory,
            MPI_Comm communicator);
+
+    // Writes the checkpoint of `step`: begin(), write_files(directory) on every
+    // process, commit(). If write_files throws on any process, nothing is
+    // published: the incomplete directory is removed, the last complete
+    // checkpoint stays, and a std::runtime_error names the checkpoint, the
+    // cause and the checkpoint kept; collective.
+    std::filesystem::path
+    write(const std::filesystem::path &output_directory, unsigned long step, MPI_Comm communicator,
+          const std::function<void(const std::filesystem::path &directory)> &write_files);
+
+    // deal.II writes the data attached to a distributed triangulation
+    // (<base>_fixed.data) with MPI-IO and does not notice a short write (a full
+    // disk, a file-size limit). Throws std::runtime_error naming the file unless
+    // its size is the one that its header and <base>.info announce for
+    // `n_global_active_cells` cells. Call after Triangulation::save, and after
+    // Triangulation::load before anything is deserialized.
+    void
+    verify_triangulation_data(const std::filesystem::path &base, unsigned long long n_global_active_cells);
 
     // The checkpoint a run continues from: none for Resume = false, else the
     // latest complete one of `output_directory`. InputError naming `entry` (the
