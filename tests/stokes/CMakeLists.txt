@@ -118,3 +118,7 @@ add_test(NAME stokes_ale_restart_mpi2
          COMMAND ${S}/restart_moving.sh $<TARGET_FILE:topofem> ${B}/ale_restart_mpi2 ${S}
                  mpirun --allow-run-as-root --oversubscribe -np 2)
 set_tests_properties(stokes_ale_restart_mpi2 PROPERTIES PROCESSORS 2)
+# SIGKILL at arbitrary moments of the moving-mesh run, resumed with Resume = auto: the
+# uninterrupted statistics bit for bit (wall time excepted), every indexed frame complete.
+add_test(NAME stokes_ale_sigkill_resume COMMAND ${S}/sigkill_resume_moving.sh $<TARGET_FILE:topofem> ${B}/ale_sigkill_resume ${S})
+set_tests_properties(stokes_ale_sigkill_resume PROPERTIES TIMEOUT 600)
