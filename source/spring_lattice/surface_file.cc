@@ -3,11 +3,16 @@
 #include <topofem/spring_lattice/lattice_source.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/Polygon_mesh_processing/IO/polygon_mesh_io.h>
+#include <CGAL/IO/polygon_soup_io.h>
+#include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
+#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
+#include <CGAL/Polygon_mesh_processing/repair_polygon_soup.h>
 #include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
 #include <CGAL/Surface_mesh.h>
 
+#include <cmath>
 #include <stdexcept>
+#include <vector>
 
 namespace topofem::spring_lattice
 {
@@ -20,8 +25,29 @@ namespace topofem::spring_lattice
       return read_gmsh_surface(file, scale);
     if (const std::string problem = ply_header_problem(file); !problem.empty())
       throw std::runtime_error(problem);
+    // As Polygon_mesh_processing::IO::read_polygon_mesh, with the soup checked before CGAL repairs it
+    // (found by benchmarks/fuzz: from a PLY file without a coordinate property CGAL 5.5 reads faces
+    // naming vertices that do not exist, and its repair reads past the points).
+    std::vector<Kernel::Point_3>          points;
+    std::vector<std::vector<std::size_t>> faces;
+    if (!CGAL::IO::read_polygon_soup(file.string(), points, faces) || points.empty() || faces.empty())
+      throw std::runtime_error("cannot read a polygon surface from '" + file.string() + "'");
+    for (std::size_t v = 0; v < points.size(); ++v)
+      if (!std::isfinite(points[v].x()) || !std::isfinite(points[v].y()) || !std::isfinite(points[v].z()))
+        throw std::runtime_error("'" + file.string() + "': vertex " + std::to_string(v) + " has a non-finite coordinate");
+    for (std::size_t f = 0; f < faces.size(); ++f)
+      for (const std::size_t v : faces[f])
+        if (v >= points.size())
+          throw std::runtime_error("'" + file.string() + "': face " + std::to_string(f) + " names vertex " +
+                                   std::to_string(v) + ", but there are " + std::to_string(points.size()));
+    namespace PMP = CGAL::Polygon_mesh_processing;
+    PMP::repair_polygon_soup(points, faces);
+    PMP::orient_polygon_soup(points, faces);
     Mesh mesh;
-    if (!CGAL::Polygon_mesh_processing::IO::read_polygon_mesh(file.string(), mesh) || mesh.is_empty())
+    if (!PMP::is_polygon_soup_a_polygon_mesh(faces))
+      throw std::runtime_error("cannot read a polygon surface from '" + file.string() + "'");
+    PMP::polygon_soup_to_polygon_mesh(points, faces, mesh);
+    if (mesh.is_empty())
       throw std::runtime_error("cannot read a polygon surface from '" + file.string() + "'");
     if (!CGAL::is_triangle_mesh(mesh))
       CGAL::Polygon_mesh_processing::triangulate_faces(mesh);
