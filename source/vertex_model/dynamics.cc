@@ -16,6 +16,13 @@ namespace topofem::vertex_model
     cell_velocity.assign(net.n_cells, Vec3{});
   }
 
+  void
+  Dynamics::restore(const unsigned long n_evaluations, const std::vector<Vec3> &cell_velocities)
+  {
+    evaluations   = n_evaluations;
+    cell_velocity = cell_velocities;
+  }
+
   namespace
   {
     // Long axis of a cell in its tangent plane (normal n), oriented along p.

@@ -1,6 +1,8 @@
 // The run of the vertex model: time integration or passive relaxation, with a
 // statistics row and a frame per output interval.
 
+#include <topofem/core/atomic_file.h>
+#include <topofem/core/checkpoint.h>
 #include <topofem/core/progress.h>
 #include <topofem/core/run_context.h>
 #include <topofem/core/time_series.h>
@@ -13,7 +15,9 @@
 #include <chrono>
 #include <ctime>
 #include <cmath>
+#include <fstream>
 #include <iomanip>
+#include <limits>
 #include <sstream>
 
 namespace topofem::vertex_model
@@ -32,6 +36,29 @@ namespace topofem::vertex_model
     wall_seconds(const std::chrono::steady_clock::time_point start)
     {
       return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    }
+
+    // The frame index of a checkpoint (output.txt): count, then "time file" per frame.
+    void
+    save_frames(std::ostream &out, const TimeSeriesIndex &index)
+    {
+      out << std::setprecision(17) << index.frames().size() << '\n';
+      for (const auto &[time, file] : index.frames())
+        out << time << ' ' << file << '\n';
+    }
+
+    std::vector<std::pair<double, std::string>>
+    read_frames(const std::filesystem::path &file)
+    {
+      std::ifstream in(file);
+      std::size_t   n = 0;
+      in >> n;
+      std::vector<std::pair<double, std::string>> frames(in ? n : 0);
+      for (auto &[time, name] : frames)
+        in >> time >> name;
+      if (!in)
+        throw std::runtime_error("the frame index of the checkpoint is unreadable: " + file.string());
+      return frames;
     }
   } // namespace
 
@@ -89,32 +116,81 @@ namespace topofem::vertex_model
       context.set_main_result("tissue.pvd");
     Progress progress(context.log(), 0, params.end_time);
 
-    double        t = 0, dt = params.time_step, last_dt = 0;
+    double        t = 0, dt = params.time_step;
     unsigned long step = 0;
-    unsigned int  t2_total = 0; // not in the checkpoint: counted from the restart
-    unsigned int  t1_total = 0, t1_since = 0, frame = 0, rejected = 0, steps_at_minimum = 0;
-    if (restart)
-      {
-        t        = restart->time;
-        step     = restart->step;
-        t1_total = restart->t1_total;
-        if (adaptive && restart->dt > 0)
-          dt = restart->dt;
-        std::istringstream state(restart->rng_state);
-        state >> rng;
-        context.log() << "Vertex model: restart from the checkpoint at t = " << t << ", step " << step
-                      << std::endl;
-      }
-    double        max_torque_residual = 0, last_frame_time = 0;
-    double        integration_seconds = 0; // wall time of the steps, noise and T1s (no analysis, no output)
-    double        integration_cpu     = 0; // the same, process CPU time
+    unsigned int  t1_total = 0;
+    // The loop's bookkeeping, all of it in periodic checkpoints. Its integration
+    // seconds: wall time of the steps, noise and T1s (no analysis, no output);
+    // wall_seconds: of the runs before a resumed one; with Source = checkpoint,
+    // the T2 count starts anew.
+    LoopState     loop;
     State         rate;
     const double  eps = 1e-9 * std::max(1.0, params.end_time);
+    if (restart)
+      {
+        const CheckpointState &c = restart->state;
+        t        = c.time;
+        step     = c.step;
+        t1_total = c.t1_total;
+        if (adaptive && c.dt > 0)
+          dt = c.dt;
+        std::istringstream state(c.rng_state);
+        state >> rng;
+        loop.next_frame = t;
+        if (resume_from) // a periodic checkpoint: the loop continues where it stopped
+          {
+            loop = *c.loop;
+            dynamics.restore(loop.force_evaluations, loop.cell_velocity);
+            std::ifstream statistics(*resume_from / "statistics.txt");
+            context.statistics().restore(statistics);
+            if (context.is_root())
+              pvd.restore(read_frames(*resume_from / "output.txt"));
+            context.log() << "Vertex model: resumed from the checkpoint " << resume_from->string() << " at t = " << t
+                          << ", step " << step << std::endl;
+          }
+        else
+          context.log() << "Vertex model: restart from the checkpoint at t = " << t << ", step " << step
+                        << std::endl;
+      }
+
+    // A checkpoint of the state between two steps (after the noise and the T1s).
+    const MPI_Comm communicator         = context.communicator();
+    unsigned long  last_checkpoint      = restart ? step : std::numeric_limits<unsigned long>::max();
+    double         last_checkpoint_wall = 0;
+    auto           checkpoint_state     = [&](const bool with_loop) {
+      tissue.set_positions(s.x);
+      tissue.set_polarities(s.p);
+      CheckpointState c{t, dt, step, t1_total, {}, std::nullopt};
+      std::ostringstream generator;
+      generator << rng;
+      c.rng_state = generator.str();
+      if (with_loop)
+        {
+          c.loop                    = loop;
+          c.loop->wall_seconds      = loop.wall_seconds + wall_seconds(wall_start);
+          c.loop->force_evaluations = dynamics.n_evaluations();
+          c.loop->cell_velocity     = dynamics.cell_velocities();
+        }
+      return c;
+    };
+    auto write_periodic_checkpoint = [&]() {
+      const auto directory = checkpoint::write(context.output_directory(), step, communicator, [&](const auto &directory) {
+        if (!context.is_root())
+          return;
+        write_checkpoint(directory / "state.txt", tissue, checkpoint_state(true));
+        write_file_atomically(directory / "statistics.txt", [&](std::ostream &out) { context.statistics().save(out); });
+        write_file_atomically(directory / "output.txt", [&](std::ostream &out) { save_frames(out, pvd); });
+        write_fingerprint(directory / "parameters.txt", params.fingerprint);
+      });
+      last_checkpoint      = step;
+      last_checkpoint_wall = wall_seconds(wall_start);
+      context.log() << "  checkpoint at t = " << t << ", step " << step << ": " << directory.string() << std::endl;
+    };
 
     // A statistics row (and frame) of state `y` at time `time`.
     auto record = [&](const State &y, const double time) {
       dynamics.evaluate(y, rate);
-      max_torque_residual = std::max(max_torque_residual, dynamics.torque_residual());
+      loop.max_torque_residual = std::max(loop.max_torque_residual, dynamics.torque_residual());
       const CellGeometry &g = dynamics.geometry();
       if (!dynamics.cells_upright(y.x))
         throw std::runtime_error("a cell is folded at t = " + std::to_string(time) +
@@ -133,7 +209,7 @@ namespace topofem::vertex_model
       Statistics &st = context.statistics();
       st.add("time", time);
       st.add("step", static_cast<double>(step));
-      st.add("time step", last_dt);
+      st.add("time step", loop.last_dt);
       st.add("energy", dynamics.energy());
       st.add("Omega_x", a.omega.x);
       st.add("Omega_y", a.omega.y);
@@ -148,18 +224,18 @@ namespace topofem::vertex_model
       st.add("mean area", mean_area);
       st.add("rms area deviation", area_dev);
       st.add("T1 total", t1_total);
-      st.add("T1 rate", time > last_frame_time ? t1_since / (time - last_frame_time) : 0.);
-      st.add("T2 total", t2_total);
-      st.add("max torque residual", max_torque_residual);
-      st.add("rejected steps", rejected);
+      st.add("T1 rate", time > loop.last_frame_time ? loop.t1_since_frame / (time - loop.last_frame_time) : 0.);
+      st.add("T2 total", loop.t2_total);
+      st.add("max torque residual", loop.max_torque_residual);
+      st.add("rejected steps", loop.rejected);
       st.add("force evaluations", static_cast<double>(dynamics.n_evaluations()));
-      st.add("wall seconds", wall_seconds(wall_start));
-      st.add("integration seconds", integration_seconds);
-      st.add("integration CPU seconds", integration_cpu);
+      st.add("wall seconds", loop.wall_seconds + wall_seconds(wall_start));
+      st.add("integration seconds", loop.integration_seconds);
+      st.add("integration CPU seconds", loop.integration_cpu_seconds);
       st.end_row();
-      t1_since            = 0;
-      max_torque_residual = 0;
-      last_frame_time     = time;
+      loop.t1_since_frame      = 0;
+      loop.max_torque_residual = 0;
+      loop.last_frame_time     = time;
       if (params.write_frames)
         {
           // Point data: force f - dW/dX (before the constraint) and velocity.
@@ -167,24 +243,23 @@ namespace topofem::vertex_model
           for (std::size_t m = 0; m < f.size(); ++m)
             f[m] = dynamics.traction()[m] + dynamics.passive_force()[m];
           update_properties(tissue, y, g, f, rate.x);
-          const std::string name = frame_name(frame);
+          const std::string name = frame_name(loop.frame);
           write_vtp(context.output_path(name), tissue, time);
           pvd.add_frame(time, name);
         }
-      ++frame;
+      ++loop.frame;
     };
 
     const bool interpolate_frames = adaptive && params.interpolate_frames;
     State      dense; // a frame inside a step
-    double     next_frame = t;
     while (true)
       {
-        if (t >= next_frame - eps)
+        if (t >= loop.next_frame - eps)
           {
             record(s, t);
-            next_frame = params.frame_interval > 0 ? next_frame + params.frame_interval : t;
-            while (next_frame <= t + eps && params.frame_interval > 0)
-              next_frame += params.frame_interval;
+            loop.next_frame = params.frame_interval > 0 ? loop.next_frame + params.frame_interval : t;
+            while (loop.next_frame <= t + eps && params.frame_interval > 0)
+              loop.next_frame += params.frame_interval;
           }
         if (t >= params.end_time - eps)
           break;
@@ -192,37 +267,34 @@ namespace topofem::vertex_model
         // step-size controller's proposal.
         double dt_try = std::min(dt, params.end_time - t);
         if (params.frame_interval > 0 && !interpolate_frames)
-          dt_try = std::min(dt_try, next_frame - t);
+          dt_try = std::min(dt_try, loop.next_frame - t);
         const auto       step_start = std::chrono::steady_clock::now();
         const std::clock_t cpu_start = std::clock();
         const StepResult r          = integrator->step(dynamics, s, dt_try);
-        max_torque_residual = std::max(max_torque_residual, dynamics.torque_residual());
+        loop.max_torque_residual = std::max(loop.max_torque_residual, dynamics.torque_residual());
         t += r.dt_taken;
-        last_dt = r.dt_taken;
-        rejected += r.rejected;
+        loop.last_dt = r.dt_taken;
+        loop.rejected += r.rejected;
         // Frames strictly inside the step: dense output (not timed as integration).
         if (interpolate_frames)
           {
             const double step_seconds = wall_seconds(step_start);
             const double step_cpu     = double(std::clock() - cpu_start) / CLOCKS_PER_SEC;
-            while (params.frame_interval > 0 && next_frame < t - eps)
+            while (params.frame_interval > 0 && loop.next_frame < t - eps)
               {
-                integrator->interpolate(dynamics, 1 - (t - next_frame) / r.dt_taken, dense);
-                record(dense, next_frame);
-                next_frame += params.frame_interval;
+                integrator->interpolate(dynamics, 1 - (t - loop.next_frame) / r.dt_taken, dense);
+                record(dense, loop.next_frame);
+                loop.next_frame += params.frame_interval;
               }
-            integration_seconds -= wall_seconds(step_start) - step_seconds;
-            integration_cpu -= double(std::clock() - cpu_start) / CLOCKS_PER_SEC - step_cpu;
+            loop.integration_seconds -= wall_seconds(step_start) - step_seconds;
+            loop.integration_cpu_seconds -= double(std::clock() - cpu_start) / CLOCKS_PER_SEC - step_cpu;
           }
         if (adaptive && r.dt_taken >= dt_try * (1 - 1e-12))
           dt = r.dt_next;
         // The adaptive step collapses to its minimum when a cell collapses
         // (a bond whose T1 is refused, a triangle that T2 cannot remove).
-        steps_at_minimum = (adaptive &&
-                            r.dt_taken <= params.dt_min * (1 + 1e-9)) ?
-                             steps_at_minimum + 1 :
-                             0;
-        if (steps_at_minimum >= 100)
+        loop.steps_at_minimum = (adaptive && r.dt_taken <= params.dt_min * (1 + 1e-9)) ? loop.steps_at_minimum + 1 : 0;
+        if (loop.steps_at_minimum >= 100)
           {
             const CellGeometry &g = dynamics.geometry();
             unsigned int smallest = 0;
@@ -254,33 +326,55 @@ namespace topofem::vertex_model
             const double       radius = params.active.sphere_constraint ? params.active.sphere_radius : 0.;
             const unsigned int n      = t1 ? perform_t1_transitions(tissue, params.t1, radius) : 0;
             const unsigned int n2     = t2 ? perform_t2_transitions(tissue, params.t2, radius) : 0;
-            t2_total += n2;
+            loop.t2_total += n2;
             if (n + n2 > 0)
               {
                 t1_total += n;
-                t1_since += n;
+                loop.t1_since_frame += n;
                 s.x = tissue.positions();
                 s.p = tissue.polarities();
                 dynamics.set_network(tissue.network());
                 dynamics.project(s);
+              }
+            else
+              {
+                // A refused T1 is undone geometrically, but its two exchanges may
+                // renumber the bond's junctions and halfedges: follow the tissue's
+                // numbering (positions unchanged), or the next set_positions(s.x)
+                // would swap the two junctions, and a checkpoint of the tissue
+                // would not be the state the dynamics continues with.
+                const std::vector<Vec3> velocities = dynamics.cell_velocities();
+                s.x = tissue.positions();
+                s.p = tissue.polarities();
+                dynamics.set_network(tissue.network());
+                dynamics.restore(dynamics.n_evaluations(), velocities);
               }
           }
         for (const Vec3 &x : s.x)
           if (!std::isfinite(x.x + x.y + x.z))
             throw std::runtime_error("the vertex model diverged at t = " + std::to_string(t) +
                                      " (non-finite positions); reduce the time step");
-        integration_seconds += wall_seconds(step_start);
-        integration_cpu += double(std::clock() - cpu_start) / CLOCKS_PER_SEC;
+        loop.integration_seconds += wall_seconds(step_start);
+        loop.integration_cpu_seconds += double(std::clock() - cpu_start) / CLOCKS_PER_SEC;
         progress.report(step, t, r.dt_taken);
+        const CheckpointParameters &every = params.checkpoint;
+        if ((every.every_steps > 0 && step % every.every_steps == 0) ||
+            (every.every_seconds > 0 &&
+             dealii::Utilities::MPI::max(wall_seconds(wall_start) - last_checkpoint_wall, communicator) >=
+               every.every_seconds))
+          write_periodic_checkpoint();
       }
+    if (params.checkpoint.enabled() && last_checkpoint != step)
+      write_periodic_checkpoint();
     tissue.set_positions(s.x);
     tissue.set_polarities(s.p);
     if (params.write_checkpoint && context.is_root())
-      write_checkpoint(context.output_path("checkpoint.txt"), tissue, t, dt, step, t1_total, rng);
+      write_checkpoint(context.output_path("checkpoint.txt"), tissue, checkpoint_state(false));
+    context.statistics().write_csv(context.output_directory() / "statistics.csv");
     const double wall = wall_seconds(wall_start);
-    context.log() << "Vertex model: " << step << " steps (" << rejected << " rejected), "
+    context.log() << "Vertex model: " << step << " steps (" << loop.rejected << " rejected), "
                   << dynamics.n_evaluations() << " force evaluations, " << t1_total
-                  << " T1 and " << t2_total << " T2 transitions, " << std::setprecision(3) << 1e3 * wall / std::max(1ul, step)
+                  << " T1 and " << loop.t2_total << " T2 transitions, " << std::setprecision(3) << 1e3 * wall / std::max(1ul, step)
                   << " ms per step (output included)";
     if (const auto *ros = dynamic_cast<const Rosenbrock *>(integrator.get()))
       context.log() << ", " << ros->n_factorisations() << " factorisations";

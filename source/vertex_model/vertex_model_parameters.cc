@@ -22,6 +22,8 @@ namespace topofem::vertex_model
     using dealii::Patterns::Selection;
 
     const std::string section = "Vertex model";
+    const std::string may_change_on_resume =
+      "the end time, 'Output/Write frames', 'Output/Plots', 'Output/Write checkpoint' and the checkpoint settings";
 
     // A relative path is looked up in the working directory, then in the
     // TopoFEM source directory (so that shipped scenes work from anywhere).
@@ -199,6 +201,7 @@ namespace topofem::vertex_model
                       "index into statistics.png (needs /usr/bin/python3 with matplotlib; the "
                       "script is left as plot_statistics.py).");
     prm.leave_subsection();
+    CheckpointParameters::declare_parameters(prm, may_change_on_resume);
     prm.leave_subsection();
   }
 
@@ -320,6 +323,11 @@ namespace topofem::vertex_model
     p.plots          = prm.get_bool("Plots");
     p.write_checkpoint = prm.get_bool("Write checkpoint");
     prm.leave_subsection();
+    p.checkpoint.parse_parameters(prm);
+    if (p.mode == RunMode::relaxation &&
+        (p.checkpoint.enabled() || p.checkpoint.resume != CheckpointParameters::Resume::never))
+      throw InputError(section + "/Checkpoint/Every steps",
+                       "checkpoints are for the dynamics (Run mode = dynamics); a relaxation is repeated instead");
 
     // The initial tissue.
     prm.enter_subsection("Initial tissue");
@@ -421,6 +429,34 @@ namespace topofem::vertex_model
     p.relaxation.sphere_radius = p.active.sphere_constraint ? p.active.sphere_radius : 0.;
     p.relaxation.t2_area       = p.t2_enabled ? p.t2.area_threshold : 0.;
     prm.leave_subsection();
+
+    // What a resumed run may change: the end, the output files and the checkpoint
+    // settings; not the frame interval (explicit steps are cut at frame times).
+    p.fingerprint = parameter_fingerprint(prm, {"Model", "Dimension", section + "/"},
+                                          {section + "/Time stepping/End time", section + "/Output/Write frames",
+                                           section + "/Output/Plots", section + "/Output/Write checkpoint",
+                                           section + "/Checkpoint/"});
+    const std::string resume_entry = section + "/Checkpoint/Resume";
+    if (p.checkpoint.resume != CheckpointParameters::Resume::never)
+      resume_from = checkpoint::resume_point(prm.get("Output directory"), p.checkpoint.resume, p.fingerprint,
+                                             resume_entry, may_change_on_resume);
+    if (resume_from)
+      {
+        try
+          {
+            restart = read_checkpoint(*resume_from / "state.txt");
+          }
+        catch (const std::runtime_error &e)
+          {
+            throw InputError(resume_entry, e.what());
+          }
+        const std::string problem = restart->tissue.check_invariants();
+        if (!problem.empty())
+          throw InputError(resume_entry, "the tissue of the checkpoint " + resume_from->string() + " is not valid: " + problem);
+        if (!restart->state.loop)
+          throw InputError(resume_entry, "the checkpoint " + resume_from->string() + " holds no time-loop state");
+        tissue = restart->tissue;
+      }
   }
 
   std::vector<Vec3>

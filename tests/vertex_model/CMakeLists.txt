@@ -31,6 +31,19 @@ topofem_add_scene_test(vertex_organoid_rotation ${CMAKE_SOURCE_DIR}/prm/organoid
 topofem_add_scene_test(vertex_organoid_rotation_rosenbrock ${CMAKE_SOURCE_DIR}/prm/organoid_rotation_rosenbrock.prm
   CHECK ${CHECK} rotation-rate 0.04 200 396 0.02 1 3.9894228 -- max "max torque residual" 1e-12)
 
+# Periodic checkpoints: SIGKILL at arbitrary moments, resumed with Resume = auto, gives the
+# uninterrupted statistics.csv bit for bit (wall times excepted) and the same complete frames;
+# changed parameters and a missing checkpoint are refused. Explicit Euler (1500 steps) and
+# Dormand-Prince (393 steps).
+add_test(NAME vertex_model_sigkill_resume
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sigkill_resume.sh $<TARGET_FILE:topofem>
+                 ${CMAKE_CURRENT_BINARY_DIR}/sigkill_resume ${CMAKE_CURRENT_SOURCE_DIR})
+add_test(NAME vertex_model_sigkill_resume_dormand_prince
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sigkill_resume.sh $<TARGET_FILE:topofem>
+                 ${CMAKE_CURRENT_BINARY_DIR}/sigkill_resume_dormand_prince ${CMAKE_CURRENT_SOURCE_DIR}
+                 Dormand-Prince 150 30)
+set_tests_properties(vertex_model_sigkill_resume vertex_model_sigkill_resume_dormand_prince PROPERTIES TIMEOUT 600)
+
 # Benchmarks (not in CI): sources in benchmarks/vertex_model/.
 topofem_add_unit_test(vertex_bench_step_cost ${CMAKE_SOURCE_DIR}/benchmarks/vertex_model/step_cost.cc
   LIBRARIES ${VM_LIBS} LABELS benchmark)

@@ -146,6 +146,16 @@ namespace topofem::vertex_model
     {
       return evaluations;
     }
+    // What a checkpoint keeps of the dynamics between steps: the cell velocities of the
+    // last evaluation (the traction direction of the next one with TractionCoupling::velocity).
+    const std::vector<Vec3> &
+    cell_velocities() const
+    {
+      return cell_velocity;
+    }
+    // After set_network(): continue as from the checkpointed evaluation.
+    void
+    restore(unsigned long n_evaluations, const std::vector<Vec3> &cell_velocities);
 
   private:
     MechanicalParameters mech;

@@ -10,6 +10,7 @@
 
 #include <deal.II/base/function_parser.h>
 
+#include <topofem/core/checkpoint.h>
 #include <topofem/core/model.h>
 #include <topofem/vertex_model/checkpoint.h>
 #include <topofem/vertex_model/dynamics.h>
@@ -74,6 +75,8 @@ namespace topofem::vertex_model
       bool                 write_frames   = true;
       bool                 plots          = true;
       bool                 write_checkpoint = true; // checkpoint.txt at the end of a dynamics run
+      CheckpointParameters checkpoint;              // periodic checkpoints, Resume
+      ParameterFingerprint fingerprint;             // the entries a resumed run must not change
     };
 
     const Parameters &
@@ -99,7 +102,8 @@ namespace topofem::vertex_model
 
     Parameters                                 params;
     std::vector<std::string>                   input_warnings; // printed by run()
-    std::optional<Checkpoint>                  restart;        // Source = checkpoint
+    std::optional<Checkpoint>                  restart;        // Source = checkpoint, or Checkpoint/Resume
+    std::optional<std::filesystem::path>       resume_from;    // Checkpoint/Resume: its directory
     Tissue                                     tissue;
     std::unique_ptr<dealii::FunctionParser<3>> polarity_expression;
   };
