@@ -20,6 +20,11 @@ set_tests_properties(core_tutorial PROPERTIES TIMEOUT 600)
 # and the cause; solution.pvd indexes only complete frames.
 add_test(NAME core_disk_full COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/disk_full.sh $<TARGET_FILE:topofem>
                                      ${CMAKE_CURRENT_BINARY_DIR}/disk_full ${CMAKE_SOURCE_DIR})
+# The disk fills up during a checkpoint write (a file-size limit lowered while the active fluid
+# runs): exit 2 naming the checkpoint and the cause, the previous checkpoint stays published and
+# complete, nothing incomplete is left, and a run with Resume = auto continues from it.
+add_test(NAME core_disk_full_checkpoint COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/disk_full_checkpoint.sh $<TARGET_FILE:topofem>
+                                                ${CMAKE_CURRENT_BINARY_DIR}/disk_full_checkpoint ${CMAKE_SOURCE_DIR})
 
 # The inputs benchmarks/fuzz found to crash, hang or escape a file reader (fuzz_regressions/):
 # each, named by a scene, is refused with exit code 1 and a message naming the scene's line and
