@@ -1,5 +1,6 @@
 #include <topofem/core/named_vectors.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <stdexcept>
 
@@ -32,8 +33,16 @@ namespace topofem
         const unsigned long n   = std::strtoul(count.c_str(), &end, 10);
         if (count.empty() || *end != '\0' || n > (1ul << 32))
           throw std::runtime_error(file + ": bad length '" + count + "' of entry '" + name + "'");
-        std::vector<double> v(n);
-        in.read(reinterpret_cast<char *>(v.data()), static_cast<std::streamsize>(n * sizeof(double)));
+        // Read in chunks, so that a corrupt length fails at the end of the file
+        // instead of allocating it up front.
+        std::vector<double> v;
+        for (std::size_t done = 0; done < n && in;)
+          {
+            const std::size_t chunk = std::min<std::size_t>(n - done, 1 << 20);
+            v.resize(done + chunk);
+            in.read(reinterpret_cast<char *>(v.data() + done), static_cast<std::streamsize>(chunk * sizeof(double)));
+            done += chunk;
+          }
         if (!in || in.get() != '\n')
           throw std::runtime_error(file + ": entry '" + name + "' is truncated");
         entries[name] = std::move(v);

@@ -158,6 +158,23 @@ main()
         message = e.what();
       }
     check("a truncated state is refused (" + message + ")", message.find("state.bin") != std::string::npos);
+    // A corrupt length (4e9 doubles) is refused at the end of the file, without allocating 32 GB.
+    std::string corrupt = file.str();
+    const auto  at      = corrupt.find("\ngradient\n") + 10;
+    corrupt.replace(at, corrupt.find('\n', at) - at, "4000000000");
+    std::stringstream corrupt_file(corrupt);
+    message.clear();
+    try
+      {
+        RelaxationState r;
+        r.read(corrupt_file, "state.bin");
+      }
+    catch (const std::runtime_error &e)
+      {
+        message = e.what();
+      }
+    check("a state with a corrupt length is refused (" + message + ")",
+          message.find("state.bin: entry 'gradient' is truncated") != std::string::npos);
   }
   return result();
 }
