@@ -48,7 +48,7 @@ restart_same_scalars() {
   a=$(awk -v f="$3" 'NR == 1 { $f = "" } { print }' "$1/checkpoint/state.txt")
   b=$(awk -v f="$3" 'NR == 1 { $f = "" } { print }' "$2/checkpoint/state.txt")
   if [ -n "$a" ] && [ "$a" = "$b" ]; then
-    echo "ok   final checkpoint scalars identical: $(echo "$a" | head -c 160)"
+    echo "ok   final checkpoint scalars identical: $(echo "$a" | tr "\n" " " | head -c 200)"
   else
     echo "FAIL: final checkpoint scalars differ"; echo "$a"; echo "$b"; failures=$((failures + 1))
   fi

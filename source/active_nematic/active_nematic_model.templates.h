@@ -1296,8 +1296,16 @@ namespace topofem
     };
 
     Vector rhs, increment, scratch;
+    // The work vectors and the evaluations at q^(n-1) and q^n on a new mesh.
+    auto evaluate_on_new_mesh = [&]() {
+      for (Vector *v : {&rhs, &increment, &scratch})
+        v->reinit(owned_dofs, communicator);
+      if (history >= 1)
+        evaluate(state_1, previous, time - dt_1);
+      evaluate(state, current, time);
+    };
     // Mesh adaptation (states q^n and those of the history), the spaces set up
-    // again, then the evaluations at q^(n-1) and q^n on the new mesh.
+    // again, then the evaluations.
     auto adapt = [&]() {
       std::vector<Vector *> states{&state};
       if (history >= 1)
@@ -1308,11 +1316,7 @@ namespace topofem
       for (Vector *v : {&state_1, &state_2})
         if (v->size() != dof_handler->n_dofs())
           v->reinit(owned_dofs, communicator);
-      for (Vector *v : {&rhs, &increment, &scratch})
-        v->reinit(owned_dofs, communicator);
-      if (history >= 1)
-        evaluate(state_1, previous, time - dt_1);
-      evaluate(state, current, time);
+      evaluate_on_new_mesh();
     };
     const auto  &checkpoints     = prm.checkpoint;
     unsigned int last_checkpoint = resume_from ? step : std::numeric_limits<unsigned int>::max();
@@ -1344,13 +1348,9 @@ namespace topofem
         // if the checkpoint's step adapted the mesh (then bit for bit), else
         // from the checkpoint's flow (the solve of q^(n-1) started from that
         // of q^(n-2) in the uninterrupted run: equal to the Stokes tolerance).
-        for (Vector *v : {&rhs, &increment, &scratch})
-          v->reinit(owned_dofs, communicator);
         if (checkpoint_flow && !run.adapted)
           stokes->set_solution(*checkpoint_flow);
-        if (history >= 1)
-          evaluate(state_1, previous, time - dt_1);
-        evaluate(state, current, time);
+        evaluate_on_new_mesh();
       }
     checkpoint_flow.reset();
 

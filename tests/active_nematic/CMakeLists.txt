@@ -99,8 +99,11 @@ topofem_add_scene_test(active_nematic_channel_l2_above ${S}/channel_l2_above.prm
 set_tests_properties(active_nematic_channel_l2_above PROPERTIES DEPENDS active_nematic_channel_l2_below)
 # Checkpoint/restart (an extensile pair with flow, adaptive mesh and steps):
 # 16 steps at once and 8 + 8 with a restart give identical statistics,
-# defects.csv and frames; changed physics, a missing checkpoint and gels are
-# refused. Killed by SIGKILL repeatedly and resumed (Resume = auto): the same
-# statistics to the Stokes tolerance.
+# defects.csv and frames, also on 2 processes; changed physics, a missing
+# checkpoint and gels are refused. Killed by SIGKILL repeatedly and resumed
+# (Resume = auto): the same statistics to the Stokes tolerance.
 add_test(NAME active_nematic_restart COMMAND ${S}/restart.sh $<TARGET_FILE:topofem> ${B}/restart ${S})
 add_test(NAME active_nematic_sigkill_resume COMMAND ${S}/sigkill_resume.sh $<TARGET_FILE:topofem> ${B}/sigkill_resume ${S})
+add_test(NAME active_nematic_restart_mpi2
+         COMMAND ${S}/restart.sh $<TARGET_FILE:topofem> ${B}/restart_mpi2 ${S} mpirun --allow-run-as-root --oversubscribe -np 2)
+set_tests_properties(active_nematic_restart_mpi2 PROPERTIES PROCESSORS 2)
