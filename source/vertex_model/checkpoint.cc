@@ -43,6 +43,20 @@ namespace topofem::vertex_model
         return value;
       }
 
+      // A "key count" entry: refused if negative or larger than the file could
+      // hold (every record takes at least two bytes), so that a corrupt count
+      // never allocates beyond the file.
+      std::size_t
+      count(const std::string &key)
+      {
+        const long long n = entry<long long>(key);
+        std::error_code error;
+        const auto      bytes = std::filesystem::file_size(file, error);
+        if (n < 0 || (!error && static_cast<unsigned long long>(n) > bytes / 2))
+          fail("'" + key + " " + std::to_string(n) + "' is not a count the file can hold");
+        return static_cast<std::size_t>(n);
+      }
+
       template <typename T>
       T
       value(const std::string &what)
@@ -72,7 +86,7 @@ namespace topofem::vertex_model
     Tissue
     read_connectivity(CheckpointReader &r, std::vector<Vec3> &polarity)
     {
-      const auto        nv = r.entry<std::size_t>("junctions");
+      const auto        nv = r.count("junctions");
       std::vector<Vec3> x(nv);
       std::vector<long> vertex_halfedge(nv);
       for (std::size_t v = 0; v < nv; ++v)
@@ -80,7 +94,7 @@ namespace topofem::vertex_model
           x[v]               = r.vector("junction " + std::to_string(v));
           vertex_halfedge[v] = r.value<long>("halfedge of junction " + std::to_string(v));
         }
-      const auto nh = r.entry<std::size_t>("halfedges");
+      const auto nh = r.count("halfedges");
       if (nh % 2 != 0)
         r.fail("an odd number of halfedges");
       std::vector<long> target(nh), next(nh), face(nh);
@@ -91,7 +105,7 @@ namespace topofem::vertex_model
           next[h]                = r.value<long>(what);
           face[h]                = r.value<long>(what);
         }
-      const auto        nf = r.entry<std::size_t>("cells");
+      const auto        nf = r.count("cells");
       std::vector<long> face_halfedge(nf);
       polarity.resize(nf);
       for (std::size_t f = 0; f < nf; ++f)
@@ -147,11 +161,11 @@ namespace topofem::vertex_model
     Tissue
     read_polygons(CheckpointReader &r, std::vector<Vec3> &polarity)
     {
-      const auto        nv = r.entry<std::size_t>("junctions");
+      const auto        nv = r.count("junctions");
       std::vector<Vec3> x(nv);
       for (std::size_t v = 0; v < nv; ++v)
         x[v] = r.vector("junction coordinates");
-      const auto                             nc = r.entry<std::size_t>("cells");
+      const auto                             nc = r.count("cells");
       std::vector<std::vector<unsigned int>> cells(nc);
       polarity.resize(nc);
       for (std::size_t a = 0; a < nc; ++a)
@@ -255,7 +269,7 @@ namespace topofem::vertex_model
         l.rejected             = r.entry<unsigned int>("rejected");
         l.steps_at_minimum     = r.entry<unsigned int>("steps_at_minimum");
         l.force_evaluations    = r.entry<unsigned long>("force_evaluations");
-        const auto n           = r.entry<std::size_t>("cell_velocities");
+        const auto n           = r.count("cell_velocities");
         if (n != c.tissue.n_cells())
           r.fail(std::to_string(n) + " cell velocities for " + std::to_string(c.tissue.n_cells()) + " cells");
         l.cell_velocity.resize(n);
