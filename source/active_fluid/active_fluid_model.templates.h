@@ -350,6 +350,7 @@ namespace topofem
   {
     mesh.parse_parameters(handler);
     velocity_bc.parse_parameters(handler);
+    velocity_bc.refuse_navier_slip("active fluid");
     prm.parse(handler);
     handler.enter_subsection("Active fluid");
     stokes_parameters.parse_parameters(handler);

@@ -285,6 +285,7 @@ namespace topofem
   {
     mesh.parse_parameters(handler);
     velocity_bc.parse_parameters(handler);
+    velocity_bc.refuse_navier_slip("active nematic");
     prm.parse(handler);
     handler.enter_subsection("Active nematic");
     stokes_parameters.parse_parameters(handler);

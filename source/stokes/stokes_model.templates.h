@@ -182,7 +182,8 @@ namespace topofem
           throw InputError("Stokes/Mesh refinement/Cycles", "a moving mesh runs on one mesh: Cycles must be 1");
         for (const auto id : moving_mesh_parameters.free_surfaces)
           if (boundary_conditions.no_slip.count(id) || boundary_conditions.prescribed.count(id) ||
-              boundary_conditions.free_slip.count(id) || boundary_conditions.traction.count(id))
+              boundary_conditions.free_slip.count(id) || boundary_conditions.traction.count(id) ||
+              boundary_conditions.navier_slip.count(id))
             throw InputError("Stokes/Moving mesh/Free surfaces",
                              "boundary " + std::to_string(id) +
                                " also has a velocity or traction condition under 'Boundary conditions'; "
@@ -313,6 +314,7 @@ namespace topofem
     check(boundary_conditions.prescribed, "Prescribed velocity boundaries");
     check(boundary_conditions.free_slip, "Free-slip boundaries");
     check(boundary_conditions.traction, "Traction boundaries");
+    check(boundary_conditions.navier_slip, "Navier-slip boundaries");
   }
 
   template <int dim>
