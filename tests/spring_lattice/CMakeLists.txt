@@ -33,3 +33,5 @@ target_include_directories(test_lattice_benchmark PRIVATE ${CMAKE_CURRENT_SOURCE
 topofem_add_unit_test(lattice_viscosity viscosity.cc LIBRARIES ${libs})
 topofem_add_unit_test(lattice_gradient gradient.cc LIBRARIES ${libs})
 topofem_add_unit_test(lattice_resume resume.cc LIBRARIES ${libs})
+add_test(NAME lattice_sigkill_resume COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sigkill_resume.sh $<TARGET_FILE:topofem>
+                                             ${CMAKE_CURRENT_BINARY_DIR}/sigkill_resume ${CMAKE_CURRENT_SOURCE_DIR})
