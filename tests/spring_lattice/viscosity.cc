@@ -68,21 +68,7 @@ main()
   {
     // Remodelling a dome: rest lengths follow the current lengths.
     const double tau = 0.5, dt = 0.25, f = 1. - std::exp(-dt / tau);
-    Relaxed      r = relax(R"(
-      subsection Lattice
-        set Spacing = 0.2
-      end
-      subsection Spontaneous deformation
-        subsection Principal stretches
-          set lp = 1 + 0.5 * r^2
-        end
-      end
-      subsection Initial shape
-        set Normal displacement = 0.1 * (1 - r^2)
-      end
-      subsection Relaxer
-        set Force tolerance = 1e-9
-      end)", "dome before remodelling");
+    Relaxed      r = relax(dome_scene("0.2", "1e-9", ""), "dome before remodelling");
     dealii::ParameterHandler prm;
     RelaxerRegistry::declare_all_parameters(prm);
     auto relaxer = RelaxerRegistry::create("lbfgs");
