@@ -3,6 +3,8 @@
 #include <topofem/vertex_model/initial_tissue.h>
 
 #include <algorithm>
+#include <array>
+#include <map>
 #include <cmath>
 #include <random>
 #include <stdexcept>
@@ -134,6 +136,38 @@ namespace topofem::vertex_model
     for (const auto f : hull.faces())
       if (hull.degree(f) != 3)
         throw std::runtime_error("four or more points are cocircular; perturb the points");
-    return dual_of_triangulation(hull, true);
+    // The hull's element order follows CGAL's internal containers (it differed
+    // between runs of the same seed). Rebuild it canonically: vertices in the
+    // order of the points, faces sorted by their point indices, each face
+    // starting at its smallest index, so that cells, junctions and every sum
+    // over them are the same in every run.
+    std::map<std::array<double, 3>, unsigned int> index_of;
+    for (unsigned int i = 0; i < points.size(); ++i)
+      index_of[{points[i].x, points[i].y, points[i].z}] = i;
+    std::vector<std::array<unsigned int, 3>> faces;
+    for (const auto f : hull.faces())
+      {
+        std::array<unsigned int, 3> face{};
+        unsigned int                k = 0;
+        for (const auto v : hull.vertices_around_face(hull.halfedge(f)))
+          {
+            const Point &q  = hull.point(v);
+            const auto   it = index_of.find({q.x(), q.y(), q.z()});
+            if (it == index_of.end())
+              throw std::runtime_error("a convex-hull vertex is not one of the points");
+            face[k++] = it->second;
+          }
+        std::rotate(face.begin(), std::min_element(face.begin(), face.end()), face.end());
+        faces.push_back(face);
+      }
+    std::sort(faces.begin(), faces.end());
+    Mesh canonical;
+    std::vector<Mesh::Vertex_index> vertex;
+    for (const Point &q : pts)
+      vertex.push_back(canonical.add_vertex(q));
+    for (const auto &face : faces)
+      if (canonical.add_face(vertex[face[0]], vertex[face[1]], vertex[face[2]]) == Mesh::null_face())
+        throw std::runtime_error("the convex hull is not a closed triangulation");
+    return dual_of_triangulation(canonical, true);
   }
 } // namespace topofem::vertex_model

@@ -51,3 +51,5 @@ topofem_add_unit_test(vertex_bench_integrators ${CMAKE_SOURCE_DIR}/benchmarks/ve
   LIBRARIES ${VM_LIBS} LABELS benchmark)
 topofem_add_unit_test(vertex_bench_rigidity ${CMAKE_SOURCE_DIR}/benchmarks/vertex_model/rigidity.cc
   LIBRARIES ${VM_LIBS} LABELS benchmark)
+add_test(NAME vertex_model_same_seed COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/same_seed.sh $<TARGET_FILE:topofem>
+                                             ${CMAKE_CURRENT_BINARY_DIR}/same_seed ${CMAKE_CURRENT_SOURCE_DIR})

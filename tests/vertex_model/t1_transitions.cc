@@ -69,11 +69,13 @@ main()
   }
 
   // A run with strong random traction: many transitions, invariants after each.
+  // (Traction 0.6 tears this tissue for some polarity draws, also at dt = 0.01;
+  // 0.4 gives 120-150 transitions for every draw tried.)
   {
     MechanicalParameters mech;
     mech.bond_tension = 0.2;
     ActiveParameters act;
-    act.traction             = 0.6;
+    act.traction             = 0.4;
     act.alignment_rate       = 0.0;
     act.rotational_diffusion = 0.5;
     act.sphere_radius        = R;
