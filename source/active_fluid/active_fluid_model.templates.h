@@ -1825,13 +1825,8 @@ namespace topofem
         const bool adaptation_due = prm.refinement.every > 0 && step % prm.refinement.every == 0;
         if (adaptation_due && !last)
           adapt();
-        // Checkpoints after the step is complete (the wall-time criterion is
-        // decided collectively: the processes' clocks differ).
-        const bool by_steps = checkpoints.every_steps > 0 && step % checkpoints.every_steps == 0;
-        const bool by_wall  = checkpoints.every_seconds > 0 &&
-                             Utilities::MPI::max(wall.wall_time() - last_checkpoint_wall, communicator) >=
-                               checkpoints.every_seconds;
-        if (by_steps || by_wall)
+        // Checkpoints after the step is complete.
+        if (checkpoints.due(step, wall.wall_time() - last_checkpoint_wall, communicator))
           save(adaptation_due && last);
       }
     // A final checkpoint, from which a run with a later end time continues.

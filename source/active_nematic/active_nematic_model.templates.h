@@ -1495,13 +1495,8 @@ namespace topofem
           adapt();
         if (!prm.time.fixed_step)
           dt *= std::min(2.0, std::max(0.2, 0.9 * std::pow(std::max(error, 1e-10), -1.0 / 3)));
-        // Checkpoints once the step is complete (the wall-time criterion is
-        // decided collectively: the processes' clocks differ).
-        const bool by_steps = checkpoints.every_steps > 0 && step % checkpoints.every_steps == 0;
-        const bool by_wall  = checkpoints.every_seconds > 0 &&
-                             Utilities::MPI::max(wall.wall_time() - last_checkpoint_wall, communicator) >=
-                               checkpoints.every_seconds;
-        if (by_steps || by_wall)
+        // Checkpoints once the step is complete.
+        if (checkpoints.due(step, wall.wall_time() - last_checkpoint_wall, communicator))
           save(adaptation_due && !last, adaptation_due && last);
         if (stop_now)
           {

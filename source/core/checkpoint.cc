@@ -36,6 +36,15 @@ namespace topofem
     prm.leave_subsection();
   }
 
+  bool
+  CheckpointParameters::due(const unsigned long step, const double seconds_since_last, MPI_Comm communicator) const
+  {
+    const bool by_steps = every_steps > 0 && step % every_steps == 0;
+    const bool by_wall =
+      every_seconds > 0 && dealii::Utilities::MPI::max(seconds_since_last, communicator) >= every_seconds;
+    return by_steps || by_wall;
+  }
+
   ParameterFingerprint
   parameter_fingerprint(const dealii::ParameterHandler &prm,
                         const std::vector<std::string> &prefixes,

@@ -8,8 +8,6 @@
 #include <topofem/spring_lattice/model.h>
 #include <topofem/spring_lattice/vtk_output.h>
 
-#include <deal.II/base/mpi.h>
-
 #include <chrono>
 #include <cstdlib>
 #include <iomanip>
@@ -182,12 +180,8 @@ fig.tight_layout(); fig.savefig("convergence.png", dpi=100)
         return false;
       if (done)
         return stage + 1 == n_stages;
-      if (c.every_steps > 0 && (total_iterations + k) % c.every_steps == 0)
-        return true;
-      // The processes agree on the wall time, so that they write together.
-      return c.every_seconds > 0 &&
-             dealii::Utilities::MPI::max(std::chrono::duration<double>(Clock::now() - last_write).count(),
-                                         context.communicator()) >= c.every_seconds;
+      return c.due(total_iterations + k, std::chrono::duration<double>(Clock::now() - last_write).count(),
+                   context.communicator());
     };
     const auto write_checkpoint_of = [&](const unsigned int stage, const RelaxationState &state) {
       const unsigned int          iteration = total_iterations + state.result.iterations;

@@ -714,11 +714,7 @@ namespace topofem
           }
         solve_at(t, step);
         progress.report(step, t, step_size, t >= motion.end_time * (1 - 1e-12));
-        const bool by_steps = checkpoint_parameters.every_steps > 0 && step % checkpoint_parameters.every_steps == 0;
-        const bool by_wall  = checkpoint_parameters.every_seconds > 0 &&
-                             Utilities::MPI::max(wall.wall_time() - last_checkpoint_wall, communicator) >=
-                               checkpoint_parameters.every_seconds;
-        if (by_steps || by_wall)
+        if (checkpoint_parameters.due(step, wall.wall_time() - last_checkpoint_wall, communicator))
           {
             write_checkpoint();
             last_checkpoint      = step;

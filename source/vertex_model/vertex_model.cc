@@ -357,11 +357,7 @@ namespace topofem::vertex_model
         loop.integration_seconds += wall_seconds(step_start);
         loop.integration_cpu_seconds += double(std::clock() - cpu_start) / CLOCKS_PER_SEC;
         progress.report(step, t, r.dt_taken);
-        const CheckpointParameters &every = params.checkpoint;
-        if ((every.every_steps > 0 && step % every.every_steps == 0) ||
-            (every.every_seconds > 0 &&
-             dealii::Utilities::MPI::max(wall_seconds(wall_start) - last_checkpoint_wall, communicator) >=
-               every.every_seconds))
+        if (params.checkpoint.due(step, wall_seconds(wall_start) - last_checkpoint_wall, communicator))
           write_periodic_checkpoint();
       }
     if (params.checkpoint.enabled() && last_checkpoint != step)

@@ -39,6 +39,13 @@ namespace topofem
       return every_steps > 0 || every_seconds > 0;
     }
 
+    // Whether a checkpoint is due after `step` (counted by the model), with
+    // `seconds_since_last` of wall time since the last one. The wall-time
+    // criterion is decided collectively (the processes' clocks differ), so
+    // every process of `communicator` must call this.
+    bool
+    due(unsigned long step, double seconds_since_last, MPI_Comm communicator) const;
+
     // Declares subsection "Checkpoint" in the current subsection;
     // `may_change` says which entries a restart may change (for the documentation).
     static void
