@@ -149,6 +149,7 @@ namespace topofem
   {
   public:
     using Vector                       = TrilinosWrappers::MPI::Vector;
+    using BlockVector                  = TrilinosWrappers::MPI::BlockVector;
     static constexpr unsigned int nc   = nematic::n_components<dim>();
 
     void
@@ -181,6 +182,7 @@ namespace topofem
       Diagnostics diagnostics;
       Vector                                 polymer_load; // viscoelastic gels: the Maxwell stress's explicit load
       typename MaxwellStress<dim>::Moments polymer_moments;
+      BlockVector                            flow; // gels: the flow of this state (checkpoints keep both)
     };
 
     void
@@ -207,8 +209,12 @@ namespace topofem
     solve_flow(Diagnostics &diagnostics);
     void
     assemble_explicit_load(Evaluation &e);
+    // `saved_flow`: a resumed gel's flow of q from the checkpoint, used instead
+    // of a Stokes solve, with the Maxwell stress of the same step (Sigma^(n-1)
+    // if `previous`, else Sigma^n).
     void
-    evaluate(const Vector &q, Evaluation &e, double time);
+    evaluate(const Vector &q, Evaluation &e, double time, const BlockVector *saved_flow = nullptr,
+             bool previous = false);
     void
     write_output(double time, RunContext &context);
     // Kelly on Q (and the defect cells), then the states move to the new mesh
@@ -232,15 +238,17 @@ namespace topofem
       std::vector<NematicDefectPoint> last_defects;
       std::ostringstream              defect_table; // defects.csv so far
     };
-    // Triangulation with q^n, q^(n-1), q^(n-2) and the flow, the scalars (17
-    // digits), the defect tracker, the statistics table and the output index,
-    // into <output>/checkpoint-<step>/, published atomically as <output>/checkpoint.
+    // Triangulation with q^n, q^(n-1), q^(n-2) and the flows (v^n; gels: v^n,
+    // v^(n-1), Sigma^n, Sigma^(n-1)), the scalars (17 digits), the defect
+    // tracker, the statistics table and the output index, into
+    // <output>/checkpoint-<step>/, published atomically as <output>/checkpoint.
     void
-    write_checkpoint(RunContext &context, const RunState &run, const std::vector<const Vector *> &states);
-    // The reverse, onto the coarse mesh; sets up the spaces. `flow`: the flow saved (if any).
+    write_checkpoint(RunContext &context, const RunState &run, const std::vector<const Vector *> &states,
+                     const std::vector<const BlockVector *> &flows);
+    // The reverse, onto the coarse mesh; sets up the spaces. `flows`: the flows saved (none without flow).
     void
     read_checkpoint(const std::filesystem::path &directory, RunContext &context, RunState &run,
-                    const std::vector<Vector *> &states, std::optional<TrilinosWrappers::MPI::BlockVector> &flow);
+                    const std::vector<Vector *> &states, std::vector<BlockVector> &flows);
     // The cell quadrature shared by Q and the flow.
     QGauss<dim>
     cell_quadrature() const
@@ -843,18 +851,27 @@ namespace topofem
 
   template <int dim>
   void
-  ActiveNematicModel<dim>::evaluate(const Vector &q, Evaluation &e, const double time)
+  ActiveNematicModel<dim>::evaluate(const Vector &q, Evaluation &e, const double time, const BlockVector *saved_flow,
+                                    const bool previous)
   {
     compute_molecular_field(q);
     if (stokes)
       {
-        if (!velocity_bc.prescribed.empty())
-          stokes->set_boundary_time(time);
-        solve_flow(e.diagnostics);
+        if (saved_flow)
+          stokes->set_solution(*saved_flow);
+        else
+          {
+            if (!velocity_bc.prescribed.empty())
+              stokes->set_boundary_time(time);
+            solve_flow(e.diagnostics);
+            if (polymer)
+              polymer->complete_step(stokes->get_dof_handler(), stokes->solution());
+          }
         if (polymer)
           {
-            polymer->complete_step(stokes->get_dof_handler(), stokes->solution());
-            e.polymer_moments = polymer->assemble_load(stokes->get_dof_handler(), stokes->solution(), e.polymer_load);
+            e.flow            = stokes->solution();
+            e.polymer_moments =
+              polymer->assemble_load(stokes->get_dof_handler(), stokes->solution(), e.polymer_load, previous);
           }
       }
     assemble_explicit_load(e);
@@ -1022,22 +1039,26 @@ namespace topofem
   template <int dim>
   void
   ActiveNematicModel<dim>::write_checkpoint(RunContext &context, const RunState &run,
-                                            const std::vector<const Vector *> &states)
+                                            const std::vector<const Vector *> &states,
+                                            const std::vector<const BlockVector *> &flows)
   {
     const auto directory = checkpoint::write(context.output_directory(), run.step, communicator,
                                              [&](const std::filesystem::path &directory) {
-      // The FE vectors: q^n, q^(n-1), q^(n-2) (zero before they exist), then the flow.
+      // The FE vectors: q^n, q^(n-1), q^(n-2) (zero before they exist), the
+      // flows, then the Maxwell stress (read back in this order).
       SerializedVectors<dim, Vector> order_vectors(*dof_handler);
       order_vectors.prepare(states, [&] { return Vector(owned_dofs, relevant_dofs, communicator); });
-      using BlockVector = TrilinosWrappers::MPI::BlockVector;
       std::optional<SerializedVectors<dim, BlockVector>> flow_vectors;
       if (stokes)
         {
           flow_vectors.emplace(stokes->get_dof_handler());
-          flow_vectors->prepare({&stokes->solution()}, [&] {
+          flow_vectors->prepare(flows, [&] {
             return BlockVector(stokes->owned_partitioning(), stokes->relevant_partitioning(), communicator);
           });
         }
+      std::unique_ptr<SerializedVectors<dim, Vector>> polymer_vectors;
+      if (polymer)
+        polymer_vectors = polymer->prepare_checkpoint();
       triangulation->save((directory / "mesh").string());
       if (!context.is_root())
         return;
@@ -1063,8 +1084,7 @@ namespace topofem
   template <int dim>
   void
   ActiveNematicModel<dim>::read_checkpoint(const std::filesystem::path &directory, RunContext &context, RunState &run,
-                                           const std::vector<Vector *> &states,
-                                           std::optional<TrilinosWrappers::MPI::BlockVector> &flow)
+                                           const std::vector<Vector *> &states, std::vector<BlockVector> &flows)
   {
     std::ifstream in(directory / "state.txt");
     std::size_t   n_defects = 0;
@@ -1089,9 +1109,14 @@ namespace topofem
     SerializedVectors<dim, Vector>(*dof_handler).load(states);
     if (stokes)
       {
-        flow.emplace(stokes->owned_partitioning(), communicator);
-        SerializedVectors<dim, TrilinosWrappers::MPI::BlockVector>(stokes->get_dof_handler()).load({&*flow});
+        flows.assign(polymer ? 2 : 1, BlockVector(stokes->owned_partitioning(), communicator));
+        std::vector<BlockVector *> targets;
+        for (BlockVector &v : flows)
+          targets.push_back(&v);
+        SerializedVectors<dim, BlockVector>(stokes->get_dof_handler()).load(targets);
       }
+    if (polymer)
+      polymer->load_checkpoint(communicator);
     std::ifstream statistics(directory / "statistics.txt"), output(directory / "output.txt");
     context.statistics().restore(statistics);
     field_output.restore(output, context);
@@ -1127,7 +1152,7 @@ namespace topofem
     dof_handler = std::make_unique<DoFHandler<dim>>(*triangulation);
     if (stokes && !resume_from)
       stokes->setup_dofs(0);
-    if (polymer)
+    if (polymer && !resume_from)
       polymer->setup(communicator);
     if (!resume_from)
       setup_space();
@@ -1164,10 +1189,10 @@ namespace topofem
       }
     Vector   state, state_1, state_2;
     RunState run;
-    // The flow of the checkpoint (the Stokes solver's initial guess).
-    std::optional<TrilinosWrappers::MPI::BlockVector> checkpoint_flow;
+    // The flows of the checkpoint: v^n (the Stokes solver's initial guess); gels: v^n, v^(n-1).
+    std::vector<BlockVector> checkpoint_flows;
     if (resume_from)
-      read_checkpoint(*resume_from, context, run, {&state, &state_1, &state_2}, checkpoint_flow);
+      read_checkpoint(*resume_from, context, run, {&state, &state_1, &state_2}, checkpoint_flows);
     else
       {
         for (Vector *v : {&state, &state_1, &state_2})
@@ -1297,13 +1322,14 @@ namespace topofem
     };
 
     Vector rhs, increment, scratch;
-    // The work vectors and the evaluations at q^(n-1) and q^n on a new mesh.
-    auto evaluate_on_new_mesh = [&]() {
+    // The work vectors and the evaluations at q^(n-1) and q^n on a new mesh;
+    // `flows`: a resumed gel's v^n and v^(n-1), used instead of Stokes solves.
+    auto evaluate_on_new_mesh = [&](const std::vector<BlockVector> *flows = nullptr) {
       for (Vector *v : {&rhs, &increment, &scratch})
         v->reinit(owned_dofs, communicator);
       if (history >= 1)
-        evaluate(state_1, previous, time - dt_1);
-      evaluate(state, current, time);
+        evaluate(state_1, previous, time - dt_1, flows ? &(*flows)[1] : nullptr, true);
+      evaluate(state, current, time, flows ? &(*flows)[0] : nullptr);
     };
     // Mesh adaptation (states q^n and those of the history), the spaces set up
     // again, then the evaluations.
@@ -1326,10 +1352,36 @@ namespace topofem
       run.wall_time     = wall_before + wall.wall_time();
       run.adapted       = adapted;
       run.adapt_pending = adapt_pending;
-      write_checkpoint(context, run, {&state, &state_1, &state_2});
+      std::vector<const BlockVector *> flows;
+      if (polymer)
+        flows = {&current.flow, history >= 1 ? &previous.flow : &current.flow};
+      else if (stokes)
+        flows = {&stokes->solution()};
+      write_checkpoint(context, run, {&state, &state_1, &state_2}, flows);
       last_checkpoint      = step;
       last_checkpoint_wall = wall.wall_time();
     };
+
+    // The tables of the run, once it has ended.
+    auto finish = [&]() {
+      stats.write_csv(context.output_directory() / "statistics.csv");
+      if (defects_wanted && context.is_root())
+        write_file_atomically(context.output_directory() / "defects.csv",
+                              [&](std::ostream &out) { out << defect_table.str(); });
+      if (!field_output.enabled())
+        context.set_main_result("statistics.csv");
+    };
+    // A run that stopped at 'Stop at defect count' took its checkpoint at the
+    // stop: the count of that step, judged by the scene's criterion, ends it again.
+    if (resume_from && defects_wanted && step > 0 && prm.stop_at_defects >= 0 &&
+        last_defects.size() == std::size_t(prm.stop_at_defects))
+      {
+        log << "  the run had already ended: the defect count reached " << prm.stop_at_defects << " at step " << step
+            << ", t = " << time << " ('Active nematic/Postprocessors/Stop at defect count'); no further step"
+            << std::endl;
+        finish();
+        return;
+      }
 
     if (!resume_from)
       {
@@ -1342,6 +1394,8 @@ namespace topofem
       }
     else if (run.adapt_pending)
       adapt(); // as the uninterrupted run did after this step
+    else if (polymer)
+      evaluate_on_new_mesh(&checkpoint_flows); // the saved flows and stresses: no Stokes solve, bit for bit
     else
       {
         // The evaluations as after a mesh adaptation. The Stokes solves start
@@ -1349,11 +1403,11 @@ namespace topofem
         // if the checkpoint's step adapted the mesh (then bit for bit), else
         // from the checkpoint's flow (the solve of q^(n-1) started from that
         // of q^(n-2) in the uninterrupted run: equal to the Stokes tolerance).
-        if (checkpoint_flow && !run.adapted)
-          stokes->set_solution(*checkpoint_flow);
+        if (!checkpoint_flows.empty() && !run.adapted)
+          stokes->set_solution(checkpoint_flows[0]);
         evaluate_on_new_mesh();
       }
-    checkpoint_flow.reset();
+    checkpoint_flows.clear();
 
     const double end = prm.time.end_time;
     while (time < end * (1 - 1e-12) && step < prm.time.maximum_steps)
@@ -1511,12 +1565,7 @@ namespace topofem
     if (stokes)
       log << ", max |v| " << current.diagnostics.max_velocity;
     log << ", mean S " << current.diagnostics.mean_order << std::endl;
-    stats.write_csv(context.output_directory() / "statistics.csv");
-    if (defects_wanted && context.is_root())
-      write_file_atomically(context.output_directory() / "defects.csv",
-                            [&](std::ostream &out) { out << defect_table.str(); });
-    if (!field_output.enabled())
-      context.set_main_result("statistics.csv");
+    finish();
   }
 
 

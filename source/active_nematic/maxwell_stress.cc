@@ -112,8 +112,16 @@ namespace topofem
 
   template <int dim>
   typename MaxwellStress<dim>::Moments
-  MaxwellStress<dim>::assemble_load(const DoFHandler<dim> &flow, const BlockVector &solution, Vector &load) const
+  MaxwellStress<dim>::assemble_load(const DoFHandler<dim> &flow, const BlockVector &solution, Vector &load,
+                                     const bool previous) const
   {
+    Vector previous_ghosted;
+    if (previous)
+      {
+        previous_ghosted.reinit(owned, relevant, communicator);
+        previous_ghosted = state_1;
+      }
+    const Vector &stress = previous ? previous_ghosted : ghosted;
     const QGauss<dim> quadrature(quadrature_degree);
     FEValues<dim>     values(mapping, fe, quadrature, update_values | update_gradients | update_JxW_values);
     FEValues<dim>     flow_values(mapping, flow.get_fe(), quadrature, update_values | update_gradients);
@@ -135,8 +143,8 @@ namespace topofem
           const typename DoFHandler<dim>::active_cell_iterator flow_cell(&flow.get_triangulation(), cell->level(),
                                                                          cell->index(), &flow);
           flow_values.reinit(flow_cell);
-          values.get_function_values(ghosted, sigma);
-          values.get_function_gradients(ghosted, sigma_gradients);
+          values.get_function_values(stress, sigma);
+          values.get_function_gradients(stress, sigma_gradients);
           flow_values[velocity].get_function_values(solution, v);
           flow_values[velocity].get_function_gradients(solution, grad_v);
           cell_load = 0;
@@ -246,6 +254,29 @@ namespace topofem
     state          = solve_mass(rhs);
     ghosted       = state;
     explicit_part = state; // until the next step is prepared
+    b             = 0;
+  }
+
+
+  template <int dim>
+  std::unique_ptr<SerializedVectors<dim, typename MaxwellStress<dim>::Vector>>
+  MaxwellStress<dim>::prepare_checkpoint() const
+  {
+    auto vectors = std::make_unique<SerializedVectors<dim, Vector>>(dof_handler);
+    vectors->prepare({&state, &state_1}, [&] { return Vector(owned, relevant, communicator); });
+    return vectors;
+  }
+
+
+  template <int dim>
+  void
+  MaxwellStress<dim>::load_checkpoint(const MPI_Comm comm)
+  {
+    setup(comm);
+    SerializedVectors<dim, Vector>(dof_handler).load({&state, &state_1});
+    // As after complete_step.
+    ghosted       = state;
+    explicit_part = ghosted;
     b             = 0;
   }
 

@@ -432,16 +432,6 @@ namespace topofem
                        "defect detection of the nematic is implemented in 2D only");
     prm.leave_subsection();
     checkpoint.parse_parameters(prm);
-    // The Maxwell stress's history (Sigma^n, Sigma^(n-1) and the step's A, b)
-    // is not checkpointed.
-    if (physics.viscoelastic())
-      for (const auto &[entry, set] : {std::pair{"Every steps", checkpoint.every_steps > 0},
-                                       std::pair{"Every wall seconds", checkpoint.every_seconds > 0},
-                                       std::pair{"Resume", checkpoint.resume != CheckpointParameters::Resume::never}})
-        if (set)
-          throw InputError(section + "Checkpoint/" + entry,
-                           "checkpoints are not supported with a Maxwell stress (Physics/Polymer viscosity > 0): "
-                           "leave 'Every steps' = 0, 'Every wall seconds' = 0 and 'Resume' = false for gels");
     prm.leave_subsection();
   }
 

@@ -100,10 +100,20 @@ set_tests_properties(active_nematic_channel_l2_above PROPERTIES DEPENDS active_n
 # Checkpoint/restart (an extensile pair with flow, adaptive mesh and steps):
 # 16 steps at once and 8 + 8 with a restart give identical statistics,
 # defects.csv and frames, also on 2 processes; changed physics, a missing
-# checkpoint and gels are refused. Killed by SIGKILL repeatedly and resumed
+# checkpoint are refused. Killed by SIGKILL repeatedly and resumed
 # (Resume = auto): the same statistics to the Stokes tolerance.
 add_test(NAME active_nematic_restart COMMAND ${S}/restart.sh $<TARGET_FILE:topofem> ${B}/restart ${S})
 add_test(NAME active_nematic_sigkill_resume COMMAND ${S}/sigkill_resume.sh $<TARGET_FILE:topofem> ${B}/sigkill_resume ${S})
 add_test(NAME active_nematic_restart_mpi2
          COMMAND ${S}/restart.sh $<TARGET_FILE:topofem> ${B}/restart_mpi2 ${S} mpirun --allow-run-as-root --oversubscribe -np 2)
 set_tests_properties(active_nematic_restart_mpi2 PROPERTIES PROCESSORS 2)
+# Checkpoint/restart of a viscoelastic gel (a pair with a Maxwell stress): 16
+# steps at once and 8 + 8 bit for bit (statistics, defects.csv, frames with
+# Sigma), also on 2 processes; changed tau, eta_p or degree refused; a run
+# stopped by 'Stop at defect count' and resumed takes no step. Killed by SIGKILL
+# repeatedly and resumed (Resume = auto): the same statistics as text.
+add_test(NAME active_nematic_gel_restart COMMAND ${S}/gel_restart.sh $<TARGET_FILE:topofem> ${B}/gel_restart ${S})
+add_test(NAME active_nematic_gel_restart_mpi2
+         COMMAND ${S}/gel_restart.sh $<TARGET_FILE:topofem> ${B}/gel_restart_mpi2 ${S} mpirun --allow-run-as-root --oversubscribe -np 2)
+set_tests_properties(active_nematic_gel_restart_mpi2 PROPERTIES PROCESSORS 2)
+add_test(NAME active_nematic_gel_sigkill_resume COMMAND ${S}/gel_sigkill_resume.sh $<TARGET_FILE:topofem> ${B}/gel_sigkill_resume ${S})

@@ -23,6 +23,7 @@
 #include <deal.II/lac/trilinos_vector.h>
 #include <deal.II/numerics/data_out.h>
 
+#include <topofem/fem/serialized_vectors.h>
 #include <topofem/mesh/mesh.h>
 
 #include <memory>
@@ -76,9 +77,20 @@ namespace topofem
       double explicit_power = 0;                      // int A : grad v of the last flow solve
     };
     // The explicit load (-(v.grad) Sigma + W Sigma + Sigma W^T, phi) of the
-    // present state and its flow, and the moments.
+    // present state and its flow, and the moments; `previous`: of Sigma^(n-1)
+    // (a resumed run rebuilds the previous step's load).
     Moments
-    assemble_load(const dealii::DoFHandler<dim> &flow_dofs, const BlockVector &flow, Vector &load) const;
+    assemble_load(const dealii::DoFHandler<dim> &flow_dofs, const BlockVector &flow, Vector &load,
+                  bool previous = false) const;
+
+    // Checkpoints. Between steps the state is Sigma^n and Sigma^(n-1) alone
+    // (A and b are set up again by prepare_step): both are attached to the
+    // triangulation's next save(); the result must live until then.
+    std::unique_ptr<SerializedVectors<dim, Vector>>
+    prepare_checkpoint() const;
+    // After the triangulation is loaded: sets up the space and reads them back.
+    void
+    load_checkpoint(MPI_Comm communicator);
 
     void
     add_to_output(dealii::DataOut<dim> &data_out);
