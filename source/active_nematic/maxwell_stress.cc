@@ -203,7 +203,10 @@ namespace topofem
     if (w != 0)
       rhs.add(-dt * w, load_1);
     rhs *= 1 / (alpha + dt / tau);
-    explicit_part = solve_mass(rhs);
+    // Copied, not moved: a move would give explicit_part the owned layout of
+    // the solution, and cells at a process boundary would read 0 for its ghosts.
+    const Vector a = solve_mass(rhs);
+    explicit_part  = a;
     b             = (dt / tau) / (alpha + dt / tau);
   }
 

@@ -9,8 +9,9 @@
 # column but the wall time (10 digits; Stokes iterations included), defects.csv
 # (12 digits), the final checkpoints' scalars (17 digits; all but the wall
 # time) and every frame (Q, v, Pi, Sigma, defects) but deal.II's time stamp.
-# Then: a restart with a changed Maxwell parameter or element degree is refused
-# naming the entry; and a run stopped by 'Stop at defect count' (here: the
+# On processes (MPIRUN), also the same run as on one process. Serially: a
+# restart with a changed Maxwell parameter or element degree is refused naming
+# the entry; and a run stopped by 'Stop at defect count' (here: the
 # annihilation) resumed with a later end takes no further step.
 # Usage: gel_restart.sh TOPOFEM WORK_DIRECTORY SOURCE_DIRECTORY [MPIRUN...]
 source "$(dirname "$0")/../restart_runs.sh"
@@ -45,7 +46,15 @@ frames_equal out_full out_restart
 grep -q "polymer_stress_xy" out_full/solution/solution_00000.0.vtu || grep -q "polymer_stress_xy" out_full/solution/solution_00000.pvtu \
   || { echo "FAIL: the frames lack the polymer stress"; failures=$((failures + 1)); }
 
-[ $# -gt 0 ] && restart_finish
+if [ $# -gt 0 ]; then
+  # On processes: the same run as on one (F, energies, stresses to 1e-8; Stokes iterations differ by one).
+  echo "1 process against $(grep -o -- "-np [0-9]*" <<< "$*"):"
+  sed 's/out_full/out_serial/' full.prm > serial.prm
+  "$topofem" serial.prm > serial.log 2>&1 || { echo "FAIL: serial run"; cat serial.log; exit 1; }
+  /usr/bin/python3 "$here/../resume_check.py" out_serial out_full --rows 17 --exact "Step,Defects" \
+    --ignore "Wall time,Stokes iterations,Power identity residual" --rtol 1e-8 || failures=$((failures + 1))
+  restart_finish
+fi
 # Changed gel parameters: refused, naming each entry and both values.
 scene changed out_restart 24 "  set Order degree = 1\n  subsection Physics\n    set Polymer viscosity = 2\n    set Relaxation time = 0.25\n  end\n$resume"
 restart_refused changed "changed.prm:" "Active nematic/Physics/Relaxation time: checkpoint '0.5', scene '0.25'" \

@@ -39,5 +39,4 @@ if __name__ == "__main__":
     try:
         main()
     except AssertionError as e:
-        print(f"FAIL: {e}")
-        sys.exit(1)
+        sys.exit(f"FAIL: {e}")  # on stderr, exit code 1
