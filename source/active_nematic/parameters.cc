@@ -146,7 +146,8 @@ namespace topofem
                       "previous step's) in defects.csv.");
     prm.declare_entry("Stop at defect count", "-1", Patterns::Integer(-1),
                       "If >= 0 (with 'Count defects'): the run ends at the first step after the start "
-                      "whose defect count is this number (e.g. 0: when a pair has annihilated).");
+                      "whose defect count is this number (e.g. 0: when a pair has annihilated). A run resumed "
+                      "from the checkpoint of that step ends at once, without a step.");
     prm.leave_subsection();
     prm.leave_subsection();
   }

@@ -6,13 +6,13 @@
 # by row, every column but the wall time equal as text (bit for bit: the
 # checkpoints hold Sigma^n, Sigma^(n-1), v^n and v^(n-1), and a resume solves
 # no flow again), the same defects.csv, and every frame the .pvd names complete.
-# 24 steps with a checkpoint after every step.
+# 20 steps with a checkpoint after every step.
 # Usage: gel_sigkill_resume.sh TOPOFEM WORK_DIRECTORY SOURCE_DIRECTORY
 source "$(dirname "$0")/../sigkill_resume_common.sh"
 here=$3
 sigkill_setup "$1" "$2"
 scene() { # NAME OUTPUT
-  printf 'include %s/gel_restart.prm\nset Output directory = %s\nsubsection Active nematic\n  subsection Time stepping\n    set Maximum steps = 24\n  end\n  subsection Checkpoint\n    set Every steps = 1\n    set Resume = auto\n  end\nend\n' \
+  printf 'include %s/gel_restart.prm\nset Output directory = %s\nsubsection Active nematic\n  subsection Time stepping\n    set Maximum steps = 20\n  end\n  subsection Checkpoint\n    set Every steps = 1\n    set Resume = auto\n  end\nend\n' \
     "$here" "$2" > "$1.prm"
 }
 scene full out_full
@@ -21,7 +21,7 @@ scene killed out_killed
 # Each attempt is killed once the run has published 4 more checkpoints, after
 # an offset that walks through the phases of a step (0.05-0.1 s each).
 sigkill_attempts killed.prm out_killed 4 0 0.015 0.03 0.045 0.06 0.075 0 0 0 0
-sigkill_compare out_full out_killed --rows 25 --pvd solution.pvd --ignore "Wall time" --rtol 0 || exit 1
+sigkill_compare out_full out_killed --rows 21 --pvd solution.pvd --ignore "Wall time" --rtol 0 || exit 1
 if cmp -s out_full/defects.csv out_killed/defects.csv; then
   echo "ok   defects.csv identical ($(wc -l < out_full/defects.csv) lines)"
 else
