@@ -222,6 +222,10 @@ namespace topofem::vertex_model
               << "\ncell_velocities " << l->cell_velocity.size() << '\n';
           for (const Vec3 &v : l->cell_velocity)
             out << v.x << ' ' << v.y << ' ' << v.z << '\n';
+          out << "factorisation " << l->factorised_positions.size() << ' ' << l->factorised_step << ' '
+              << l->factorisations << '\n';
+          for (const Vec3 &v : l->factorised_positions)
+            out << v.x << ' ' << v.y << ' ' << v.z << '\n';
         }
       out << "end\n";
     });
@@ -277,6 +281,22 @@ namespace topofem::vertex_model
           v = r.vector("cell velocity");
         if (!(in >> key))
           key.clear();
+        if (key == "factorisation") // Rosenbrock's (absent in older checkpoints: none)
+          {
+            const auto m = r.value<long long>("factorisation: number of positions");
+            if (m != 0 && m != static_cast<long long>(c.tissue.n_vertices()))
+              r.fail("factorisation at " + std::to_string(m) + " positions for " +
+                     std::to_string(c.tissue.n_vertices()) + " junctions");
+            l.factorised_step = r.value<double>("factorisation: step");
+            l.factorisations  = r.value<unsigned long>("factorisation: count");
+            if (m != 0 && !(l.factorised_step > 0))
+              r.fail("factorisation: step " + std::to_string(l.factorised_step) + " is not positive");
+            l.factorised_positions.resize(m);
+            for (Vec3 &v : l.factorised_positions)
+              v = r.vector("factorised position");
+            if (!(in >> key))
+              key.clear();
+          }
       }
     if (key != "end")
       r.fail("the last line must be 'end' (the file is truncated)");

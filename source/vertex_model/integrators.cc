@@ -285,6 +285,30 @@ namespace topofem::vertex_model
     ++factorisations;
   }
 
+  bool
+  Rosenbrock::factorisation(const Network &network, std::vector<Vec3> &positions, double &step) const
+  {
+    if (!factor->valid || factor->corner_vertex != network.corner_vertex)
+      return false;
+    positions = factor->x;
+    step      = factor->h;
+    return true;
+  }
+
+  void
+  Rosenbrock::restore_factorisation(Dynamics &dynamics, const std::vector<Vec3> &positions, const double step,
+                                    const unsigned long count)
+  {
+    factor->valid = false;
+    if (!positions.empty())
+      {
+        State at;
+        at.x = positions;
+        factorise(dynamics, at, step);
+      }
+    factorisations = count;
+  }
+
   StepResult
   Rosenbrock::step(Dynamics &dynamics, State &state, double dt)
   {

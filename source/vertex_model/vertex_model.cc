@@ -125,6 +125,9 @@ namespace topofem::vertex_model
     // the T2 count starts anew.
     LoopState     loop;
     State         rate;
+    // Rosenbrock after a resume: the factorisation count once its factorisation is rebuilt (max: none)
+    constexpr unsigned long none = std::numeric_limits<unsigned long>::max();
+    unsigned long           rebuilt_factorisation = none;
     const double  eps = 1e-9 * std::max(1.0, params.end_time);
     if (restart)
       {
@@ -141,6 +144,18 @@ namespace topofem::vertex_model
           {
             loop = *c.loop;
             dynamics.restore(loop.force_evaluations, loop.cell_velocity);
+            if (auto *ros = dynamic_cast<Rosenbrock *>(integrator.get()))
+              {
+                ros->restore_factorisation(dynamics, loop.factorised_positions, loop.factorised_step,
+                                           loop.factorisations);
+                if (!loop.factorised_positions.empty())
+                  {
+                    context.log() << "Vertex model: Rosenbrock's factorisation in use at the checkpoint rebuilt (step "
+                                  << loop.factorised_step << ")" << std::endl;
+                    rebuilt_factorisation = loop.factorisations;
+                  }
+              }
+            loop.factorised_positions = {};
             std::ifstream statistics(*resume_from / "statistics.txt");
             context.statistics().restore(statistics);
             if (context.is_root())
@@ -170,6 +185,13 @@ namespace topofem::vertex_model
           c.loop->wall_seconds      = loop.wall_seconds + wall_seconds(wall_start);
           c.loop->force_evaluations = dynamics.n_evaluations();
           c.loop->cell_velocity     = dynamics.cell_velocities();
+          c.loop->factorised_positions.clear();
+          if (const auto *ros = dynamic_cast<const Rosenbrock *>(integrator.get()))
+            {
+              if (!ros->factorisation(dynamics.network(), c.loop->factorised_positions, c.loop->factorised_step))
+                c.loop->factorised_positions.clear();
+              c.loop->factorisations = ros->n_factorisations();
+            }
         }
       return c;
     };
@@ -271,6 +293,13 @@ namespace topofem::vertex_model
         const auto       step_start = std::chrono::steady_clock::now();
         const std::clock_t cpu_start = std::clock();
         const StepResult r          = integrator->step(dynamics, s, dt_try);
+        if (rebuilt_factorisation != none)
+          {
+            if (static_cast<const Rosenbrock &>(*integrator).n_factorisations() == rebuilt_factorisation)
+              context.log() << "Vertex model: the first step after the resume continued with the rebuilt factorisation"
+                            << std::endl;
+            rebuilt_factorisation = none;
+          }
         loop.max_torque_residual = std::max(loop.max_torque_residual, dynamics.torque_residual());
         t += r.dt_taken;
         loop.last_dt = r.dt_taken;

@@ -42,7 +42,17 @@ add_test(NAME vertex_model_sigkill_resume_dormand_prince
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sigkill_resume.sh $<TARGET_FILE:topofem>
                  ${CMAKE_CURRENT_BINARY_DIR}/sigkill_resume_dormand_prince ${CMAKE_CURRENT_SOURCE_DIR}
                  Dormand-Prince 150 30)
-set_tests_properties(vertex_model_sigkill_resume vertex_model_sigkill_resume_dormand_prince PROPERTIES TIMEOUT 600)
+# Rosenbrock: relaxed start, tolerance 3e-4, dense output (no frame landing), a checkpoint every
+# step (~250 steps, ~60 % of them reuse the factorisation in use): a resumed run rebuilds that
+# factorisation from the checkpoint (its positions and step), so it refactorises where the
+# uninterrupted run does; at least one resume must continue with the rebuilt factorisation.
+add_test(NAME vertex_model_sigkill_resume_rosenbrock
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sigkill_resume.sh $<TARGET_FILE:topofem>
+                 ${CMAKE_CURRENT_BINARY_DIR}/sigkill_resume_rosenbrock ${CMAKE_CURRENT_SOURCE_DIR}
+                 Rosenbrock 150 15
+                 "  subsection Initial tissue\\n    set Relax before the run = true\\n  end\\n  subsection Time stepping\\n    set Tolerance          = 3e-4\\n    set Interpolate frames = true\\n  end\\n  subsection Checkpoint\\n    set Every steps = 1\\n  end")
+set_tests_properties(vertex_model_sigkill_resume vertex_model_sigkill_resume_dormand_prince
+                     vertex_model_sigkill_resume_rosenbrock PROPERTIES TIMEOUT 600)
 
 # Benchmarks (not in CI): sources in benchmarks/vertex_model/.
 topofem_add_unit_test(vertex_bench_step_cost ${CMAKE_SOURCE_DIR}/benchmarks/vertex_model/step_cost.cc

@@ -8,8 +8,8 @@
 // atomically with 17 significant digits. Periodic checkpoints
 // (Vertex model/Checkpoint) also hold the time loop's bookkeeping (LoopState),
 // so that a resumed run writes the statistics rows and frames of the
-// uninterrupted run (explicit Euler and Dormand-Prince bit for bit; Rosenbrock
-// refactorises its matrix at the resumed step).
+// uninterrupted run bit for bit (Rosenbrock: the factorisation in use is
+// rebuilt from its saved positions and step, with the same numbers).
 // Files of format 1 (cells as polygons) are still read.
 
 #include <topofem/vertex_model/tissue.h>
@@ -30,6 +30,11 @@ namespace topofem::vertex_model
     unsigned int      t2_total = 0, t1_since_frame = 0, frame = 0, rejected = 0, steps_at_minimum = 0;
     unsigned long     force_evaluations = 0;
     std::vector<Vec3> cell_velocity; // of the last force evaluation ('Traction direction = velocity')
+    // Rosenbrock: the positions and step of the factorisation in use (none:
+    // empty), and the number of factorisations (Rosenbrock::factorisation).
+    std::vector<Vec3> factorised_positions;
+    double            factorised_step = 0;
+    unsigned long     factorisations  = 0;
   };
 
   struct CheckpointState

@@ -89,8 +89,9 @@ namespace topofem::vertex_model
   // H~(Q X) = Q H~(X) Q^T, so M^{-1} is applied as Q M_f^{-1} Q^T): it is
   // redone when the network changes (T1, T2), when h exceeds h_f or falls
   // below h_f/4, when a junction has moved by more than 0.1 sqrt(A0) from the
-  // rigidly moved factorised positions, or after a rejected step. Step control as Dormand–Prince (same error norm), exponent 1/2; a
-  // step that folds a cell is rejected.
+  // rigidly moved factorised positions, or after a rejected step. Step
+  // control as Dormand–Prince (same error norm), exponent 1/2; a step that
+  // folds a cell is rejected.
   class Rosenbrock : public Integrator
   {
   public:
@@ -105,6 +106,21 @@ namespace topofem::vertex_model
     {
       return factorisations;
     }
+
+    // For checkpoints: the positions and the step of the factorisation in use
+    // (returns false if there is none, or it is of another network than
+    // `network`: the next step refactorises anyway). The factorisation is a
+    // function of the network, these positions and this step only, so
+    // restore_factorisation() rebuilds it with the same numbers, and a resumed
+    // run refactorises at the same steps as the uninterrupted one.
+    bool
+    factorisation(const Network &network, std::vector<Vec3> &positions, double &step) const;
+
+    // Rebuilds the factorisation at `positions` and `step` (none if `positions`
+    // is empty) for the dynamics' network; sets the factorisation count.
+    void
+    restore_factorisation(Dynamics &dynamics, const std::vector<Vec3> &positions, double step,
+                          unsigned long count);
 
   private:
     struct Factorisation;
