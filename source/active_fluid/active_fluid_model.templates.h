@@ -22,6 +22,7 @@
 #include <deal.II/numerics/error_estimator.h>
 #include <deal.II/numerics/vector_tools.h>
 
+#include <topofem/fem/dof_numbering.h>
 #include <topofem/active_fluid/active_fluid_model.h>
 #include <topofem/active_fluid/defects.h>
 #include <topofem/active_fluid/parameters.h>
@@ -184,6 +185,7 @@ namespace topofem
       double frank_energy = 0, kinetic_energy = 0, max_velocity = 0;
       double elastic_dissipation = 0, viscous_dissipation = 0, active_power = 0, external_power = 0;
       double source_power = 0; // -(h, (I - pp) s) of a polarity source
+      double wall_friction_dissipation = 0; // beta int |v_t|^2 on Navier-slip walls
       double mode_amplitude = 0, velocity_error = 0, velocity_h1_error = 0;
       double angular_velocity = 0; // about Postprocessors/Rotation axis
       double polarity_error = 0, polarity_h1_error = 0;
@@ -197,7 +199,8 @@ namespace topofem
       double
       energy_rate() const
       {
-        return -elastic_dissipation - viscous_dissipation + active_power + external_power + source_power;
+        return -elastic_dissipation - viscous_dissipation - wall_friction_dissipation + active_power +
+               external_power + source_power;
       }
     };
 
@@ -221,8 +224,11 @@ namespace topofem
     apply_strong_anchoring(Vector &p) const;
     Tensor<1, dim>
     anchoring_direction(Anchoring kind, const Point<dim> &x, const Tensor<1, dim> &normal) const;
+    // Rescales the independent nodes of p to unit length (melted cores left
+    // as they are) or, with 'Nodal length = initial', to their length in
+    // `before` (the state before the step; none: p keeps its lengths).
     void
-    renormalise(Vector &p) const;
+    renormalise(Vector &p, const Vector *before) const;
     // max over the nodes of the part of p_new - p_reference normal to p_new:
     // the local error of a step, blind to the length that renormalisation restores.
     double
@@ -338,6 +344,12 @@ namespace topofem
     double       implicit_scale = 1;
     bool         stokes_matrix_current = false;
     bool         stokes_matrix_depends_on_p = false;
+    // Navier-slip walls with friction: their dissipation enters the energy balance.
+    bool
+    has_wall_friction() const
+    {
+      return velocity_bc.slip_friction > 0 && !velocity_bc.navier_slip.empty();
+    }
     unsigned int total_rejected = 0;
     // The checkpoint this run continues from (Resume), if any.
     std::optional<std::filesystem::path> resume_from;
@@ -350,7 +362,6 @@ namespace topofem
   {
     mesh.parse_parameters(handler);
     velocity_bc.parse_parameters(handler);
-    velocity_bc.refuse_navier_slip("active fluid");
     prm.parse(handler);
     handler.enter_subsection("Active fluid");
     stokes_parameters.parse_parameters(handler);
@@ -366,8 +377,8 @@ namespace topofem
       {
         const std::string entry = "Active fluid/Moving mesh/Free surfaces";
         for (const auto id : prm.moving_mesh.free_surfaces)
-          if (velocity_bc.no_slip.count(id) || velocity_bc.prescribed.count(id) || velocity_bc.free_slip.count(id) ||
-              velocity_bc.traction.count(id))
+          if (velocity_bc.no_slip.count(id) || velocity_bc.prescribed.count(id) ||
+              velocity_bc.no_normal_flux().count(id) || velocity_bc.traction.count(id))
             throw InputError(entry, "boundary " + std::to_string(id) +
                                       " also has a velocity or traction condition under 'Boundary conditions'; a "
                                       "free surface is traction-free (total stress) apart from its surface tension");
@@ -426,7 +437,7 @@ namespace topofem
   void
   ActiveFluidModel<dim>::setup_polarity_space()
   {
-    dof_handler->distribute_dofs(*fe);
+    distribute_dofs_in_mesh_order(*dof_handler, *fe);
     owned_dofs    = dof_handler->locally_owned_dofs();
     relevant_dofs = DoFTools::extract_locally_relevant_dofs(*dof_handler);
 
@@ -623,18 +634,29 @@ namespace topofem
 
   template <int dim>
   void
-  ActiveFluidModel<dim>::renormalise(Vector &p) const
+  ActiveFluidModel<dim>::renormalise(Vector &p, const Vector *before) const
   {
+    const bool keep_length = prm.time.keep_nodal_length;
+    if (keep_length && !before)
+      return;
     for (const auto &node : nodes)
       {
         if (increment_constraints.is_constrained(node[0]))
           continue; // anchored or hanging
-        double norm2 = 0;
+        double norm2 = 0, target2 = 1;
         for (unsigned int c = 0; c < dim; ++c)
           norm2 += p[node[c]] * p[node[c]];
-        if (norm2 < melted_core_length * melted_core_length)
+        if (keep_length)
+          {
+            target2 = 0;
+            for (unsigned int c = 0; c < dim; ++c)
+              target2 += (*before)[node[c]] * (*before)[node[c]];
+            if (target2 == 0 || norm2 == 0)
+              continue; // a zero stays a zero; a node that left zero keeps its length
+          }
+        else if (norm2 < melted_core_length * melted_core_length)
           continue; // a melted defect core is left as it is
-        const double scale = 1 / std::sqrt(norm2);
+        const double scale = std::sqrt(target2 / norm2);
         for (unsigned int c = 0; c < dim; ++c)
           p[node[c]] *= scale;
       }
@@ -855,6 +877,18 @@ namespace topofem
                                                       update_JxW_values);
     FEValues<dim> flow_values(*mapping, stokes->get_fe(), quadrature, update_values | update_gradients);
     FEFaceValues<dim> face_values(*mapping, *fe, face_quadrature, update_values | update_JxW_values);
+    // Navier-slip walls: the friction's dissipation beta int |(I - nn) v|^2, with the
+    // tangential projection of the Stokes operator's wall term.
+    const bool                         wall_friction = has_wall_friction();
+    std::unique_ptr<FEFaceValues<dim>> flow_face_values;
+    std::vector<Tensor<1, dim>>        v_face;
+    if (wall_friction)
+      {
+        flow_face_values = std::make_unique<FEFaceValues<dim>>(*mapping, stokes->get_fe(), face_quadrature,
+                                                               update_values | update_normal_vectors |
+                                                                 update_JxW_values);
+        v_face.resize(face_quadrature.size());
+      }
     // ALE: the polarity is transported relative to the mesh, with v - w.
     std::unique_ptr<FEValues<dim>> mesh_velocity_values;
     if (moving_mesh)
@@ -872,6 +906,7 @@ namespace topofem
       e.explicit_part.reinit(owned_dofs, communicator);
     Diagnostics &d = e.diagnostics;
     d.elastic_dissipation = d.viscous_dissipation = d.active_power = d.external_power = d.source_power = 0;
+    d.wall_friction_dissipation = 0;
     d.kinetic_energy = d.max_velocity = 0;
     std::complex<double> mode = 0;
     double               volume = 0;
@@ -970,6 +1005,20 @@ namespace topofem
                   moment_of_inertia += inertia * JxW;
                 }
             }
+          if (wall_friction)
+            for (const unsigned int f : cell->face_indices())
+              if (cell->at_boundary(f) && velocity_bc.navier_slip.count(cell->face(f)->boundary_id()))
+                {
+                  flow_face_values->reinit(flow_cell, f);
+                  (*flow_face_values)[velocity].get_function_values(flow, v_face);
+                  for (unsigned int q = 0; q < face_quadrature.size(); ++q)
+                    {
+                      const Tensor<1, dim> normal     = flow_face_values->normal_vector(q);
+                      const Tensor<1, dim> tangential = v_face[q] - (v_face[q] * normal) * normal;
+                      d.wall_friction_dissipation +=
+                        velocity_bc.slip_friction * (tangential * tangential) * flow_face_values->JxW(q);
+                    }
+                }
           if (with_explicit_part && !prm.polarity_bc.weak.empty())
             for (const unsigned int f : cell->face_indices())
               if (cell->at_boundary(f) && prm.polarity_bc.weak.count(cell->face(f)->boundary_id()))
@@ -994,14 +1043,16 @@ namespace topofem
       e.explicit_part.compress(VectorOperation::add);
     double sums[] = {d.elastic_dissipation, d.viscous_dissipation, d.active_power, d.external_power,
                      d.kinetic_energy,      volume,                mode.real(),    mode.imag(),
-                     d.source_power,        angular_momentum,      moment_of_inertia};
-    Utilities::MPI::sum(ArrayView<const double>(sums, 11), communicator, ArrayView<double>(sums, 11));
+                     d.source_power,        angular_momentum,      moment_of_inertia,
+                     d.wall_friction_dissipation};
+    Utilities::MPI::sum(ArrayView<const double>(sums, 12), communicator, ArrayView<double>(sums, 12));
     d.elastic_dissipation = sums[0];
     d.viscous_dissipation = sums[1];
     d.active_power        = sums[2];
     d.external_power      = sums[3];
     d.kinetic_energy      = sums[4];
     d.source_power        = sums[8];
+    d.wall_friction_dissipation = sums[11];
     d.angular_velocity    = sums[10] > 0 ? sums[9] / sums[10] : 0;
     d.max_velocity        = Utilities::MPI::max(d.max_velocity, communicator);
     d.mode_amplitude      = 2 * std::abs(std::complex<double>(sums[6], sums[7])) / sums[5];
@@ -1244,7 +1295,7 @@ namespace topofem
       {
         apply_strong_anchoring(*v);
         field_constraints.distribute(*v);
-        renormalise(*v);
+        renormalise(*v, nullptr);
       }
   }
 
@@ -1437,7 +1488,7 @@ namespace topofem
               << run_state.adapt_pending << '\n'
               << d.frank_energy << ' ' << d.kinetic_energy << ' ' << d.max_velocity << ' ' << d.elastic_dissipation
               << ' ' << d.viscous_dissipation << ' ' << d.active_power << ' ' << d.external_power << ' '
-              << d.source_power << ' ' << d.stokes_iterations << '\n';
+              << d.source_power << ' ' << d.stokes_iterations << ' ' << d.wall_friction_dissipation << '\n';
         });
         write_file_atomically(directory / "statistics.txt", [&](std::ostream &out) { context.statistics().save(out); });
         write_file_atomically(directory / "output.txt", [&](std::ostream &out) { field_output.save(out); });
@@ -1456,7 +1507,8 @@ namespace topofem
     in >> time >> dt_1 >> dt_2 >> history_length >> total_rejected >> run_state.step >> run_state.dt >>
       run_state.next_output >> run_state.previous_energy >> run_state.previous_rate >> run_state.wall_time >>
       run_state.adapt_pending >> d.frank_energy >> d.kinetic_energy >> d.max_velocity >> d.elastic_dissipation >>
-      d.viscous_dissipation >> d.active_power >> d.external_power >> d.source_power >> d.stokes_iterations;
+      d.viscous_dissipation >> d.active_power >> d.external_power >> d.source_power >> d.stokes_iterations >>
+      d.wall_friction_dissipation;
     if (!in)
       throw std::runtime_error("the checkpoint " + directory.string() + " is unreadable (state.txt)");
 
@@ -1620,6 +1672,8 @@ namespace topofem
         stats.add("External power", d.external_power);
       if (prm.physics.polarity_source)
         stats.add("Polarity source power", d.source_power);
+      if (has_wall_friction())
+        stats.add("Wall friction dissipation", d.wall_friction_dissipation);
       // Energy balance over the step: measured dF/dt against the trapezoidal
       // mean of the predicted rates, relative to the largest term.
       double residual = 0;
@@ -1628,7 +1682,7 @@ namespace topofem
           const double measured  = (d.frank_energy - previous_energy) / step_dt;
           const double predicted = 0.5 * (previous_rate + d.energy_rate());
           const double scale     = std::max({std::abs(predicted), d.elastic_dissipation, d.viscous_dissipation,
-                                         std::abs(d.active_power), 1e-300});
+                                         d.wall_friction_dissipation, std::abs(d.active_power), 1e-300});
           residual = std::abs(measured - predicted) / scale;
         }
       stats.add("Energy balance residual", residual);
@@ -1781,7 +1835,7 @@ namespace topofem
                                    "; use a smaller step or the adaptive integrator");
         rejected_in_a_row = 0;
         Vector raw(p_new);
-        renormalise(p_new);
+        renormalise(p_new, &state);
         raw -= p_new;
         state_2 = state_1;
         state_1 = state;

@@ -166,6 +166,14 @@ namespace topofem
                       "true: every step uses 'Initial time step' (no error control), for time "
                       "convergence studies.");
     prm.declare_entry("Maximum steps", "1000000", Patterns::Integer(1), "Step budget of the run.");
+    prm.declare_entry("Nodal length", "unit", Patterns::Selection("unit|initial"),
+                      "After each accepted step p is rescaled at the nodes, removing the step's drift "
+                      "off the sphere. 'unit': to length 1, the constraint |p| = 1 (nodes with |p| < 1/2, "
+                      "melted defect cores, are left as they are). 'initial': to the length the node had "
+                      "before the step, so that every node keeps its initial length: a smooth defect core "
+                      "('Initial polarity/Defect core radius') keeps its profile, and an aster with one "
+                      "stays flow-free. The length profile does not move with a defect: for defects that "
+                      "stay in place. Nodes added by mesh refinement keep their interpolated length.");
     prm.declare_entry("Backflow stabilisation", "auto", Patterns::Anything(),
                       "IMEX: the implicit operator is (1 + s) B/gamma, B the Frank operator; s bounds "
                       "the relaxation added by backflow, whose flow coupling is extrapolated. 'auto': "
@@ -441,6 +449,7 @@ namespace topofem
     time.maximum_step = prm.get_double("Maximum time step");
     time.fixed_step   = prm.get_bool("Fixed time step");
     time.maximum_steps = prm.get_integer("Maximum steps");
+    time.keep_nodal_length = prm.get("Nodal length") == "initial";
     if (prm.get("Backflow stabilisation") != "auto")
       {
         std::size_t used = 0;

@@ -14,6 +14,7 @@
 #include <deal.II/lac/trilinos_precondition.h>
 #include <deal.II/lac/trilinos_sparse_matrix.h>
 
+#include <topofem/fem/dof_numbering.h>
 #include <topofem/core/input_error.h>
 #include <topofem/fem/expression.h>
 #include <topofem/mesh/moving_mesh.h>
@@ -48,7 +49,7 @@ namespace topofem
   MovingMesh<dim>::distribute()
   {
     using namespace dealii;
-    dof_handler.distribute_dofs(fe);
+    distribute_dofs_in_mesh_order(dof_handler, fe);
     owned    = dof_handler.locally_owned_dofs();
     relevant = DoFTools::extract_locally_relevant_dofs(dof_handler);
     const MPI_Comm communicator = triangulation.get_communicator();

@@ -16,6 +16,7 @@
 #include <deal.II/lac/trilinos_solver.h>
 #include <deal.II/numerics/vector_tools.h>
 
+#include <topofem/fem/dof_numbering.h>
 #include <topofem/stokes/stokes_solver.h>
 
 #include <numeric>
@@ -288,7 +289,7 @@ namespace topofem
     velocity_amg.reset();
     mass_jacobi.reset();
     direct_factorisation.reset();
-    dof_handler.distribute_dofs(fe);
+    distribute_dofs_in_mesh_order(dof_handler, fe);
     std::vector<unsigned int> block_of_component(dim + 1, 0);
     block_of_component[dim] = 1;
     DoFRenumbering::component_wise(dof_handler, block_of_component);

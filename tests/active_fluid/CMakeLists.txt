@@ -61,6 +61,9 @@ topofem_add_scene_test(active_fluid_a5_power_identity_periodic ${S}/a5_power_ide
 # The free-slip channel's translation mode (old net force: 5.7e-3).
 topofem_add_scene_test(active_fluid_a5_power_identity_free_slip ${S}/a5_power_identity_free_slip.prm
   CHECK ${CHECK} power-identity --max 1e-7)
+# Navier-slip walls: the wall friction's dissipation (8% of the powers) is in the identity.
+topofem_add_scene_test(active_fluid_a5_power_identity_navier_slip ${S}/a5_power_identity_navier_slip.prm
+  CHECK ${CHECK} power-identity --max 1e-7)
 
 # A6: lambda-zeta equivalence.
 topofem_add_scene_test(active_fluid_a6_zeta ${S}/a6_zeta.prm)
@@ -76,6 +79,11 @@ topofem_add_scene_test(active_fluid_a8_aster_coarse ${S}/a8_aster_coarse.prm)
 topofem_add_scene_test(active_fluid_a8_aster_fine ${S}/a8_aster_fine.prm
   CHECK ${CHECK} order ${B}/active_fluid_a8_aster_coarse --min 2)
 set_tests_properties(active_fluid_a8_aster_fine PROPERTIES DEPENDS active_fluid_a8_aster_coarse)
+# The smooth-core aster in a full disk beyond t = 0 (20 steps, 'Nodal length = initial').
+topofem_add_scene_test(active_fluid_a8_aster_disk_smooth_core_coarse ${S}/a8_aster_disk_smooth_core_coarse.prm)
+topofem_add_scene_test(active_fluid_a8_aster_disk_smooth_core_fine ${S}/a8_aster_disk_smooth_core_fine.prm
+  CHECK ${CHECK} order ${B}/active_fluid_a8_aster_disk_smooth_core_coarse --min 2)
+set_tests_properties(active_fluid_a8_aster_disk_smooth_core_fine PROPERTIES DEPENDS active_fluid_a8_aster_disk_smooth_core_coarse)
 
 # A8 in the full cylinder (3D, line defect with a smooth core on the axis): the
 # aster's flow vanishes at order >= 2; the spiral's v_theta within 0.5%.

@@ -12,8 +12,8 @@ so a scene's parameters can change without touching the check.
   threshold OTHER_RUN       the threshold interpolated from this and another run (A3, 1%; --theory slab too)
   energy-balance --max r    the per-step energy residual (A5)
   power-identity --max r    -(h, d_t p_h) (the exact dF_h/dt) against the sum of the physical powers
-                            (-elastic - viscous dissipation + active power, + external and polarity
-                            source power where the scene has them) at every state, relative to the
+                            (-elastic - viscous dissipation + active power, - wall friction
+                            dissipation, + external and polarity source power where the scene has them) at every state, relative to the
                             largest term: an identity without strongly anchored boundaries
   stable --max r            E1: finite, |p| = 1 at the nodes, dt adapted by > 10x, residual <= r
   monotone-energy           passive runs: F never increases (A2, A5)
@@ -246,8 +246,9 @@ def main():
     elif a.check == "power-identity":
         s = read_statistics(os.path.join(a.run, "statistics"))
         supplied = [s[c] for c in ("External power", "Polarity source power") if c in s]
-        terms = -s["Elastic dissipation"] - s["Viscous dissipation"] + s["Active power"] + sum(supplied)
-        scale = np.maximum.reduce([np.abs(terms), s["Elastic dissipation"], s["Viscous dissipation"],
+        friction = s["Wall friction dissipation"] if "Wall friction dissipation" in s else 0 * s["Active power"]
+        terms = -s["Elastic dissipation"] - s["Viscous dissipation"] - friction + s["Active power"] + sum(supplied)
+        scale = np.maximum.reduce([np.abs(terms), s["Elastic dissipation"], s["Viscous dissipation"], friction,
                                    np.abs(s["Active power"]), *map(np.abs, supplied), np.full(len(terms), 1e-300)])
         worst = np.max(np.abs(s["Polarity power"] - terms) / scale)
         print(f"largest |-(h, d_t p) - (physical powers)| / scale over {len(terms)} states: {worst:.3g} "

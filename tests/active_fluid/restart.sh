@@ -7,6 +7,7 @@
 # run stops on a step where the mesh adaptation is due, so the restart must
 # perform it first. Then: a restart with a changed physical parameter is
 # refused naming the entry, and Resume = true without a checkpoint is refused.
+# Then a resume at an ordinary step: the same steps and iteration counts.
 # Usage: [RESTART_SCENE=scene.prm] restart.sh TOPOFEM WORK_DIRECTORY SOURCE_DIRECTORY [MPIRUN...]
 # (with MPIRUN: the runs on several processes, without the refusals; the scene,
 # restart.prm by default, is one of this directory with checkpoints every 8 steps)
@@ -33,6 +34,31 @@ print(f"ok   restart: {len(a)} rows x {len(cells)} columns identical (cells {a[0
 PY
 # The scalars of the final checkpoints, but the wall time (11th on line 1).
 restart_same_scalars out_full out_restart 11
+
+# A resume at an ordinary step, 13 (the mesh adaptation is due at 12 and 16): the DoFs are
+# numbered in mesh order (fem/dof_numbering.h), so the loaded mesh is numbered as in the
+# uninterrupted run. The same steps, step sizes, rejections, cells and Stokes iterations
+# (before, 41 against 39 from step 14 on); the values to rounding, as the loaded mesh's cells
+# are assembled in another order.
+every13='  subsection Checkpoint\n    set Every steps = 13\n  end'
+scene full out_full13 18 "$every13"
+scene half out_restart13 13 "$every13"
+scene resume out_restart13 18 '  subsection Checkpoint\n    set Every steps = 13\n    set Resume = true\n  end'
+run_full_half_resume
+/usr/bin/python3 - out_full13/statistics.csv out_restart13/statistics.csv <<'PY' || failures=$((failures + 1))
+import csv, sys
+a, b = (list(csv.DictReader(open(f))) for f in sys.argv[1:3])
+assert len(a) == len(b) == 19, f"{len(a)} and {len(b)} rows, 19 expected"
+exact = ["Step", "Time", "dt", "Rejected steps", "Cells", "Stokes iterations"]
+differ = [(r["Step"], c, r[c], s[c]) for r, s in zip(a, b) for c in exact if r[c] != s[c]]
+assert not differ, f"differences: {differ[:5]}"
+values = [c for c in a[0] if c not in exact + ["Wall time"]]
+# Relative, but quantities that vanish by symmetry (a surface mode of 1e-13) only to 1e-12.
+worst, where = max((abs(float(r[c]) - float(s[c])) / max(abs(float(r[c])), abs(float(s[c])), 1e-6), (r["Step"], c))
+                   for r, s in zip(a, b) for c in values)
+assert worst <= 1e-6, f"largest relative difference {worst:.3g} at {where}"
+print(f"ok   resume at step 13: {', '.join(exact)} identical; other values within {worst:.2g} relative ({where})")
+PY
 
 # The refusals are the same on any number of processes: checked serially only.
 [ $# -gt 0 ] && restart_finish

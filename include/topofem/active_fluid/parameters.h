@@ -124,6 +124,9 @@ namespace topofem
     double         maximum_step     = 1;
     bool           fixed_step       = false;
     unsigned int   maximum_steps    = 1000000;
+    // Nodal length after a step: false, unit (melted cores left as they are);
+    // true, the node's length before the step (smooth cores keep their profile).
+    bool           keep_nodal_length = false;
   };
 
   struct PolarityRefinement
