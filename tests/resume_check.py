@@ -9,7 +9,7 @@ statistics.csv of both output directories: N rows each; the --exact columns equa
 --ignore columns (wall times) skipped, every other column within R relative (R = 0: equal as
 text, i.e. bit for bit at the 10 printed digits). The .pvd of both names the same frames at the
 same times (within R), and every frame the resumed run's index names is a complete XML file (a .pvtu and
-every piece it names, or a .vtp/.vtu). Prints the numbers compared; exits non-zero on a difference.
+every piece it names, or a .vtp/.vtu); --pvd '' for runs without frames. Prints the numbers compared; exits non-zero on a difference.
 """
 import argparse
 import csv
@@ -83,19 +83,21 @@ def main():
     differ += [d for d in significant if relative(d[2], d[3]) > args.rtol]
     assert not differ, f"{len(differ)} differences (row, column, uninterrupted, resumed): {differ[:5]}"
 
-    indexed, uninterrupted = frames(args.killed / args.pvd), frames(args.full / args.pvd)
-    assert [f for _, f in indexed] == [f for _, f in uninterrupted], "the two runs index other frames"
-    assert all(t == u if args.rtol == 0 else relative(t, u) <= args.rtol for (t, _), (u, _) in zip(indexed, uninterrupted)), \
-        f"the frames' times differ: {[t for t, _ in indexed]} and {[u for u, _ in uninterrupted]}"
-    assert indexed, "no frames"
-    for _, name in indexed:
-        check_complete((args.killed / args.pvd).parent / name)
+    indexed = []
+    if args.pvd:
+        indexed, uninterrupted = frames(args.killed / args.pvd), frames(args.full / args.pvd)
+        assert [f for _, f in indexed] == [f for _, f in uninterrupted], "the two runs index other frames"
+        assert all(t == u if args.rtol == 0 else relative(t, u) <= args.rtol for (t, _), (u, _) in zip(indexed, uninterrupted)), \
+            f"the frames' times differ: {[t for t, _ in indexed]} and {[u for u, _ in uninterrupted]}"
+        assert indexed, "no frames"
+        for _, name in indexed:
+            check_complete((args.killed / args.pvd).parent / name)
     tolerance = "" if not close else (f", {len(close)} within {args.rtol:g} relative (largest relative "
                                       f"difference {largest:.2g} where above 1e-12)")
     what = f"{args.kills} SIGKILLs, resumed each time" if args.kills else "resumed run"
     print(f"ok   {what}: {len(a)} rows x {len(exact) + len(close)} columns "
-          f"({len(exact)} equal as text{tolerance}; ignored: {', '.join(args.ignore) or 'none'}), "
-          f"{len(indexed)} frames indexed alike and complete")
+          f"({len(exact)} equal as text{tolerance}; ignored: {', '.join(args.ignore) or 'none'})"
+          + (f", {len(indexed)} frames indexed alike and complete" if args.pvd else ", no frames"))
 
 
 if __name__ == "__main__":

@@ -25,6 +25,11 @@ add_test(NAME core_disk_full COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/disk_full.sh $<
 # complete, nothing incomplete is left, and a run with Resume = auto continues from it.
 add_test(NAME core_disk_full_checkpoint COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/disk_full_checkpoint.sh $<TARGET_FILE:topofem>
                                                 ${CMAKE_CURRENT_BINARY_DIR}/disk_full_checkpoint ${CMAKE_SOURCE_DIR})
+# The same for the vertex model's checkpoint (state.txt), with its frame output off (its frames
+# are larger than its checkpoint).
+add_test(NAME core_disk_full_checkpoint_vertex_model
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/disk_full_checkpoint.sh $<TARGET_FILE:topofem>
+                 ${CMAKE_CURRENT_BINARY_DIR}/disk_full_checkpoint_vertex_model ${CMAKE_SOURCE_DIR} "vertex model")
 
 # The inputs benchmarks/fuzz found to crash, hang or escape a file reader (fuzz_regressions/):
 # each, named by a scene, is refused with exit code 1 and a message naming the scene's line and
