@@ -49,12 +49,14 @@ namespace vm_test
     return mech;
   }
 
-  // If `relaxed` is given, the relaxed tissue is stored there.
+  // If `relaxed` is given, the relaxed tissue is stored there. `points`: the
+  // Voronoi tissue's seed points (uniformly random by default; repulsion:
+  // relaxed towards a nearly hexagonal tissue, another preparation).
   inline RelaxedTissue
   relax_random_tissue(const unsigned int Nc, const double p0, const unsigned int seed, const unsigned int max_iterations,
-                      Tissue *relaxed = nullptr)
+                      Tissue *relaxed = nullptr, const PointDistribution points = PointDistribution::random)
   {
-    Tissue       tissue = voronoi_tissue(sphere_points(Nc, PointDistribution::random, seed));
+    Tissue       tissue = voronoi_tissue(sphere_points(Nc, points, seed));
     const double R      = std::sqrt(Nc / (4 * M_PI)); // A0 = 1
     tissue.place_on_sphere(R);
     const MechanicalParameters mech = rigidity_mechanics(p0);
