@@ -656,7 +656,7 @@ namespace topofem
           }
         else if (norm2 < melted_core_length * melted_core_length)
           continue; // a melted defect core is left as it is
-        const double scale = std::sqrt(target2 / norm2);
+        const double scale = keep_length ? std::sqrt(target2 / norm2) : 1 / std::sqrt(norm2);
         for (unsigned int c = 0; c < dim; ++c)
           p[node[c]] *= scale;
       }
@@ -1851,12 +1851,11 @@ namespace topofem
             moving_mesh->advance(time - dt, dt);
             follow_moving_mesh();
             mesh_quality = moving_mesh->quality();
-            if (!(mesh_quality.minimum_jacobian_ratio >= prm.moving_mesh.minimum_jacobian_ratio))
-              throw std::runtime_error("the moving mesh degraded at t = " + std::to_string(time) + ": det J fell to " +
-                                       std::to_string(mesh_quality.minimum_jacobian_ratio) +
-                                       " of the reference mesh's (Active fluid/Moving mesh/Minimum Jacobian ratio = " +
-                                       std::to_string(prm.moving_mesh.minimum_jacobian_ratio) +
-                                       "); the last frame written is the last valid state");
+            if (const std::string degraded = prm.moving_mesh.degradation(mesh_quality.minimum_jacobian_ratio,
+                                                                         mesh_quality.maximum_distortion);
+                !degraded.empty())
+              throw std::runtime_error("the moving mesh degraded at t = " + std::to_string(time) + ": " + degraded +
+                                       "; the last frame written is the last valid state");
           }
         evaluate(state, time, imex, current, true);
         renormalisation_change = raw * molecular_field_load;

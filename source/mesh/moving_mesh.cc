@@ -48,6 +48,11 @@ namespace topofem
     prm.declare_entry("Minimum Jacobian ratio", "0.1", Double(0, 1),
                       "The run stops (with the last valid state written) when det J of the moving "
                       "mesh falls below this fraction of the reference mesh's anywhere.");
+    prm.declare_entry("Maximum distortion", "10", Double(1),
+                      "The run stops (with the last valid state written) when the distortion of a "
+                      "cell, the condition number of the deformation from the reference cell "
+                      "(1: cells only moved, turned or scaled; the aspect ratio a square is "
+                      "sheared or stretched to), exceeds this anywhere.");
     prm.declare_entry("Surface mode", "0", Integer(0),
                       "n > 0: the statistics record the free surface's mode n about the origin: "
                       "in 2D a_n, b_n of r(theta) = R + a_n cos(n theta) + b_n sin(n theta), in 3D "
@@ -84,6 +89,7 @@ namespace topofem
         parse_expression<3>(where + entry, first_components(text, 3), 3);
     surface_tension        = prm.get_double("Surface tension");
     minimum_jacobian_ratio = prm.get_double("Minimum Jacobian ratio");
+    maximum_distortion     = prm.get_double("Maximum distortion");
     surface_mode           = prm.get_integer("Surface mode");
     if (with_time_stepping)
       {
@@ -94,6 +100,20 @@ namespace topofem
           throw InputError(where + "Time step", "must be positive for a moving mesh");
       }
     prm.leave_subsection();
+  }
+
+  std::string
+  MovingMeshParameters::degradation(const double jacobian_ratio, const double distortion) const
+  {
+    std::ostringstream why;
+    const std::string  entry = section + "/Moving mesh/";
+    if (!(jacobian_ratio >= minimum_jacobian_ratio))
+      why << "det J fell to " << jacobian_ratio << " of the reference mesh's (" << entry
+          << "Minimum Jacobian ratio = " << minimum_jacobian_ratio << ")";
+    else if (!(distortion <= maximum_distortion))
+      why << "a cell's distortion (the condition number of its deformation) rose to " << distortion << " ("
+          << entry << "Maximum distortion = " << maximum_distortion << ")";
+    return why.str();
   }
 
   std::string

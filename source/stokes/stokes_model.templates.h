@@ -702,13 +702,14 @@ namespace topofem
         t += step_size;
         ++step;
         quality = moving_mesh.quality();
-        if (!(quality.minimum_jacobian_ratio >= motion.minimum_jacobian_ratio))
+        if (const std::string degraded =
+              motion.degradation(quality.minimum_jacobian_ratio, quality.maximum_distortion);
+            !degraded.empty())
           {
             std::ostringstream why;
-            why << "the moving mesh degraded at t = " << t << ": det J fell to " << quality.minimum_jacobian_ratio
-                << " of the reference mesh's (Stokes/Moving mesh/Minimum Jacobian ratio = "
-                << motion.minimum_jacobian_ratio << "). The last valid state, at t = " << t - step_size
-                << ", is in the output; use a finer mesh, a smaller deformation, or remesh.";
+            why << "the moving mesh degraded at t = " << t << ": " << degraded
+                << ". The last valid state, at t = " << t - step_size
+                << ", is in the output; use a smaller deformation or the other 'Extension' (remeshing is not available yet).";
             stats.write_csv(context.output_directory() / "statistics.csv");
             throw std::runtime_error(why.str());
           }

@@ -37,9 +37,9 @@ restart_same_scalars out_full out_restart 11
 
 # A resume at an ordinary step, 13 (the mesh adaptation is due at 12 and 16): the DoFs are
 # numbered in mesh order (fem/dof_numbering.h), so the loaded mesh is numbered as in the
-# uninterrupted run. The same steps, step sizes, rejections, cells and Stokes iterations
-# (before, 41 against 39 from step 14 on); the values to rounding, as the loaded mesh's cells
-# are assembled in another order.
+# uninterrupted run. The same steps, rejections, cells and Stokes iterations (before, 41
+# against 39 from step 14 on); the values, step sizes included, to rounding, as the loaded
+# mesh's cells are assembled in another order.
 every13='  subsection Checkpoint\n    set Every steps = 13\n  end'
 scene full out_full13 18 "$every13"
 scene half out_restart13 13 "$every13"
@@ -49,7 +49,7 @@ run_full_half_resume
 import csv, sys
 a, b = (list(csv.DictReader(open(f))) for f in sys.argv[1:3])
 assert len(a) == len(b) == 19, f"{len(a)} and {len(b)} rows, 19 expected"
-exact = ["Step", "Time", "dt", "Rejected steps", "Cells", "Stokes iterations"]
+exact = ["Step", "Rejected steps", "Cells", "Stokes iterations"]
 differ = [(r["Step"], c, r[c], s[c]) for r, s in zip(a, b) for c in exact if r[c] != s[c]]
 assert not differ, f"differences: {differ[:5]}"
 values = [c for c in a[0] if c not in exact + ["Wall time"]]

@@ -30,6 +30,14 @@ add_test(NAME core_disk_full_checkpoint COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/disk
 add_test(NAME core_disk_full_checkpoint_vertex_model
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/disk_full_checkpoint.sh $<TARGET_FILE:topofem>
                  ${CMAKE_CURRENT_BINARY_DIR}/disk_full_checkpoint_vertex_model ${CMAKE_SOURCE_DIR} "vertex model")
+# The disk fills up while the vertex model or the spring lattice writes a frame: exit 2 naming
+# the frame and the cause, every indexed frame complete, no temporary file left.
+foreach(model "vertex model" "spring lattice")
+  string(REPLACE " " "_" name "${model}")
+  add_test(NAME core_disk_full_frames_${name}
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/disk_full_frames.sh $<TARGET_FILE:topofem>
+                   ${CMAKE_CURRENT_BINARY_DIR}/disk_full_frames_${name} ${CMAKE_SOURCE_DIR} "${model}")
+endforeach()
 
 # The inputs benchmarks/fuzz found to crash, hang or escape a file reader (fuzz_regressions/):
 # each, named by a scene, is refused with exit code 1 and a message naming the scene's line and

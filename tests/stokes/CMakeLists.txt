@@ -122,3 +122,7 @@ set_tests_properties(stokes_ale_restart_mpi2 PROPERTIES PROCESSORS 2)
 # uninterrupted statistics bit for bit (wall time excepted), every indexed frame complete.
 add_test(NAME stokes_ale_sigkill_resume COMMAND ${S}/sigkill_resume_moving.sh $<TARGET_FILE:topofem> ${B}/ale_sigkill_resume ${S})
 set_tests_properties(stokes_ale_sigkill_resume PROPERTIES TIMEOUT 600)
+
+# Mesh-quality stops (distortion, det J) at the times the exact deformations predict.
+add_test(NAME stokes_ale_mesh_quality_stop
+         COMMAND ${S}/ale_mesh_quality_stop.sh $<TARGET_FILE:topofem> ${B}/ale_mesh_quality_stop ${S})

@@ -55,6 +55,9 @@ namespace topofem
     // "prescribed boundaries 1, free surfaces 0 with surface tension 1 (semi-implicit)"
     std::string
     description() const;
+    // Why a moved mesh is no longer usable, naming the limit's entry; "" if it is.
+    std::string
+    degradation(double jacobian_ratio, double distortion) const;
 
     std::set<dealii::types::boundary_id> prescribed, free_surfaces;
     std::string  boundary_displacement = "0; 0; 0", initial_displacement = "0; 0; 0";
@@ -64,6 +67,7 @@ namespace topofem
     double       time_step              = 0.01;
     double       output_interval        = 0;
     double       minimum_jacobian_ratio = 0.1;
+    double       maximum_distortion     = 10;
     unsigned int surface_mode           = 0;
     std::string  section;
   };
