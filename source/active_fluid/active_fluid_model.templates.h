@@ -344,12 +344,6 @@ namespace topofem
     double       implicit_scale = 1;
     bool         stokes_matrix_current = false;
     bool         stokes_matrix_depends_on_p = false;
-    // Navier-slip walls with friction: their dissipation enters the energy balance.
-    bool
-    has_wall_friction() const
-    {
-      return velocity_bc.slip_friction > 0 && !velocity_bc.navier_slip.empty();
-    }
     unsigned int total_rejected = 0;
     // The checkpoint this run continues from (Resume), if any.
     std::optional<std::filesystem::path> resume_from;
@@ -877,18 +871,6 @@ namespace topofem
                                                       update_JxW_values);
     FEValues<dim> flow_values(*mapping, stokes->get_fe(), quadrature, update_values | update_gradients);
     FEFaceValues<dim> face_values(*mapping, *fe, face_quadrature, update_values | update_JxW_values);
-    // Navier-slip walls: the friction's dissipation beta int |(I - nn) v|^2, with the
-    // tangential projection of the Stokes operator's wall term.
-    const bool                         wall_friction = has_wall_friction();
-    std::unique_ptr<FEFaceValues<dim>> flow_face_values;
-    std::vector<Tensor<1, dim>>        v_face;
-    if (wall_friction)
-      {
-        flow_face_values = std::make_unique<FEFaceValues<dim>>(*mapping, stokes->get_fe(), face_quadrature,
-                                                               update_values | update_normal_vectors |
-                                                                 update_JxW_values);
-        v_face.resize(face_quadrature.size());
-      }
     // ALE: the polarity is transported relative to the mesh, with v - w.
     std::unique_ptr<FEValues<dim>> mesh_velocity_values;
     if (moving_mesh)
@@ -906,7 +888,6 @@ namespace topofem
       e.explicit_part.reinit(owned_dofs, communicator);
     Diagnostics &d = e.diagnostics;
     d.elastic_dissipation = d.viscous_dissipation = d.active_power = d.external_power = d.source_power = 0;
-    d.wall_friction_dissipation = 0;
     d.kinetic_energy = d.max_velocity = 0;
     std::complex<double> mode = 0;
     double               volume = 0;
@@ -1005,20 +986,6 @@ namespace topofem
                   moment_of_inertia += inertia * JxW;
                 }
             }
-          if (wall_friction)
-            for (const unsigned int f : cell->face_indices())
-              if (cell->at_boundary(f) && velocity_bc.navier_slip.count(cell->face(f)->boundary_id()))
-                {
-                  flow_face_values->reinit(flow_cell, f);
-                  (*flow_face_values)[velocity].get_function_values(flow, v_face);
-                  for (unsigned int q = 0; q < face_quadrature.size(); ++q)
-                    {
-                      const Tensor<1, dim> normal     = flow_face_values->normal_vector(q);
-                      const Tensor<1, dim> tangential = v_face[q] - (v_face[q] * normal) * normal;
-                      d.wall_friction_dissipation +=
-                        velocity_bc.slip_friction * (tangential * tangential) * flow_face_values->JxW(q);
-                    }
-                }
           if (with_explicit_part && !prm.polarity_bc.weak.empty())
             for (const unsigned int f : cell->face_indices())
               if (cell->at_boundary(f) && prm.polarity_bc.weak.count(cell->face(f)->boundary_id()))
@@ -1043,16 +1010,15 @@ namespace topofem
       e.explicit_part.compress(VectorOperation::add);
     double sums[] = {d.elastic_dissipation, d.viscous_dissipation, d.active_power, d.external_power,
                      d.kinetic_energy,      volume,                mode.real(),    mode.imag(),
-                     d.source_power,        angular_momentum,      moment_of_inertia,
-                     d.wall_friction_dissipation};
-    Utilities::MPI::sum(ArrayView<const double>(sums, 12), communicator, ArrayView<double>(sums, 12));
+                     d.source_power,        angular_momentum,      moment_of_inertia};
+    Utilities::MPI::sum(ArrayView<const double>(sums, 11), communicator, ArrayView<double>(sums, 11));
     d.elastic_dissipation = sums[0];
     d.viscous_dissipation = sums[1];
     d.active_power        = sums[2];
     d.external_power      = sums[3];
     d.kinetic_energy      = sums[4];
     d.source_power        = sums[8];
-    d.wall_friction_dissipation = sums[11];
+    d.wall_friction_dissipation = stokes->wall_friction_dissipation();
     d.angular_velocity    = sums[10] > 0 ? sums[9] / sums[10] : 0;
     d.max_velocity        = Utilities::MPI::max(d.max_velocity, communicator);
     d.mode_amplitude      = 2 * std::abs(std::complex<double>(sums[6], sums[7])) / sums[5];
@@ -1672,7 +1638,7 @@ namespace topofem
         stats.add("External power", d.external_power);
       if (prm.physics.polarity_source)
         stats.add("Polarity source power", d.source_power);
-      if (has_wall_friction())
+      if (velocity_bc.has_wall_friction())
         stats.add("Wall friction dissipation", d.wall_friction_dissipation);
       // Energy balance over the step: measured dF/dt against the trapezoidal
       // mean of the predicted rates, relative to the largest term.

@@ -162,6 +162,7 @@ namespace topofem
     {
       double free_energy = 0, kinetic_energy = 0, max_velocity = 0, mean_order = 0;
       double relaxational_dissipation = 0, viscous_dissipation = 0, active_power = 0;
+      double wall_friction_dissipation = 0; // beta int |v_t|^2 on Navier-slip walls
       // int H : (-(v.grad)Q + S(grad v, Q)): by the momentum equation tested
       // with v_h it equals viscous dissipation - active power, exactly (to the
       // Stokes tolerance) for the discrete fields.
@@ -172,7 +173,7 @@ namespace topofem
       double
       energy_rate() const
       {
-        return -relaxational_dissipation - viscous_dissipation + active_power;
+        return -relaxational_dissipation - viscous_dissipation - wall_friction_dissipation + active_power;
       }
     };
     // At a state q: H, the flow, and the explicit load of the Q equation.
@@ -293,7 +294,6 @@ namespace topofem
   {
     mesh.parse_parameters(handler);
     velocity_bc.parse_parameters(handler);
-    velocity_bc.refuse_navier_slip("active nematic");
     prm.parse(handler);
     handler.enter_subsection("Active nematic");
     stokes_parameters.parse_parameters(handler);
@@ -846,6 +846,7 @@ namespace topofem
     d.active_power             = total[4];
     d.mean_order               = total[5] / total[6];
     d.max_velocity             = Utilities::MPI::max(d.max_velocity, communicator);
+    d.wall_friction_dissipation = stokes ? stokes->wall_friction_dissipation() : 0.;
   }
 
 
@@ -1242,6 +1243,8 @@ namespace topofem
       stats.add("Relaxational dissipation", d.relaxational_dissipation);
       if (stokes)
         stats.add("Viscous dissipation", d.viscous_dissipation);
+      if (stokes && velocity_bc.has_wall_friction())
+        stats.add("Wall friction dissipation", d.wall_friction_dissipation);
       if (prm.physics.active())
         stats.add("Active power", d.active_power);
       // Measured dF/dt over the step against the trapezoidal mean of the
@@ -1252,7 +1255,7 @@ namespace topofem
           const double measured  = (d.free_energy - previous_energy) / step_dt;
           const double predicted = 0.5 * (previous_rate + d.energy_rate());
           const double scale     = std::max({std::abs(predicted), d.relaxational_dissipation, d.viscous_dissipation,
-                                         std::abs(d.active_power), 1e-300});
+                                         d.wall_friction_dissipation, std::abs(d.active_power), 1e-300});
           residual               = std::abs(measured - predicted) / scale;
         }
       // The Maxwell stress's elastic energy is not in F: no balance for gels.
@@ -1271,10 +1274,11 @@ namespace topofem
         {
           // With a Maxwell stress, the momentum equation adds its stabilised power.
           const double polymer_power = polymer ? current.polymer_moments.explicit_power : 0.;
-          const double scale = std::max({d.viscous_dissipation, std::abs(d.active_power), d.relaxational_dissipation,
+          const double dissipation = d.viscous_dissipation + d.wall_friction_dissipation;
+          const double scale = std::max({dissipation, std::abs(d.active_power), d.relaxational_dissipation,
                                          std::abs(polymer_power), 1e-300});
           stats.add("Power identity residual",
-                    std::abs(d.coupling_power - (d.viscous_dissipation - d.active_power + polymer_power)) / scale);
+                    std::abs(d.coupling_power - (dissipation - d.active_power + polymer_power)) / scale);
         }
       if (stokes)
         stats.add("Stokes iterations", d.stokes_iterations);

@@ -77,16 +77,6 @@ namespace topofem
     prm.leave_subsection();
   }
 
-  template <int dim>
-  void
-  VelocityBoundaryConditions<dim>::refuse_navier_slip(const std::string &model) const
-  {
-    if (!navier_slip.empty())
-      throw InputError("Boundary conditions/Navier-slip boundaries",
-                       "the " + model + " does not support Navier slip yet (its energy balance lacks the wall "
-                       "friction's dissipation); use no-slip or free-slip boundaries, or the Stokes model");
-  }
-
   void
   StokesSolverParameters::declare_parameters(ParameterHandler &prm)
   {

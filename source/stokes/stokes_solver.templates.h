@@ -283,6 +283,35 @@ namespace topofem
   }
 
   template <int dim>
+  double
+  StokesSolver<dim>::wall_friction_dissipation() const
+  {
+    if (!boundary_conditions.has_wall_friction())
+      return 0;
+    const QGauss<dim - 1>            face_quadrature(fe.degree + 1); // as the operator's wall term
+    FEFaceValues<dim>                face_values(mapping, fe, face_quadrature,
+                                                 update_values | update_normal_vectors | update_JxW_values);
+    const FEValuesExtractors::Vector velocity(0);
+    std::vector<Tensor<1, dim>>      v(face_quadrature.size());
+    double                           dissipation = 0;
+    for (const auto &cell : dof_handler.active_cell_iterators())
+      if (cell->is_locally_owned())
+        for (const unsigned int f : cell->face_indices())
+          if (cell->face(f)->at_boundary() && boundary_conditions.navier_slip.count(cell->face(f)->boundary_id()))
+            {
+              face_values.reinit(cell, f);
+              face_values[velocity].get_function_values(ghosted_solution, v);
+              for (unsigned int q = 0; q < face_quadrature.size(); ++q)
+                {
+                  const Tensor<1, dim> &n          = face_values.normal_vector(q);
+                  const Tensor<1, dim>  tangential = v[q] - (v[q] * n) * n;
+                  dissipation += boundary_conditions.slip_friction * (tangential * tangential) * face_values.JxW(q);
+                }
+            }
+    return Utilities::MPI::sum(dissipation, communicator);
+  }
+
+  template <int dim>
   void
   StokesSolver<dim>::setup_dofs(const double time)
   {

@@ -36,12 +36,5 @@ expect no_time 2 "    set File = $ref/M1_Gd54/Polar_Last.pvtp" "    set Start ti
   "no_time.prm:9" "entry 'Active fluid/Time stepping/Start time'" "carries no time" "as a number"
 expect bad_start_time 2 "" "    set Start time = soon" \
   "bad_start_time.prm:9" "'soon' is neither a number nor 'file'"
-# Navier slip: the active nematic's energy balance lacks the wall friction, so it refuses it.
-for model in "active nematic"; do
-  name=navier_slip_${model// /_}
-  printf 'set Model = %s\nset Dimension = 2\nset Output directory = out_%s\nsubsection Boundary conditions\n  set Navier-slip boundaries = 0\nend\n' \
-    "$model" "$name" > "$name.prm"
-  refused "$name" "$name.prm:5" "entry 'Boundary conditions/Navier-slip boundaries'" "the $model does not support Navier slip"
-done
 echo "$failures failure(s)"
 [ $failures -eq 0 ]

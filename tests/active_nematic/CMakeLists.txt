@@ -23,6 +23,10 @@ endforeach()
 foreach(case channel_aligning_contractile channel_tumbling_extensile)
   topofem_add_scene_test(active_nematic_${case} ${S}/${case}.prm CHECK ${CHECK} decays)
 endforeach()
+# The same with Navier-slip walls: the wall friction's dissipation (a third of the viscous one)
+# in the power identity and the energy balance; the extra friction keeps the mode decaying.
+topofem_add_scene_test(active_nematic_channel_navier_slip ${S}/channel_navier_slip.prm
+  CHECK sh -c "${CHECK_SH} decays && ${CHECK_SH} power-identity --max 1e-7 && ${CHECK_SH} energy-balance --max 1e-3 --skip 0.1")
 
 # Passive +-1/2 annihilation without flow: t_a/d^2 rises with d (the logarithmic
 # drag: t_a = d^2 [ln(d/a) - 1/2] / (8 L1 Gamma)), local exponents in [2, 3],

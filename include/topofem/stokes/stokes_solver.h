@@ -46,10 +46,12 @@ namespace topofem
     std::set<dealii::types::boundary_id> navier_slip;
     double                               slip_friction = 0;
 
-    // For models whose energy identities lack the wall friction's dissipation:
-    // InputError naming the entry if Navier-slip boundaries are listed.
-    void
-    refuse_navier_slip(const std::string &model) const;
+    // Navier-slip walls with friction (their dissipation enters energy balances).
+    bool
+    has_wall_friction() const
+    {
+      return slip_friction > 0 && !navier_slip.empty();
+    }
 
     // The boundaries with v.n = 0 (free slip and Navier slip).
     std::set<dealii::types::boundary_id>
@@ -202,6 +204,10 @@ namespace topofem
     {
       return ghosted_solution;
     }
+    // The power the Navier-slip walls dissipate in the current solution,
+    // beta oint |(I - nn) v|^2 (the projection of the operator's wall term); 0 without them.
+    double
+    wall_friction_dissipation() const;
     // Replaces the solution (e.g. by one transferred from an earlier mesh).
     void
     set_solution(const BlockVector &owned);
