@@ -21,6 +21,7 @@
 #include <deal.II/numerics/error_estimator.h>
 #include <deal.II/numerics/vector_tools.h>
 
+#include <topofem/fem/dof_numbering.h>
 #include <topofem/active_nematic/active_nematic_model.h>
 #include <topofem/active_nematic/maxwell_stress.h>
 #include <topofem/active_nematic/nematic_defects.h>
@@ -368,7 +369,7 @@ namespace topofem
   void
   ActiveNematicModel<dim>::setup_space()
   {
-    dof_handler->distribute_dofs(*fe);
+    distribute_dofs_in_mesh_order(*dof_handler, *fe);
     owned_dofs    = dof_handler->locally_owned_dofs();
     relevant_dofs = DoFTools::extract_locally_relevant_dofs(*dof_handler);
 
