@@ -4,9 +4,9 @@
 # ignored, so writes fail with EFBIG). The next frame write fails: the run must stop with exit
 # code 2 and a message naming that frame and the cause; every frame the index (.pvd) names must
 # be complete, and no temporary file may be left.
-# - vertex model: tests/vertex_model/sigkill_resume.prm, a frame every 500 steps (146 kB), no
+# - vertex model: tests/vertex_model/sigkill_resume.prm, a frame every 1000 steps (146 kB), no
 #   checkpoints, limit 100 kB: frames/tissue_00001.vtp fails.
-# - spring lattice: tests/spring_lattice/sigkill_resume.prm, a frame every 3000 iterations
+# - spring lattice: tests/spring_lattice/sigkill_resume.prm, a frame every 6000 iterations
 #   (645 kB), no checkpoints, limit 300 kB: relaxation/frame_0001.vtp fails.
 # Usage: disk_full_frames.sh TOPOFEM WORK_DIRECTORY SOURCE_DIRECTORY MODEL
 topofem=$1
@@ -16,10 +16,10 @@ model=$4
 rm -rf "$work" && mkdir -p "$work" && cd "$work" || exit 1
 case "$model" in
   "vertex model")
-    scene='include %s/tests/vertex_model/sigkill_resume.prm\nset Output directory = out\nsubsection Vertex model\n  subsection Output\n    set Frame interval = 50\n  end\n  subsection Checkpoint\n    set Every steps = 0\n  end\nend\n'
+    scene='include %s/tests/vertex_model/sigkill_resume.prm\nset Output directory = out\nsubsection Vertex model\n  subsection Output\n    set Frame interval = 100\n  end\n  subsection Checkpoint\n    set Every steps = 0\n  end\nend\n'
     first=out/frames/tissue_00000.vtp next=frames/tissue_00001.vtp index=out/tissue.pvd limit=100000 ;;
   "spring lattice")
-    scene='include %s/tests/spring_lattice/sigkill_resume.prm\nset Output directory = out\nsubsection Spring lattice\n  subsection Output\n    set Frame interval = 3000\n  end\n  subsection Checkpoint\n    set Every steps = 0\n  end\nend\n'
+    scene='include %s/tests/spring_lattice/sigkill_resume.prm\nset Output directory = out\nsubsection Spring lattice\n  subsection Output\n    set Frame interval = 6000\n  end\n  subsection Checkpoint\n    set Every steps = 0\n  end\nend\n'
     first=out/relaxation/frame_0000.vtp next=relaxation/frame_0001.vtp index=out/relaxation.pvd limit=300000 ;;
   *) echo "unknown model '$model'"; exit 1 ;;
 esac
