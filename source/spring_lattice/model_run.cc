@@ -184,21 +184,21 @@ fig.tight_layout(); fig.savefig("convergence.png", dpi=100)
                    context.communicator());
     };
     const auto write_checkpoint_of = [&](const unsigned int stage, const RelaxationState &state) {
-      const unsigned int          iteration = total_iterations + state.result.iterations;
-      const std::filesystem::path directory =
-        checkpoint::begin(context.output_directory(), iteration, context.communicator());
-      if (root)
-        {
-          LatticeCheckpoint c{stage, total_iterations, {}, history, state, series.frames(), {}};
-          for (const Spring &s : lattice.springs)
-            c.rest_lengths.push_back(s.rest_length);
-          std::ostringstream statistics;
-          context.statistics().save(statistics);
-          c.statistics = statistics.str();
-          write_checkpoint(directory, c);
-          write_fingerprint(directory / "parameters.txt", fingerprint);
-        }
-      checkpoint::commit(context.output_directory(), directory, context.communicator());
+      const unsigned int iteration = total_iterations + state.result.iterations;
+      // A failed write publishes nothing and keeps the last complete checkpoint.
+      checkpoint::write(context.output_directory(), iteration, context.communicator(),
+                        [&](const std::filesystem::path &directory) {
+                          if (!root)
+                            return;
+                          LatticeCheckpoint c{stage, total_iterations, {}, history, state, series.frames(), {}};
+                          for (const Spring &s : lattice.springs)
+                            c.rest_lengths.push_back(s.rest_length);
+                          std::ostringstream statistics;
+                          context.statistics().save(statistics);
+                          c.statistics = statistics.str();
+                          write_checkpoint(directory, c);
+                          write_fingerprint(directory / "parameters.txt", fingerprint);
+                        });
       last_write = Clock::now();
     };
 

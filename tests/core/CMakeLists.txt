@@ -30,6 +30,11 @@ add_test(NAME core_disk_full_checkpoint COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/disk
 add_test(NAME core_disk_full_checkpoint_vertex_model
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/disk_full_checkpoint.sh $<TARGET_FILE:topofem>
                  ${CMAKE_CURRENT_BINARY_DIR}/disk_full_checkpoint_vertex_model ${CMAKE_SOURCE_DIR} "vertex model")
+# And the spring lattice's (lattice.bin, relaxation.bin; before, a failed write left the
+# incomplete directory beside the published one).
+add_test(NAME core_disk_full_checkpoint_spring_lattice
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/disk_full_checkpoint.sh $<TARGET_FILE:topofem>
+                 ${CMAKE_CURRENT_BINARY_DIR}/disk_full_checkpoint_spring_lattice ${CMAKE_SOURCE_DIR} "spring lattice")
 # The disk fills up while the vertex model or the spring lattice writes a frame: exit 2 naming
 # the frame and the cause, every indexed frame complete, no temporary file left.
 foreach(model "vertex model" "spring lattice")

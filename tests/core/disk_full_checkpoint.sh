@@ -14,19 +14,30 @@
 #   10), its state.txt 140 kB, limit 100 kB. Its frames (tissue_NNNNN.vtp, 146 kB) are larger
 #   than its checkpoint, so no limit fails the checkpoint before a frame: frame output is off.
 #   Statistics equal as text (bit for bit).
-# Usage: disk_full_checkpoint.sh TOPOFEM WORK_DIRECTORY SOURCE_DIRECTORY [vertex model]
+# - spring lattice: tests/spring_lattice/sigkill_resume.prm, a checkpoint every 2000 iterations
+#   (its lattice.bin is 1.03 MB, frames 645 kB), limit 800 kB; statistics and frames bit for bit.
+# Usage: disk_full_checkpoint.sh TOPOFEM WORK_DIRECTORY SOURCE_DIRECTORY [vertex model|spring lattice]
 topofem=$1
 work=$2
 top=$3
 model=${4:-active fluid}
 rm -rf "$work" && mkdir -p "$work" && cd "$work" || exit 1
-if [ "$model" = "vertex model" ]; then
+if [ "$model" = "spring lattice" ]; then
+  limit=800000
+  every=2000
+  scene_text='include %s/tests/spring_lattice/sigkill_resume.prm\nset Output directory = %s\nsubsection Spring lattice\n  subsection Checkpoint\n    set Every steps = 2000\n    set Resume = auto\n  end\nend\n'
+  cause() { echo "writing 'out/checkpoint-$1/"; } # lattice.bin or relaxation.bin: both grow
+  cause_text="failed: File too large (the disk is full"
+  compare=(--table statistics --rows 3 --pvd relaxation.pvd --ignore "relaxer seconds")
+  index=relaxation.pvd
+elif [ "$model" = "vertex model" ]; then
   limit=100000
   every=10
   scene_text='include %s/tests/vertex_model/sigkill_resume.prm\nset Output directory = %s\nsubsection Vertex model\n  subsection Time stepping\n    set End time = 30\n  end\n  subsection Output\n    set Write frames = false\n  end\n  subsection Checkpoint\n    set Resume = auto\n  end\nend\n'
   cause() { echo "writing 'out/checkpoint-$1/state.txt' failed: File too large (the disk is full"; }
   cause_text="(the disk is full"
   compare=(--rows 13 --pvd '' --ignore "wall seconds,integration seconds,integration CPU seconds")
+  index=
 else
   limit=200000
   every=1
@@ -35,6 +46,7 @@ else
   cause_text="expected for 256 cells: it is truncated (the disk is full"
   compare=(--rows 17 --pvd solution.pvd --exact "Step,Rejected steps,Cells,Core nodes" --ignore "Wall time,Stokes iterations"
            --rtol 1e-6)
+  index=solution.pvd
 fi
 scene() { printf "$scene_text" "$top" "$2" > "$1.prm"; } # NAME OUTPUT
 scene full out_full
@@ -64,14 +76,15 @@ left=$(cd out && ls -d checkpoint-* | grep -vx "$published")
 [ -z "$left" ] || fail "checkpoint directories left beside the published one: $left"
 temporary=$(find out -name '.*.tmp*')
 [ -z "$temporary" ] || fail "temporary files left: $temporary"
-[ -e out/solution.pvd ] || [ "$model" = "vertex model" ] || fail "no solution.pvd"
-[ ! -e out/solution.pvd ] || /usr/bin/python3 - <<'PY' || fail "indexed frames"
-import pathlib, xml.etree.ElementTree as ET
-out = pathlib.Path("out")
-for d in ET.parse(out / "solution.pvd").getroot().iter("DataSet"):
-    record = out / d.get("file")
+[ -z "$index" ] || [ -e "out/$index" ] || fail "no $index"
+[ -z "$index" ] || /usr/bin/python3 - "out/$index" <<'PY' || fail "indexed frames"
+import pathlib, sys, xml.etree.ElementTree as ET
+index = pathlib.Path(sys.argv[1])
+for d in ET.parse(index).getroot().iter("DataSet"):
+    record = index.parent / d.get("file")
     for piece in ET.parse(record).getroot().iter("Piece"):
-        ET.parse(record.parent / piece.get("Source"))
+        if piece.get("Source"):  # a .pvtu record's pieces; a .vtp holds its own
+            ET.parse(record.parent / piece.get("Source"))
 PY
 
 "$topofem" filling.prm > resumed.log 2>&1 || fail "the run resumed from $published failed: $(tail -3 resumed.log)"
