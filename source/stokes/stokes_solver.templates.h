@@ -574,7 +574,7 @@ namespace topofem
                     }
 
           // Navier slip: + beta (P phi_i).(P phi_j) on the wall, P = I - n n.
-          if (matrix_too && boundary_conditions.slip_friction > 0 && !boundary_conditions.navier_slip.empty())
+          if (matrix_too && boundary_conditions.has_wall_friction())
             for (const unsigned int f : cell->face_indices())
               if (cell->face(f)->at_boundary() &&
                   boundary_conditions.navier_slip.count(cell->face(f)->boundary_id()))

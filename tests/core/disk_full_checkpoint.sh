@@ -17,6 +17,7 @@
 # - spring lattice: tests/spring_lattice/sigkill_resume.prm, a checkpoint every 2000 iterations
 #   (its lattice.bin is 1.03 MB, frames 645 kB), limit 800 kB; statistics and frames bit for bit.
 # Usage: disk_full_checkpoint.sh TOPOFEM WORK_DIRECTORY SOURCE_DIRECTORY [vertex model|spring lattice]
+source "$(dirname "$0")/disk_full_common.sh"
 topofem=$1
 work=$2
 top=$3
@@ -55,12 +56,7 @@ scene filling out
 failures=0
 fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
 
-(trap '' XFSZ; exec "$topofem" filling.prm > filling.log 2>&1) &
-pid=$!
-while kill -0 $pid 2>/dev/null && [ ! -e out/checkpoint ]; do sleep 0.01; done
-prlimit --pid $pid --fsize=$limit:$limit || fail "prlimit"
-wait $pid
-status=$?
+fill_disk_after out/checkpoint $limit
 [ $status -eq 2 ] || fail "exit code $status, expected 2 (failure while running)"
 message=$(grep -m1 "writing the checkpoint of step" filling.log)
 failed_step=$(echo "$message" | sed -n 's/.*writing the checkpoint of step \([0-9]*\).*/\1/p')
@@ -76,16 +72,7 @@ left=$(cd out && ls -d checkpoint-* | grep -vx "$published")
 [ -z "$left" ] || fail "checkpoint directories left beside the published one: $left"
 temporary=$(find out -name '.*.tmp*')
 [ -z "$temporary" ] || fail "temporary files left: $temporary"
-[ -z "$index" ] || [ -e "out/$index" ] || fail "no $index"
-[ -z "$index" ] || /usr/bin/python3 - "out/$index" <<'PY' || fail "indexed frames"
-import pathlib, sys, xml.etree.ElementTree as ET
-index = pathlib.Path(sys.argv[1])
-for d in ET.parse(index).getroot().iter("DataSet"):
-    record = index.parent / d.get("file")
-    for piece in ET.parse(record).getroot().iter("Piece"):
-        if piece.get("Source"):  # a .pvtu record's pieces; a .vtp holds its own
-            ET.parse(record.parent / piece.get("Source"))
-PY
+[ -z "$index" ] || indexed_frames_complete "out/$index"
 
 "$topofem" filling.prm > resumed.log 2>&1 || fail "the run resumed from $published failed: $(tail -3 resumed.log)"
 grep -qF "resumed from the checkpoint out/$published" resumed.log || fail "the run did not resume from $published"

@@ -9,6 +9,7 @@
 # - spring lattice: tests/spring_lattice/sigkill_resume.prm, a frame every 6000 iterations
 #   (645 kB), no checkpoints, limit 300 kB: relaxation/frame_0001.vtp fails.
 # Usage: disk_full_frames.sh TOPOFEM WORK_DIRECTORY SOURCE_DIRECTORY MODEL
+source "$(dirname "$0")/disk_full_common.sh"
 topofem=$1
 work=$2
 top=$3
@@ -26,25 +27,12 @@ esac
 printf "$scene" "$top" > filling.prm
 failures=0
 fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
-(trap '' XFSZ; exec "$topofem" filling.prm > filling.log 2>&1) &
-pid=$!
-while kill -0 $pid 2>/dev/null && [ ! -e "$first" ]; do sleep 0.005; done
-prlimit --pid $pid --fsize=$limit:$limit || fail "prlimit (the run ended before its first frame?)"
-wait $pid
-status=$?
+fill_disk_after "$first" $limit
 [ $status -eq 2 ] || fail "exit code $status, expected 2 (failure while running)"
 grep -qF "$next" filling.log && grep -qF "the disk is full" filling.log ||
   fail "the message does not name the frame $next and the cause: $(tail -3 filling.log)"
 temporary=$(find out -name '.*.tmp*' -o -name '*.tmp')
 [ -z "$temporary" ] || fail "temporary files left: $temporary"
-/usr/bin/python3 - "$index" <<'PY' || fail "indexed frames"
-import pathlib, sys, xml.etree.ElementTree as ET
-index = pathlib.Path(sys.argv[1])
-files = [d.get("file") for d in ET.parse(index).getroot().iter("DataSet")]
-assert files, "the index names no frame"
-for f in files:
-    ET.parse(index.parent / f)  # complete XML, or an exception
-print(f"ok   {index} names {len(files)} complete frame(s): {', '.join(files)}")
-PY
+indexed_frames_complete "$index"
 [ $failures -eq 0 ] && echo "ok   stopped with exit 2: $(grep -m1 "$next" filling.log | cut -c1-300)"
 [ $failures -eq 0 ]
