@@ -12,12 +12,14 @@
 #include <deal.II/fe/fe_values.h>
 #include <deal.II/fe/mapping_q.h>
 #include <deal.II/lac/dynamic_sparsity_pattern.h>
+#include <deal.II/lac/full_matrix.h>
 #include <deal.II/lac/solver_cg.h>
 #include <deal.II/lac/solver_control.h>
 #include <deal.II/lac/sparsity_tools.h>
 #include <deal.II/lac/trilinos_precondition.h>
 #include <deal.II/lac/trilinos_sparse_matrix.h>
 #include <deal.II/lac/trilinos_vector.h>
+#include <deal.II/lac/vector.h>
 #include <deal.II/numerics/data_out.h>
 #include <deal.II/numerics/error_estimator.h>
 #include <deal.II/numerics/vector_tools.h>
@@ -42,6 +44,7 @@
 #include <cmath>
 #include <complex>
 #include <fstream>
+#include <deque>
 #include <optional>
 #include <tuple>
 #include <iomanip>
@@ -253,11 +256,13 @@ namespace topofem
 
     // Time integrators: one attempted step of size dt from the state p^n
     // (with `current` its evaluation); returns the estimated local error
-    // divided by the tolerance and sets p_new (not yet renormalised).
+    // divided by the tolerance, sets p_new (not yet renormalised) and
+    // attempt_order (the order of the step, for the step size control).
     double
     attempt_abm2(double dt, Vector &p_new);
+    // IMEX BDF2 or BDF3 (as the history allows).
     double
-    attempt_bdf2(double dt, Vector &p_new);
+    attempt_bdf(double dt, Vector &p_new);
     // Extrapolation of the last accepted states to time + dt.
     void
     extrapolate(double dt, unsigned int order, Vector &p_predicted) const;
@@ -329,12 +334,17 @@ namespace topofem
     // (h, phi_i) of the evaluation in progress (zero at constrained DoFs), so
     // that (h, q_h) = q . molecular_field_load for any FE function q.
     Vector molecular_field_load;
-    // The accepted states p^n, p^(n-1), p^(n-2) (owned) and their spacing.
-    Vector       state, state_1, state_2;
-    double       time = 0, dt_1 = 0, dt_2 = 0;
+    // The accepted states p^n, p^(n-1), p^(n-2), p^(n-3) (owned; p^(n-3) for
+    // BDF3's error estimate only) and their spacing.
+    Vector       state, state_1, state_2, state_3;
+    double       time = 0, dt_1 = 0, dt_2 = 0, dt_3 = 0;
     unsigned int history_length = 0; // accepted steps since the last (re)start
     Evaluation   current, previous;  // at p^n and p^(n-1)
-    Evaluation   trial;              // ABM2: at the predictor
+    Evaluation   previous_2;         // BDF3: at p^(n-2)
+    unsigned int attempt_order = 1;
+    Evaluation   trial;              // ABM2: at the predictor; IMEX, implicit coupling: at the iterate
+    unsigned int coupling_iterations = 0; // fixed-point iterations of the last attempted step
+    std::string  attempt_note;            // why the last attempt failed, if not its error
     // The implicit operator is (1 + s) B / gamma: B/gamma relaxes the Frank
     // energy, and s = gamma (1 + |nu|)^2 / (4 eta) bounds the extra relaxation
     // by backflow (the flow coupling, extrapolated), so that the explicit
@@ -385,6 +395,15 @@ namespace topofem
                                    ? prm.backflow_stabilisation
                                    : prm.physics.gamma * std::pow(1 + std::abs(prm.physics.nu), 2) / (4 * prm.physics.eta);
     implicit_scale = (1 + stabilisation) / prm.physics.gamma;
+    // SBDF3 with y' = -a y (implicit) + b y (extrapolated) is stable at every
+    // dt for 0 <= b <= a/2 (SBDF2: b < a); b/a <= s/(1 + s) here.
+    if (prm.time.integrator == TimeIntegrator::imex_bdf3 && !prm.time.implicit_coupling && stabilisation > 1)
+      throw InputError("Active fluid/Time stepping/Integrator",
+                       "'IMEX BDF3' with the extrapolated flow coupling is stable only for a backflow "
+                       "stabilisation s <= 1, and s = " + std::to_string(stabilisation) +
+                         (prm.backflow_stabilisation >= 0 ? " ('Backflow stabilisation')"
+                                                          : " = gamma (1 + |nu|)^2 / (4 eta)") +
+                         ": use 'IMEX BDF2', or 'Flow coupling = implicit'");
 
     // What a restart may change: the end, the step budget, output,
     // postprocessors and the checkpoint settings; nothing that alters the state.
@@ -446,6 +465,7 @@ namespace topofem
     state.reinit(owned_dofs, communicator);
     state_1.reinit(owned_dofs, communicator);
     state_2.reinit(owned_dofs, communicator);
+    state_3.reinit(owned_dofs, communicator);
     nodes = owned_nodes();
     assemble_constant_matrices();
     implicit_matrix_factor = -1;
@@ -1068,28 +1088,58 @@ namespace topofem
   }
 
 
+  namespace internal
+  {
+    // Weights of the Lagrange polynomial through `nodes` at x: its value
+    // (derivative = false) or its derivative there.
+    inline std::vector<double>
+    lagrange_weights(const std::vector<double> &nodes, const double x, const bool derivative = false)
+    {
+      const std::size_t   n = nodes.size();
+      std::vector<double> w(n, 0.);
+      for (std::size_t j = 0; j < n; ++j)
+        {
+          double denominator = 1;
+          for (std::size_t k = 0; k < n; ++k)
+            if (k != j)
+              denominator *= nodes[j] - nodes[k];
+          if (!derivative)
+            {
+              double numerator = 1;
+              for (std::size_t k = 0; k < n; ++k)
+                if (k != j)
+                  numerator *= x - nodes[k];
+              w[j] = numerator / denominator;
+            }
+          else
+            for (std::size_t m = 0; m < n; ++m) // d/dx prod_{k != j} (x - x_k)
+              {
+                if (m == j)
+                  continue;
+                double numerator = 1;
+                for (std::size_t k = 0; k < n; ++k)
+                  if (k != j && k != m)
+                    numerator *= x - nodes[k];
+                w[j] += numerator / denominator;
+              }
+        }
+      return w;
+    }
+  } // namespace internal
+
+
   template <int dim>
   void
   ActiveFluidModel<dim>::extrapolate(const double dt, const unsigned int order, Vector &p) const
   {
-    // Lagrange extrapolation through the last order + 1 states.
+    // Lagrange extrapolation through the last order + 1 states, to time + dt.
+    const std::vector<double> nodes = {0, -dt_1, -(dt_1 + dt_2), -(dt_1 + dt_2 + dt_3)};
+    const Vector             *states[] = {&state, &state_1, &state_2, &state_3};
+    const std::vector<double> w = internal::lagrange_weights({nodes.begin(), nodes.begin() + order + 1}, dt);
     p = state;
-    if (order >= 1)
-      {
-        const double w = dt / dt_1;
-        p.sadd(1 + w, -w, state_1);
-      }
-    if (order >= 2)
-      {
-        // Nodes at 0, -dt_1, -(dt_1 + dt_2); evaluate at dt.
-        const double t0 = 0, t1 = -dt_1, t2 = -(dt_1 + dt_2);
-        const double l0 = (dt - t1) * (dt - t2) / ((t0 - t1) * (t0 - t2));
-        const double l1 = (dt - t0) * (dt - t2) / ((t1 - t0) * (t1 - t2));
-        const double l2 = (dt - t0) * (dt - t1) / ((t2 - t0) * (t2 - t1));
-        p = state;
-        p.sadd(l0, l1, state_1);
-        p.add(l2, state_2);
-      }
+    p *= w[0];
+    for (unsigned int j = 1; j <= order; ++j)
+      p.add(w[j], *states[j]);
   }
 
 
@@ -1101,6 +1151,7 @@ namespace topofem
     // (trapezoidal) corrector. Milne's device estimates the corrector's local
     // error: (1/6)|p_C - p_P| for AB2/AM2, (1/2)|p_C - p_P| for Euler/trapezoid.
     const bool first = history_length == 0;
+    attempt_order    = first ? 1 : 2;
     Vector     predicted(state);
     if (first)
       predicted.add(dt, current.rate);
@@ -1122,24 +1173,42 @@ namespace topofem
 
   template <int dim>
   double
-  ActiveFluidModel<dim>::attempt_bdf2(const double dt, Vector &p_new)
+  ActiveFluidModel<dim>::attempt_bdf(const double dt, Vector &p_new)
   {
-    // Variable-step SBDF2 for the increment delta = p^(n+1) - p^n:
-    //   (a0 M + dt B/gamma) delta = a2 M (p^n - p^(n-1))
-    //                               + dt [(b0 - 1) N^n - b1 N^(n-1) + r^n],
-    // N = r + B p/gamma the explicit remainder, r the full rate; SBDF1 first.
-    // B/gamma stands for (1 + s) B/gamma (see implicit_scale).
+    // Variable-step SBDFq for the increment delta = p^(n+1) - p^n, with
+    // sum_j c_j p^(n+1-j) = dt p'(t^(n+1)) exact for polynomials of degree q:
+    //   (a0 M + dt B/gamma) delta = sum_(j>=2) c_j M (p^n - p^(n+1-j))
+    //                               + dt [sum_(j>=1) b_j N^(n+1-j) - N^n + r^n],
+    // a0 = c_0, N = r + B p/gamma the explicit remainder extrapolated by the
+    // weights b_j, r the full rate; SBDF1 on the first step, SBDF3 once three
+    // steps give its error estimate a fourth state. B/gamma stands for
+    // (1 + s) B/gamma (see implicit_scale).
     // The error estimate compares with the extrapolation of past states (which
     // carry no stiff transients, unlike an explicit predictor).
-    const unsigned int order = history_length == 0 ? 1 : 2;
-    double             a0 = 1, a2 = 0, b0 = 1, b1 = 0;
-    if (order == 2)
+    const unsigned int order = history_length == 0                           ? 1
+                               : prm.time.order() == 3 && history_length >= 3 ? 3
+                                                                              : 2;
+    attempt_order            = order;
+    const std::vector<double> times = {dt, 0, -dt_1, -(dt_1 + dt_2)};
+    std::vector<double>       c = internal::lagrange_weights({times.begin(), times.begin() + order + 1}, dt, true);
+    const std::vector<double> b = internal::lagrange_weights({times.begin() + 1, times.begin() + order + 1}, dt);
+    for (double &x : c)
+      x *= dt;
+    const double  a0            = c[0];
+    const Vector *history[]     = {nullptr, &state, &state_1, &state_2};
+    const Vector *remainders[]  = {nullptr, &current.explicit_part, &previous.explicit_part, &previous_2.explicit_part};
+    // sum_(j>=2) (c_j / a0) M (p^n - p^(n+1-j)): the part of the step the history carries.
+    Vector carried(owned_dofs, communicator);
+    if (order >= 2)
       {
-        const double w = dt / dt_1;
-        a0             = (1 + 2 * w) / (1 + w);
-        a2             = w * w / (1 + w);
-        b0             = 1 + w;
-        b1             = w;
+        Vector differences(owned_dofs, communicator);
+        for (unsigned int j = 2; j <= order; ++j)
+          {
+            Vector difference(state);
+            difference -= *history[j];
+            differences.add(c[j] / a0, difference);
+          }
+        mass.vmult(carried, differences);
       }
     const double factor = dt * implicit_scale / a0;
     // The matrix M + factor B follows every change of dt (in place); its AMG
@@ -1169,36 +1238,123 @@ namespace topofem
         implicit_preconditioner->initialize(implicit_preconditioner_matrix, amg);
         preconditioner_factor = factor;
       }
-    Vector rhs(owned_dofs, communicator);
+    Vector rhs(carried);
     rhs.add(dt / a0, current.assembled);
-    if (order == 2)
-      {
-        Vector difference(state);
-        difference -= state_1;
-        mass.vmult(rhs, difference);
-        rhs *= a2 / a0;
-        rhs.add(dt * (b0 - 1) / a0, current.explicit_part, -dt * b1 / a0, previous.explicit_part);
-        rhs.add(dt / a0, current.assembled);
-      }
-    increment_constraints.set_zero(rhs);
-    Vector        delta(owned_dofs, communicator);
-    SolverControl control(1000, 1e-12 * rhs.l2_norm() + 1e-300);
-    SolverCG<Vector> cg(control);
-    try
-      {
-        cg.solve(implicit_matrix, delta, rhs, *implicit_preconditioner);
-      }
-    catch (const SolverControl::NoConvergence &)
-      {
-        return std::numeric_limits<double>::infinity();
-      }
-    increment_constraints.distribute(delta);
-    p_new = state;
-    p_new += delta;
-    if (!internal::finite(p_new))
+    rhs.add(dt * (b[0] - 1) / a0, *remainders[1]);
+    for (unsigned int j = 2; j <= order; ++j)
+      rhs.add(dt * b[j - 1] / a0, *remainders[j]);
+    // p_new = p^n + delta with (a0 M + dt (1 + s) B/gamma) delta = rhs.
+    auto solve_increment = [&](Vector &rhs) {
+      increment_constraints.set_zero(rhs);
+      Vector        delta(owned_dofs, communicator);
+      SolverControl control(1000, 1e-12 * rhs.l2_norm() + 1e-300);
+      SolverCG<Vector> cg(control);
+      try
+        {
+          cg.solve(implicit_matrix, delta, rhs, *implicit_preconditioner);
+        }
+      catch (const SolverControl::NoConvergence &)
+        {
+          return false;
+        }
+      increment_constraints.distribute(delta);
+      p_new = state;
+      p_new += delta;
+      return internal::finite(p_new);
+    };
+    coupling_iterations = 0;
+    attempt_note.clear();
+    if (!solve_increment(rhs))
       return std::numeric_limits<double>::infinity();
+    if (prm.time.implicit_coupling)
+      {
+        // The fully implicit step: the extrapolated remainder sum_j b_j N^(n+1-j)
+        // replaced by N(p^(n+1)), by fixed-point iteration from the SBDF step.
+        // The stabilisation s makes the map a contraction for the backflow
+        // (its relaxation is at most s B/gamma, against (1 + s) B/gamma implicit).
+        Vector fixed(carried), implicit_part(current.explicit_part);
+        implicit_part -= current.assembled; // (1 + s) B p^n / gamma
+        fixed.add(-dt / a0, implicit_part);
+        // Anderson acceleration (depth 5) of the map G(x) = p^n + delta(N(x)):
+        // with f = G(x) - x, the next iterate is G(x_k) - dG gamma, gamma the
+        // least-squares fit of f_k by the differences dF of the last residuals.
+        const double        stop = prm.time.coupling_tolerance * prm.time.tolerance;
+        double              change = std::numeric_limits<double>::infinity();
+        Vector              iterate(p_new);
+        const unsigned int  depth = 5;
+        std::deque<Vector>  residual_differences, image_differences;
+        std::optional<Vector> last_residual, last_image;
+        while (!(change <= stop))
+          {
+            if (coupling_iterations == prm.time.maximum_coupling_iterations)
+              {
+                std::ostringstream note;
+                note << "the flow coupling did not converge in " << coupling_iterations
+                     << " iterations (last correction " << change << ", needed " << stop << ")";
+                attempt_note = note.str();
+                return std::numeric_limits<double>::infinity();
+              }
+            ++coupling_iterations;
+            evaluate(iterate, time + dt, true, trial);
+            rhs = fixed;
+            rhs.add(dt / a0, trial.explicit_part);
+            if (!solve_increment(rhs))
+              return std::numeric_limits<double>::infinity();
+            change = step_difference(p_new, iterate);
+            // p_new = G(iterate); residual f = G - x.
+            Vector residual(p_new);
+            residual -= iterate;
+            if (last_residual)
+              {
+                residual_differences.emplace_back(residual);
+                residual_differences.back() -= *last_residual;
+                image_differences.emplace_back(p_new);
+                image_differences.back() -= *last_image;
+                if (residual_differences.size() > depth)
+                  {
+                    residual_differences.pop_front();
+                    image_differences.pop_front();
+                  }
+              }
+            last_residual = residual;
+            last_image    = p_new;
+            iterate       = p_new;
+            const unsigned int m = residual_differences.size();
+            if (m > 0 && !(change <= stop))
+              {
+                // Normal equations (dF^T dF + tiny I) gamma = dF^T f.
+                FullMatrix<double>     gram(m, m);
+                dealii::Vector<double> right(m), gamma(m);
+                for (unsigned int i = 0; i < m; ++i)
+                  {
+                    right(i) = residual_differences[i] * residual;
+                    for (unsigned int j = 0; j <= i; ++j)
+                      gram(i, j) = gram(j, i) = residual_differences[i] * residual_differences[j];
+                  }
+                double trace = 0;
+                for (unsigned int i = 0; i < m; ++i)
+                  trace += gram(i, i);
+                for (unsigned int i = 0; i < m; ++i)
+                  gram(i, i) += 1e-12 * trace / m + 1e-300;
+                gram.gauss_jordan();
+                gram.vmult(gamma, right);
+                for (unsigned int i = 0; i < m; ++i)
+                  iterate.add(-gamma(i), image_differences[i]); // keeps the constraints: the differences satisfy them
+              }
+          }
+      }
 
     Vector predicted(owned_dofs, communicator);
+    if (order == 3)
+      {
+        extrapolate(dt, 3, predicted);
+        // BDF3 error constant 3/22 against the cubic extrapolation's
+        // dt (dt+dt1) (dt+dt1+dt2) (dt+dt1+dt2+dt3)/24, in units of y''''.
+        const double c_corrector = 3.0 / 22.0 * std::pow(dt, 4);
+        const double c_predictor = dt * (dt + dt_1) * (dt + dt_1 + dt_2) * (dt + dt_1 + dt_2 + dt_3) / 24;
+        return c_corrector / (c_corrector + c_predictor) * step_difference(p_new, predicted) /
+               prm.time.tolerance;
+      }
     if (history_length >= 2)
       {
         extrapolate(dt, 2, predicted);
@@ -1224,10 +1380,10 @@ namespace topofem
   ActiveFluidModel<dim>::adapt_mesh()
   {
     // Kelly indicator of p. The states of the integrator's history move to the
-    // new mesh with p, so the multistep scheme continues at second order.
-    const unsigned int n_states = std::min(history_length, 2u) + 1;
+    // new mesh with p, so the multistep scheme continues at its order.
+    const unsigned int n_states = std::min(history_length, prm.time.order()) + 1;
     std::vector<Vector> ghosted(n_states, Vector(owned_dofs, relevant_dofs, communicator));
-    const Vector *states[] = {&state, &state_1, &state_2};
+    const Vector *states[] = {&state, &state_1, &state_2, &state_3};
     for (unsigned int k = 0; k < n_states; ++k)
       ghosted[k] = *states[k];
     dealii::Vector<float> indicators(triangulation->n_active_cells());
@@ -1253,7 +1409,7 @@ namespace topofem
     stokes_matrix_current = false;
     setup_polarity_space();
     std::vector<Vector *> new_states;
-    Vector *targets[] = {&state, &state_1, &state_2};
+    Vector *targets[] = {&state, &state_1, &state_2, &state_3};
     for (unsigned int k = 0; k < n_states; ++k)
       new_states.push_back(targets[k]);
     transfer.interpolate(new_states);
@@ -1374,9 +1530,12 @@ namespace topofem
     for (const auto &[id, kind] : prm.polarity_bc.weak)
       log << " " << id << " weak (W " << prm.polarity_bc.weak_strength << ")";
     log << "; integrator "
-        << (prm.time.integrator == TimeIntegrator::imex_bdf2
-              ? "IMEX BDF2 (implicit operator (1 + " + std::to_string(implicit_scale * prm.physics.gamma - 1) +
-                  ") B/gamma)"
+        << (prm.time.imex()
+              ? std::string(prm.time.order() == 3 ? "IMEX BDF3" : "IMEX BDF2") + " (implicit operator (1 + " + std::to_string(implicit_scale * prm.physics.gamma - 1) +
+                  ") B/gamma, flow coupling " +
+                  (prm.time.implicit_coupling ? "implicit: fixed point to " +
+                                                  std::to_string(prm.time.coupling_tolerance) + " of the tolerance)"
+                                              : "extrapolated)")
               : "explicit ABM2")
         << (prm.time.fixed_step ? ", fixed dt " : ", adaptive dt from ") << prm.time.initial_step;
     if (!prm.time.fixed_step)
@@ -1398,6 +1557,8 @@ namespace topofem
                                &previous.rate,
                                &previous.explicit_part,
                                &previous.assembled};
+    if (prm.time.order() == 3)
+      v.insert(v.end(), {&state_3, &previous_2.rate, &previous_2.explicit_part, &previous_2.assembled});
     for (Vector *x : v)
       if (x->size() != dof_handler->n_dofs())
         x->reinit(owned_dofs, communicator);
@@ -1454,7 +1615,10 @@ namespace topofem
               << run_state.adapt_pending << '\n'
               << d.frank_energy << ' ' << d.kinetic_energy << ' ' << d.max_velocity << ' ' << d.elastic_dissipation
               << ' ' << d.viscous_dissipation << ' ' << d.active_power << ' ' << d.external_power << ' '
-              << d.source_power << ' ' << d.stokes_iterations << ' ' << d.wall_friction_dissipation << '\n';
+              << d.source_power << ' ' << d.stokes_iterations << ' ' << d.wall_friction_dissipation;
+          if (prm.time.order() == 3)
+            out << ' ' << dt_3;
+          out << '\n';
         });
         write_file_atomically(directory / "statistics.txt", [&](std::ostream &out) { context.statistics().save(out); });
         write_file_atomically(directory / "output.txt", [&](std::ostream &out) { field_output.save(out); });
@@ -1475,6 +1639,8 @@ namespace topofem
       run_state.adapt_pending >> d.frank_energy >> d.kinetic_energy >> d.max_velocity >> d.elastic_dissipation >>
       d.viscous_dissipation >> d.active_power >> d.external_power >> d.source_power >> d.stokes_iterations >>
       d.wall_friction_dissipation;
+    if (prm.time.order() == 3)
+      in >> dt_3;
     if (!in)
       throw std::runtime_error("the checkpoint " + directory.string() + " is unreadable (state.txt)");
 
@@ -1503,7 +1669,9 @@ namespace topofem
     // DoF of the constraints they were assembled with; the loaded mesh may
     // number the DoFs so that the other copy is the master: condense them
     // again (no change where the constraints are the same).
-    for (Vector *x : {&current.explicit_part, &current.assembled, &previous.explicit_part, &previous.assembled})
+    for (Vector *x : {&current.explicit_part, &current.assembled, &previous.explicit_part, &previous.assembled,
+                      &previous_2.explicit_part, &previous_2.assembled})
+      if (x->size() > 0)
       {
         Vector ghosted(owned_dofs, relevant_dofs, communicator);
         ghosted = *x;
@@ -1614,7 +1782,8 @@ namespace topofem
     double       &dt = run_state.dt, &next_output = run_state.next_output;
     double       &previous_energy = run_state.previous_energy, &previous_rate = run_state.previous_rate;
     const double  wall_before = run_state.wall_time;
-    const bool    imex        = prm.time.integrator == TimeIntegrator::imex_bdf2;
+    const bool    imex        = prm.time.imex();
+    const bool    third_order = prm.time.order() == 3;
     double        renormalisation_change = 0; // F(renormalised p) - F(p) of the last step, to first order
 
     // The moving mesh's quality, computed once per mesh position.
@@ -1655,6 +1824,8 @@ namespace topofem
       stats.add("Polarity power", d.polarity_power);
       stats.add("Renormalisation energy change", renormalisation_change);
       stats.add("Stokes iterations", d.stokes_iterations);
+      if (prm.time.implicit_coupling)
+        stats.add("Coupling iterations", double(step_dt > 0 ? coupling_iterations : 0));
       // Renormalisation leaves melted defect cores as they are; every other
       // independent node is unit. Hanging nodes interpolate their parents.
       {
@@ -1741,6 +1912,8 @@ namespace topofem
       adapt_mesh();
       if (history_length > 0)
         evaluate(state_1, time - dt_1, imex, previous);
+      if (third_order && history_length > 1)
+        evaluate(state_2, time - dt_1 - dt_2, imex, previous_2);
       evaluate(state, time, imex, current, true);
     };
     const auto &checkpoints     = prm.checkpoint;
@@ -1771,16 +1944,17 @@ namespace topofem
         dt = std::min({dt, prm.time.maximum_step, end - time});
         surface_tension_step = dt;
         Vector       p_new(owned_dofs, communicator);
-        const double error = imex ? attempt_bdf2(dt, p_new) : attempt_abm2(dt, p_new);
-        const unsigned int order = history_length == 0 ? 1 : 2;
-        const double exponent = 1.0 / (order + 1);
+        const double error = imex ? attempt_bdf(dt, p_new) : attempt_abm2(dt, p_new);
+        const double exponent = 1.0 / (attempt_order + 1);
         if (!prm.time.fixed_step && !(error <= 1))
           {
             ++total_rejected;
             ++rejected_in_a_row;
             const double shrink = std::isfinite(error) ? std::max(0.2, 0.9 * std::pow(error, -exponent)) : 0.25;
             log << "  step " << step + 1 << " at t = " << time << " rejected: dt " << dt
-                << (std::isfinite(error) ? ", error/tolerance " + std::to_string(error) : ", non-finite state")
+                << (std::isfinite(error)  ? ", error/tolerance " + std::to_string(error)
+                    : attempt_note.empty() ? ", non-finite state"
+                                           : ", " + attempt_note)
                 << "; retrying with dt " << dt * shrink << std::endl;
             dt *= shrink;
             if (dt < prm.time.minimum_step || rejected_in_a_row > 30)
@@ -1795,6 +1969,10 @@ namespace topofem
               }
             continue;
           }
+        if (!std::isfinite(error) && !attempt_note.empty())
+          throw std::runtime_error("at t = " + std::to_string(time) + " with the fixed time step " +
+                                   std::to_string(dt) + ", " + attempt_note +
+                                   "; use a smaller step, more 'Coupling iterations' or the adaptive integrator");
         if (!std::isfinite(error))
           throw std::runtime_error("non-finite polarity at t = " + std::to_string(time + dt) +
                                    " with the fixed time step " + std::to_string(dt) +
@@ -1803,6 +1981,12 @@ namespace topofem
         Vector raw(p_new);
         renormalise(p_new, &state);
         raw -= p_new;
+        if (third_order)
+          {
+            state_3 = state_2;
+            dt_3    = dt_2;
+            std::swap(previous_2, previous);
+          }
         state_2 = state_1;
         state_1 = state;
         state   = p_new;

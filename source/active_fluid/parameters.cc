@@ -147,9 +147,12 @@ namespace topofem
     prm.leave_subsection();
 
     prm.enter_subsection("Time stepping");
-    prm.declare_entry("Integrator", "IMEX BDF2", Patterns::Selection("IMEX BDF2|explicit ABM2"),
+    prm.declare_entry("Integrator", "IMEX BDF2", Patterns::Selection("IMEX BDF2|IMEX BDF3|explicit ABM2"),
                       "'IMEX BDF2': second-order BDF with the Frank elasticity implicit and the "
-                      "flow coupling extrapolated (stable at dt >> gamma h^2/K); 'explicit ABM2': "
+                      "flow coupling extrapolated (stable at dt >> gamma h^2/K); 'IMEX BDF3': the same "
+                      "at third order (quadratic extrapolation; with the extrapolated coupling stable at "
+                      "any dt while 'Backflow stabilisation' s <= 1, i.e. gamma (1 + |nu|)^2 <= 4 eta "
+                      "for 'auto'), for tight tolerances; 'explicit ABM2': "
                       "Adams-Bashforth-Moulton predictor-corrector as in TopoSPAM (two Stokes "
                       "solves per step, dt ~ gamma h^2/K). Both adapt dt to 'Tolerance'.");
     prm.declare_entry("Start time", "0", Patterns::Anything(),
@@ -174,6 +177,18 @@ namespace topofem
                       "('Initial polarity/Defect core radius') keeps its profile, and an aster with one "
                       "stays flow-free. The length profile does not move with a defect: for defects that "
                       "stay in place. Nodes added by mesh refinement keep their interpolated length.");
+    prm.declare_entry("Flow coupling", "extrapolated", Patterns::Selection("extrapolated|implicit"),
+                      "IMEX BDF2: 'extrapolated': the explicit remainder (flow coupling, advection, "
+                      "activity) is extrapolated from the last two states, one Stokes solve per step; "
+                      "'implicit': it is evaluated at the new state, by a fixed-point iteration that "
+                      "solves the Stokes problem at each iterate (the fully implicit BDF2 step; its "
+                      "error constant is the smaller one of BDF2 alone). A step whose iteration does not "
+                      "converge is rejected and retried with a smaller dt.");
+    prm.declare_entry("Coupling tolerance", "0.01", Patterns::Double(0, 1),
+                      "'Flow coupling = implicit': the iteration stops when its last correction of p "
+                      "(max over the nodes) is below this fraction of 'Tolerance'.");
+    prm.declare_entry("Coupling iterations", "20", Patterns::Integer(1, 1000),
+                      "'Flow coupling = implicit': the most fixed-point iterations of a step.");
     prm.declare_entry("Backflow stabilisation", "auto", Patterns::Anything(),
                       "IMEX: the implicit operator is (1 + s) B/gamma, B the Frank operator; s bounds "
                       "the relaxation added by backflow, whose flow coupling is extrapolated. 'auto': "
@@ -419,7 +434,9 @@ namespace topofem
     prm.leave_subsection();
 
     prm.enter_subsection("Time stepping");
-    time.integrator   = prm.get("Integrator") == "IMEX BDF2" ? TimeIntegrator::imex_bdf2 : TimeIntegrator::explicit_abm2;
+    time.integrator   = prm.get("Integrator") == "IMEX BDF2"   ? TimeIntegrator::imex_bdf2
+                        : prm.get("Integrator") == "IMEX BDF3" ? TimeIntegrator::imex_bdf3
+                                                               : TimeIntegrator::explicit_abm2;
     time.end_time     = prm.get_double("End time");
     if (const std::string start = prm.get("Start time"); start == "file")
       {
@@ -450,6 +467,9 @@ namespace topofem
     time.fixed_step   = prm.get_bool("Fixed time step");
     time.maximum_steps = prm.get_integer("Maximum steps");
     time.keep_nodal_length = prm.get("Nodal length") == "initial";
+    time.implicit_coupling = prm.get("Flow coupling") == "implicit";
+    time.coupling_tolerance = prm.get_double("Coupling tolerance");
+    time.maximum_coupling_iterations = prm.get_integer("Coupling iterations");
     if (prm.get("Backflow stabilisation") != "auto")
       {
         std::size_t used = 0;
@@ -462,6 +482,12 @@ namespace topofem
         if (used == 0 || used != prm.get("Backflow stabilisation").size() || backflow_stabilisation < 0)
           throw InputError(section + "Time stepping/Backflow stabilisation", "must be 'auto' or a number >= 0");
       }
+    if (time.implicit_coupling && !time.imex())
+      throw InputError(section + "Time stepping/Flow coupling",
+                       "'implicit' belongs to the IMEX integrators (explicit ABM2 has no implicit part)");
+    if (time.implicit_coupling && time.tolerance <= 0)
+      throw InputError(section + "Time stepping/Tolerance",
+                       "must be positive with 'Flow coupling = implicit' (its iteration stops at a fraction of it)");
     if (time.initial_step <= 0)
       throw InputError(section + "Time stepping/Initial time step", "must be positive");
     if (time.tolerance <= 0 && !time.fixed_step)

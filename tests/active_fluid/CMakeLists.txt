@@ -170,6 +170,23 @@ foreach(case e2_anisotropic_viscosity_dominant e2_small_rotational_viscosity e3_
   topofem_add_scene_test(active_fluid_${case} ${S}/${case}.prm CHECK ${CHECK} growth-rate --tolerance 0.005)
 endforeach()
 
+# The fully implicit flow coupling (Anderson-accelerated fixed point) at a large fixed dt:
+# the mode decays at the rate of the BDF scheme applied to the A1 mode (not the
+# extrapolated scheme's), which checks the BDF2 and BDF3 coefficients too.
+foreach(order 2 3)
+  topofem_add_scene_test(active_fluid_e2_implicit_coupling_bdf${order} ${S}/e2_implicit_coupling_bdf${order}.prm
+    CHECK ${CHECK} growth-rate --scheme bdf${order} --skip 0.25 --tolerance 0.001)
+endforeach()
+# IMEX BDF3, adaptive: third order in the number of steps.
+foreach(run reference coarse)
+  topofem_add_scene_test(active_fluid_e2_bdf3_steps_${run} ${S}/e2_bdf3_steps_${run}.prm)
+endforeach()
+topofem_add_scene_test(active_fluid_e2_bdf3_steps_fine ${S}/e2_bdf3_steps_fine.prm
+  CHECK ${CHECK} steps-order ${B}/active_fluid_e2_bdf3_steps_coarse
+        --reference ${B}/active_fluid_e2_bdf3_steps_reference --min 2.8)
+set_tests_properties(active_fluid_e2_bdf3_steps_fine PROPERTIES
+  DEPENDS "active_fluid_e2_bdf3_steps_coarse;active_fluid_e2_bdf3_steps_reference")
+
 # A10 (time part): IMEX BDF2 with fixed steps converges at second order.
 topofem_add_scene_test(active_fluid_a10_time_order_reference ${S}/a10_time_order_reference.prm)
 topofem_add_scene_test(active_fluid_a10_time_order_coarse ${S}/a10_time_order_coarse.prm)
@@ -339,6 +356,9 @@ add_test(NAME active_fluid_restart_ale COMMAND ${S}/restart.sh $<TARGET_FILE:top
 add_test(NAME active_fluid_restart_ale_mpi2
          COMMAND ${S}/restart.sh $<TARGET_FILE:topofem> ${B}/restart_ale_mpi2 ${S} mpirun --allow-run-as-root --oversubscribe -np 2)
 set_tests_properties(active_fluid_restart_ale active_fluid_restart_ale_mpi2 PROPERTIES ENVIRONMENT RESTART_SCENE=restart_ale.prm)
+# The same for IMEX BDF3 with the implicit flow coupling (its longer history in the checkpoint).
+add_test(NAME active_fluid_restart_bdf3 COMMAND ${S}/restart.sh $<TARGET_FILE:topofem> ${B}/restart_bdf3 ${S})
+set_tests_properties(active_fluid_restart_bdf3 PROPERTIES ENVIRONMENT RESTART_SCENE=restart_bdf3.prm)
 set_tests_properties(active_fluid_restart_ale_mpi2 PROPERTIES PROCESSORS 2)
 # Rigid rotation of the whole box: the fixed box's run in the turning frame up to
 # the time error of turning p (differences at dt/2: F 7e-9, elastic dissipation

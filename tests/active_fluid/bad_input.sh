@@ -36,5 +36,10 @@ expect no_time 2 "    set File = $ref/M1_Gd54/Polar_Last.pvtp" "    set Start ti
   "no_time.prm:9" "entry 'Active fluid/Time stepping/Start time'" "carries no time" "as a number"
 expect bad_start_time 2 "" "    set Start time = soon" \
   "bad_start_time.prm:9" "'soon' is neither a number nor 'file'"
+expect bdf3_unstable_split 2 "" "    set Integrator = IMEX BDF3\n    set Backflow stabilisation = 2" \
+  "bdf3_unstable_split.prm:9" "entry 'Active fluid/Time stepping/Integrator'" "stable only for a backflow stabilisation s <= 1" \
+  "'Flow coupling = implicit'"
+expect implicit_coupling_explicit 2 "" "    set Integrator = explicit ABM2\n    set Flow coupling = implicit" \
+  "implicit_coupling_explicit.prm:10" "entry 'Active fluid/Time stepping/Flow coupling'" "belongs to the IMEX integrators"
 echo "$failures failure(s)"
 [ $failures -eq 0 ]

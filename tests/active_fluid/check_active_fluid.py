@@ -7,7 +7,9 @@ so a scene's parameters can change without touching the check.
   growth-rate [--tolerance r] [--source mode|kinetic] [--theory bulk|channel|twist|slab]
       measured d ln(amplitude)/dt against sigma(k) (A1), the channel formula (A3), the twist
       rate, or (slab) the slowest even mode cos(k x) theta(z) between plates from the linearised
-      eigenproblem of slab_linear_modes.py (Mode component 2: delta p_z, 1: delta p_y)
+      eigenproblem of slab_linear_modes.py (Mode component 2: delta p_z, 1: delta p_y);
+      --scheme bdf2|bdf3 (fixed steps): against the rate the fully implicit BDF scheme gives that
+      mode, log(rho(sigma dt))/dt
   decays | grows            sign of the measured rate (A3 brackets, sign flips; --theory slab too)
   threshold OTHER_RUN       the threshold interpolated from this and another run (A3, 1%; --theory slab too)
   energy-balance --max r    the per-step energy residual (A5)
@@ -31,6 +33,10 @@ so a scene's parameters can change without touching the check.
                             the first row's angular velocity is in (0, 1) in both runs and falls as
                             1/H (end layers of fixed thickness): d_short/d_this = H/H_short within r
   order OTHER_RUN --min q   ||v|| of this (finer) run against a coarser one (A8 aster)
+  steps-order OTHER_RUN --reference REF --min q
+                            adaptive runs: error of the final mode amplitude against REF, this run
+                            (more steps) against OTHER_RUN; the order log(e_other/e)/log(N/N_other)
+                            in the number N of accepted steps must reach q
   time-order OTHER_RUN --reference REF --min q
                             error of the final mode amplitude against REF (same mesh, smallest
                             dt), this run (smaller dt) against OTHER_RUN (A10, time order)
@@ -177,6 +183,18 @@ def linear_theory(P, theory):
     return slab(P) if theory == "slab" else channel(P)
 
 
+def discrete_rate(sigma, P, scheme):
+    """The rate of a mode y' = sigma y under a fixed-step BDF scheme: log(rho)/dt, rho the
+    principal root of its characteristic polynomial at z = sigma dt."""
+    if not P["fixed step"]:
+        raise SystemExit("--scheme needs a run with 'Fixed time step = true'")
+    dt = P["initial step"]
+    z = sigma * dt
+    coefficients = {"bdf2": [1.5 - z, -2, 0.5], "bdf3": [11 / 6 - z, -3, 1.5, -1 / 3]}[scheme]
+    rho = max(np.roots(coefficients), key=lambda r: abs(r))
+    return math.log(rho.real) / dt
+
+
 def measured_rate(run, source, skip):
     s = read_statistics(os.path.join(run, "statistics"))
     t = s["Time"]
@@ -197,8 +215,11 @@ def main():
     parser.add_argument("--source", default="mode", choices=["mode", "kinetic"])
     parser.add_argument("--theory", default="bulk", choices=["bulk", "channel", "twist", "slab"])
     parser.add_argument("--skip", type=float, default=0.0, help="fit only t >= skip * t_end")
+    parser.add_argument("--scheme", choices=["bdf2", "bdf3"],
+                        help="growth-rate: compare with the rate of the fixed-step scheme (fully implicit "
+                             "BDF) applied to the theory's mode, log(rho(sigma dt))/dt")
     parser.add_argument("--max", type=float)
-    parser.add_argument("--reference", help="time-order: the run with the smallest dt")
+    parser.add_argument("--reference", help="time-order, steps-order: the most accurate run")
     parser.add_argument("--min", type=float)
     parser.add_argument("--expect", action="append", default=[], help="space-rates: COLUMN=order")
     parser.add_argument("--report", action="append", default=[], help="space-rates: COLUMN, printed only")
@@ -217,6 +238,8 @@ def main():
             theory = -P["Kt"] * sum(k * k for k in P["k"]) / P["gamma"]
         else:
             theory = bulk_rate(P) if a.theory == "bulk" else linear_theory(P, a.theory)[0]
+        if a.scheme:
+            theory = discrete_rate(theory, P, a.scheme)
         error = abs(sigma / theory - 1)
         print(f"growth rate: measured {sigma:.6g}, theory {theory:.6g}, relative difference {error:.3g} "
               f"(allowed {a.tolerance})")
@@ -323,16 +346,19 @@ def main():
         order = math.log(vc / vf) / math.log(hc / hf)
         print(f"||v||: {vc:.3g} -> {vf:.3g}, observed order {order:.3g} (required {a.min})")
         ok = order >= a.min
-    elif a.check == "time-order":
+    elif a.check in ("time-order", "steps-order"):
+        # The step size: the fixed dt (time-order) or 1/N for N accepted steps (steps-order).
         def final(run):
             s = read_statistics(os.path.join(run, "statistics"))
-            return s["Mode amplitude"][-1], s["dt"][1]
+            step = s["dt"][1] if a.check == "time-order" else 1 / (len(s["Time"]) - 1)
+            return s["Mode amplitude"][-1], step
+        unit = (lambda h: f"dt {h:g}") if a.check == "time-order" else (lambda h: f"{round(1 / h)} steps")
         reference = final(a.reference)[0]
-        (fine, dt_fine), (coarse, dt_coarse) = final(a.run), final(a.other)
+        (fine, h_fine), (coarse, h_coarse) = final(a.run), final(a.other)
         e_fine, e_coarse = abs(fine / reference - 1), abs(coarse / reference - 1)
-        order = math.log(e_coarse / e_fine) / math.log(dt_coarse / dt_fine)
-        print(f"relative amplitude error against dt = {final(a.reference)[1]:g}: {e_coarse:.3g} (dt {dt_coarse:g}) "
-              f"-> {e_fine:.3g} (dt {dt_fine:g}): order {order:.3g} (required {a.min})")
+        order = math.log(e_coarse / e_fine) / math.log(h_coarse / h_fine)
+        print(f"relative amplitude error against {unit(final(a.reference)[1])}: {e_coarse:.3g} ({unit(h_coarse)}) "
+              f"-> {e_fine:.3g} ({unit(h_fine)}): order {order:.3g} (required {a.min})")
         ok = order >= a.min
     elif a.check == "space-rates":
         runs = coarser + [a.run]

@@ -110,7 +110,8 @@ namespace topofem
   enum class TimeIntegrator
   {
     explicit_abm2, // Adams-Bashforth-Moulton 2 predictor-corrector (PECE), explicit
-    imex_bdf2      // BDF2 with the elastic operator implicit, the rest extrapolated
+    imex_bdf2,     // BDF2 with the elastic operator implicit, the rest extrapolated
+    imex_bdf3      // the same at third order (BDF3, quadratic extrapolation)
   };
 
   struct TimeStepping
@@ -127,6 +128,22 @@ namespace topofem
     // Nodal length after a step: false, unit (melted cores left as they are);
     // true, the node's length before the step (smooth cores keep their profile).
     bool           keep_nodal_length = false;
+    bool
+    imex() const
+    {
+      return integrator != TimeIntegrator::explicit_abm2;
+    }
+    // The highest order of the integrator (reached once its history is long enough).
+    unsigned int
+    order() const
+    {
+      return integrator == TimeIntegrator::imex_bdf3 ? 3 : 2;
+    }
+    // IMEX: the flow coupling (the explicit remainder) at p^(n+1), solved by a
+    // fixed-point iteration, instead of extrapolated.
+    bool           implicit_coupling          = false;
+    double         coupling_tolerance         = 0.01; // fraction of 'tolerance'
+    unsigned int   maximum_coupling_iterations = 20;
   };
 
   struct PolarityRefinement
