@@ -1,44 +1,69 @@
 #!/bin/sh
-# Error against run time for TopoSPAM's periodic cases M1/M2 (t = 0.5):
-# mesh levels 2..5 (Q2) x integrators, each compared at the nodes of the coarse
-# mesh with a reference (level 6, IMEX, tolerance 1e-8). Results in results/,
-# summary and plot by summarize.py. Usage: benchmarks/active_fluid/run.sh [build dir]
+# Error against run time for TopoSPAM's periodic cases M1/M2 (t = 0.5) and the
+# Ramaswamy dish (prm/ramaswamy2015_dish.prm, here to t = 2): mesh levels x
+# element degree (Q2/Q1 flow with Q2 polarity, Q3/Q2 with Q3) x integrator x
+# tolerance, each run's p and v at the final time compared at the mesh
+# vertices it shares with a reference (level 6, Q3, IMEX BDF3, tolerance
+# 1e-9). Results in results/, summary and plot by summarize.py (about 40 min).
+# Usage: benchmarks/active_fluid/run.sh [build dir] [case ...]   (cases: M1 M2 dish)
 set -e
 here=$(cd "$(dirname "$0")" && pwd)
 build=${1:-$here/../../build}
+[ $# -gt 0 ] && shift
+cases=${*:-M1 M2 dish}
 out=$here/results
 mkdir -p "$out"
-run() { # case dmu level integrator tolerance
-  dir=$out/$1_L$3_$4_$5
+run() { # case level degree integrator tolerance [step control]
+  name=$1_L$2_Q$3_$(echo $4 | tr -d ' ')_$5
+  dir=$out/$name
+  [ -f "$dir/statistics.csv" ] && return 0 # already run (delete the directory to rerun)
   mkdir -p "$dir"
+  case $1 in
+    M1) scene="include $here/../../prm/periodic_topospam.prm"; physics="set dmu = 0"; end=0.5 ;;
+    M2) scene="include $here/../../prm/periodic_topospam.prm"; physics="set dmu = 2"; end=0.5 ;;
+    dish) scene="include $here/../../prm/ramaswamy2015_dish.prm"; physics=""; end=2 ;;
+  esac
   cat > "$dir/run.prm" <<PRM
-include $here/../../prm/periodic_topospam.prm
+$scene
 set Output directory = $dir
 subsection Mesh
-  set Initial global refinement = $3
+  set Initial global refinement = $2
 end
 subsection Active fluid
+  set Polarity degree = $3
+  set Velocity degree = $3
   subsection Physics
-    set dmu = $2
+    $physics
+  end
+  subsection Postprocessors
+    set Count defects = false
   end
   subsection Time stepping
-    set Integrator = $(echo $4 | sed 's/_/ /')
+    set Integrator = $4
     set Tolerance = $5
+    set End time = $end
+    set Step control = ${6:-I}
   end
   subsection Output
     set Fields = polarity, velocity
-    set Interval = 10
+    set Interval = 100
   end
 end
 PRM
-  "$build/topofem" "$dir/run.prm" > "$dir/stdout.txt" 2>&1
+  "$build/topofem" "$dir/run.prm" > "$dir/stdout.txt" 2>&1 || echo "run $name failed (see $dir/stdout.txt)"
 }
-for case in M1:0 M2:2; do
-  name=${case%%:*}; dmu=${case##*:}
-  run $name $dmu 6 IMEX_BDF2 1e-8
-  for level in 2 3 4 5; do
-    run $name $dmu $level IMEX_BDF2 1e-5
-    run $name $dmu $level explicit_ABM2 1e-5
+for case in $cases; do
+  run $case 6 3 "IMEX BDF3" 1e-9
+  for degree in 2 3; do
+    levels="2 3 4 5"
+    [ $degree = 3 ] && levels="2 3 4"
+    for level in $levels; do
+      for tol in 1e-4 1e-6 1e-8; do
+        run $case $level $degree "IMEX BDF2" $tol
+        run $case $level $degree "IMEX BDF3" $tol
+      done
+      run $case $level $degree "explicit ABM2" 1e-5 PI
+    done
   done
 done
 /usr/bin/python3 "$here/summarize.py" "$out"

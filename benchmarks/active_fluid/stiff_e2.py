@@ -47,19 +47,19 @@ with open(os.path.join(out, "summary.csv"), "w") as f:
 
 print("\nat the explicit runs' time errors:")
 with open(os.path.join(out, "speedup.csv"), "w") as f:
-    f.write("level,explicit_tolerance,time_error,explicit_wall,integrator,wall,speed_up\n")
-    for explicit in (r for r in rows if r["integrator"] == "explicit"):
+    f.write("level,explicit,explicit_tolerance,time_error,explicit_wall,integrator,wall,speed_up\n")
+    for explicit in (r for r in rows if r["integrator"].startswith("explicit")):
         for integrator in ("bdf2", "bdf3"):
             sweep = sorted((r for r in rows if r["integrator"] == integrator and r["level"] == explicit["level"]),
                            key=lambda r: r["time_error"])
             errors = np.log([r["time_error"] for r in sweep])
             walls = np.log([r["wall"] for r in sweep])
             e = explicit["time_error"]
-            label = f"  level {explicit['level']}, explicit {explicit['wall']:.2f} s at {e:.2e}: {integrator}"
+            label = f"  level {explicit['level']}, {explicit['integrator']} {explicit['wall']:.2f} s at {e:.2e}: {integrator}"
             if not errors[0] <= np.log(e) <= errors[-1]:
                 print(f"{label} outside its sweep ({sweep[0]['time_error']:.2e} .. {sweep[-1]['time_error']:.2e})")
                 continue
             wall = np.exp(np.interp(np.log(e), errors, walls))
-            f.write(f"{explicit['level']},{explicit['tolerance']},{e},{explicit['wall']},{integrator},{wall},"
+            f.write(f"{explicit['level']},{explicit['integrator']},{explicit['tolerance']},{e},{explicit['wall']},{integrator},{wall},"
                     f"{explicit['wall'] / wall}\n")
             print(f"{label} {wall:.2f} s, speed-up {explicit['wall'] / wall:.2f}x")

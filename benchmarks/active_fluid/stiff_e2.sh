@@ -18,7 +18,7 @@ here=$(cd "$(dirname "$0")" && pwd)
 build=${1:-$here/../../build}
 out=$here/results/stiff_e2
 mkdir -p "$out"
-run() { # name level integrator tolerance
+run() { # name level integrator tolerance [extra Time stepping line]
   dir=$out/$1
   mkdir -p "$dir"
   cat > "$dir/run.prm" <<PRM
@@ -32,6 +32,7 @@ subsection Active fluid
     set Integrator = $3
     set Tolerance = $4
     set End time = 1e-4
+    ${5:-}
   end
 end
 PRM
@@ -46,5 +47,6 @@ for level in 4 5; do
     run L${level}_bdf3_$tol $level "IMEX BDF3" $tol
   done
   run L${level}_explicit_1e-8 $level "explicit ABM2" 1e-8
+  run L${level}_explicitPI_1e-8 $level "explicit ABM2" 1e-8 "set Step control = PI"
 done
 /usr/bin/python3 "$here/stiff_e2.py" "$out"

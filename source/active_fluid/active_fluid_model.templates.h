@@ -278,6 +278,7 @@ namespace topofem
       double       dt = 0, next_output = 0, previous_energy = 0, previous_rate = 0;
       double       wall_time = 0;       // of the run up to the checkpoint
       bool         adapt_pending = false; // the last step skipped a due mesh adaptation
+      double       last_error = 0;        // error/tolerance of the last accepted step (PI control)
     };
     // Triangulation, every FE vector of the state and the integrator's
     // history, the scalars, the statistics table and the output index, into
@@ -1541,6 +1542,27 @@ namespace topofem
     if (!prm.time.fixed_step)
       log << ", tolerance " << prm.time.tolerance;
     log << ", end time " << prm.time.end_time << std::endl;
+    if (Utilities::MPI::n_mpi_processes(communicator) > 1)
+      {
+        // The halo a vector update exchanges: per process, the DoFs it reads but does not own.
+        auto spread = [&](const std::size_t owned, const std::size_t relevant) {
+          const double ghosts = double(relevant - owned);
+          return std::to_string(std::lround(Utilities::MPI::min(double(owned), communicator))) + "-" +
+                 std::to_string(std::lround(Utilities::MPI::max(double(owned), communicator))) + " owned, " +
+                 std::to_string(std::lround(Utilities::MPI::min(ghosts, communicator))) + "-" +
+                 std::to_string(std::lround(Utilities::MPI::max(ghosts, communicator))) + " ghost";
+        };
+        std::size_t flow_owned = 0, flow_relevant = 0;
+        for (unsigned int b = 0; b < stokes->owned_partitioning().size(); ++b)
+          {
+            flow_owned += stokes->owned_partitioning()[b].n_elements();
+            flow_relevant += stokes->relevant_partitioning()[b].n_elements();
+          }
+        const std::string p_spread = spread(owned_dofs.n_elements(), relevant_dofs.n_elements());
+        const std::string flow_spread = spread(flow_owned, flow_relevant);
+        log << "  partition over " << Utilities::MPI::n_mpi_processes(communicator) << " processes, DoFs per process: p "
+            << p_spread << "; v/Pi " << flow_spread << std::endl;
+      }
   }
 
 
@@ -1612,7 +1634,7 @@ namespace topofem
           out << std::setprecision(17) << time << ' ' << dt_1 << ' ' << dt_2 << ' ' << history_length << ' '
               << total_rejected << ' ' << run_state.step << ' ' << run_state.dt << ' ' << run_state.next_output << ' '
               << run_state.previous_energy << ' ' << run_state.previous_rate << ' ' << run_state.wall_time << ' '
-              << run_state.adapt_pending << '\n'
+              << run_state.adapt_pending << ' ' << run_state.last_error << '\n'
               << d.frank_energy << ' ' << d.kinetic_energy << ' ' << d.max_velocity << ' ' << d.elastic_dissipation
               << ' ' << d.viscous_dissipation << ' ' << d.active_power << ' ' << d.external_power << ' '
               << d.source_power << ' ' << d.stokes_iterations << ' ' << d.wall_friction_dissipation;
@@ -1636,7 +1658,7 @@ namespace topofem
     Diagnostics  &d = current.diagnostics;
     in >> time >> dt_1 >> dt_2 >> history_length >> total_rejected >> run_state.step >> run_state.dt >>
       run_state.next_output >> run_state.previous_energy >> run_state.previous_rate >> run_state.wall_time >>
-      run_state.adapt_pending >> d.frank_energy >> d.kinetic_energy >> d.max_velocity >> d.elastic_dissipation >>
+      run_state.adapt_pending >> run_state.last_error >> d.frank_energy >> d.kinetic_energy >> d.max_velocity >> d.elastic_dissipation >>
       d.viscous_dissipation >> d.active_power >> d.external_power >> d.source_power >> d.stokes_iterations >>
       d.wall_friction_dissipation;
     if (prm.time.order() == 3)
@@ -1977,7 +1999,8 @@ namespace topofem
           throw std::runtime_error("non-finite polarity at t = " + std::to_string(time + dt) +
                                    " with the fixed time step " + std::to_string(dt) +
                                    "; use a smaller step or the adaptive integrator");
-        rejected_in_a_row = 0;
+        const bool after_rejection = rejected_in_a_row > 0;
+        rejected_in_a_row          = 0;
         Vector raw(p_new);
         renormalise(p_new, &state);
         raw -= p_new;
@@ -2024,7 +2047,18 @@ namespace topofem
         progress.report(step, time, dt, last);
 
         if (!prm.time.fixed_step)
-          dt *= std::min(2.0, std::max(0.2, 0.9 * std::pow(std::max(error, 1e-10), -exponent)));
+          {
+            // I control: (1/error)^(1/(q+1)). PI control (Gustafsson): (1/error)^(0.7/(q+1))
+            // (last error)^(0.4/(q+1)), which damps the accept/reject cycles of an
+            // I controller where the error estimate jumps with dt (a stability
+            // boundary of the explicit part). No growth right after a rejection.
+            const double e      = std::max(error, 1e-10);
+            const bool   pi     = prm.time.pi_control && run_state.last_error > 0;
+            const double factor = pi ? 0.9 * std::pow(e, -0.7 * exponent) * std::pow(run_state.last_error, 0.4 * exponent)
+                                     : 0.9 * std::pow(e, -exponent);
+            dt *= std::min(after_rejection ? 1.0 : 2.0, std::max(0.2, factor));
+            run_state.last_error = e;
+          }
         const bool adaptation_due = prm.refinement.every > 0 && step % prm.refinement.every == 0;
         if (adaptation_due && !last)
           adapt();

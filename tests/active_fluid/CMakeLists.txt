@@ -177,6 +177,10 @@ foreach(order 2 3)
   topofem_add_scene_test(active_fluid_e2_implicit_coupling_bdf${order} ${S}/e2_implicit_coupling_bdf${order}.prm
     CHECK ${CHECK} growth-rate --scheme bdf${order} --skip 0.25 --tolerance 0.001)
 endforeach()
+# PI step control at the explicit stability limit: the rate holds, and the rejections
+# stay below a third of the I control's 87.
+topofem_add_scene_test(active_fluid_e2_explicit_pi_control ${S}/e2_explicit_pi_control.prm
+  CHECK sh -c "${CHECK_SH} growth-rate --tolerance 0.005 && ${TABLE_SH} 'Rejected steps' --max 29")
 # IMEX BDF3, adaptive: third order in the number of steps.
 foreach(run reference coarse)
   topofem_add_scene_test(active_fluid_e2_bdf3_steps_${run} ${S}/e2_bdf3_steps_${run}.prm)

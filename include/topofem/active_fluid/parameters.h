@@ -141,6 +141,7 @@ namespace topofem
     }
     // IMEX: the flow coupling (the explicit remainder) at p^(n+1), solved by a
     // fixed-point iteration, instead of extrapolated.
+    bool           pi_control                 = false; // else I control
     bool           implicit_coupling          = false;
     double         coupling_tolerance         = 0.01; // fraction of 'tolerance'
     unsigned int   maximum_coupling_iterations = 20;
