@@ -109,12 +109,14 @@ with open(os.path.join(out, "pareto.csv"), "w") as f:
                 reach = [w for w, e in points if e <= target]
                 f.write(f"{case},{integrator},{degree},{target},{min(reach) if reach else ''}\n")
 
-fig, axes = plt.subplots(1, 3, figsize=(15, 4.3))
+plotted = [c for c in CASES if any(r["case"] == c for r in rows)]
+fig, axes = plt.subplots(1, len(plotted), figsize=(5 * len(plotted), 4.3), squeeze=False)
+axes = axes[0]
 # TopoSPAM (reference README): Gd = 54 wall time on one core, and its own resolution
 # error, the Gd 36-54 difference of v (an optimistic estimate of its error).
 topospam = {"M1": (60.0, 0.033), "M2": (86.0, 0.042)}
 styles = {"IMEX BDF2": "o-", "IMEX BDF3": "^-", "explicit ABM2": "s--"}
-for ax, case in zip(axes, CASES):
+for ax, case in zip(axes, plotted):
     for integrator, degree in curves:
         points = front([r for r in rows if r["case"] == case and r["integrator"] == integrator and r["degree"] == degree])
         if points:

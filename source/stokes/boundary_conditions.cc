@@ -103,8 +103,10 @@ namespace topofem
                       Patterns::Selection("Chebyshev|symmetric Gauss-Seidel|Jacobi"),
                       "Smoother of the velocity AMG (ML). Chebyshev is the parallel default; "
                       "symmetric Gauss-Seidel is stronger per sweep and sequential within a process.");
-    prm.declare_entry("AMG smoother sweeps", "2", Patterns::Integer(1, 10),
-                      "Smoother sweeps (Chebyshev: polynomial degree) per level of the velocity AMG.");
+    prm.declare_entry("AMG smoother sweeps", "4", Patterns::Integer(1, 10),
+                      "Smoother sweeps (Chebyshev: polynomial degree) per level of the velocity AMG "
+                      "(4: fewer outer iterations than 2 at equal or lower cost, measured on the 2D "
+                      "and 3D step-56 problems and the 3D active fluid; doc/performance.md).");
     prm.declare_entry("AMG aggregation threshold", "1e-4", Patterns::Double(0, 1),
                       "ML drops couplings weaker than this (relative to the diagonal) when it "
                       "forms aggregates: larger values give more levels and dearer V-cycles.");

@@ -85,7 +85,7 @@ namespace topofem
     // inequality) instead of the full symmetric-gradient block.
     bool         amg_on_component_blocks = true;
     std::string  amg_smoother            = "Chebyshev"; // ML smoother type
-    unsigned int amg_smoother_sweeps     = 2;
+    unsigned int amg_smoother_sweeps     = 4;
     double       amg_aggregation_threshold = 1e-4;
     // Schur complement inverse: CG on the pressure mass matrix to 1e-3
     // (false) or one Jacobi sweep with its diagonal (true).
