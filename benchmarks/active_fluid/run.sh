@@ -4,13 +4,15 @@
 # element degree (Q2/Q1 flow with Q2 polarity, Q3/Q2 with Q3) x integrator x
 # tolerance, each run's p and v at the final time compared at the mesh
 # vertices it shares with a reference (level 6, Q3, IMEX BDF3, tolerance
-# 1e-9). Results in results/, summary and plot by summarize.py (about 40 min).
-# Usage: benchmarks/active_fluid/run.sh [build dir] [case ...]   (cases: M1 M2 dish)
+# 1e-9). Results in results/, summary and plot by summarize.py (M1 and M2:
+# about 40 min). The dish is opt-in: its level-6 reference takes hours, and
+# levels 2-4 do not resolve it (v errors 0.4-2.4 at t = 0.5 against level 5).
+# Usage: benchmarks/active_fluid/run.sh [build dir] [case ...]   (cases: M1 M2 dish; default M1 M2)
 set -e
 here=$(cd "$(dirname "$0")" && pwd)
 build=${1:-$here/../../build}
 [ $# -gt 0 ] && shift
-cases=${*:-M1 M2 dish}
+cases=${*:-M1 M2}
 out=$here/results
 mkdir -p "$out"
 run() { # case level degree integrator tolerance [step control]

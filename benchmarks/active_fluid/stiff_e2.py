@@ -25,17 +25,17 @@ runs = {}
 for run in sorted(glob.glob(os.path.join(out, "L*_*_*"))):
     level, integrator, tolerance = os.path.basename(run).split("_")
     runs[(int(level[1:]), integrator, float(tolerance))] = run
+reference_final = {level: read_statistics(os.path.join(run, "statistics"))["Mode amplitude"][-1]
+                   for (level, integrator, _), run in runs.items() if integrator == "reference"}
 rows = []
 for (level, integrator, tolerance), run in sorted(runs.items()):
     if integrator == "reference":
         continue
     s = read_statistics(os.path.join(run, "statistics"))
-    reference = [r for (lv, i, _), r in runs.items() if lv == level and i == "reference"]
     final = s["Mode amplitude"][-1]
-    reference_final = read_statistics(os.path.join(reference[0], "statistics"))["Mode amplitude"][-1]
     exact = EPSILON * math.exp(bulk_rate(parameters(run)) * s["Time"][-1])
     rows.append(dict(level=level, integrator=integrator, tolerance=tolerance,
-                     time_error=abs(final / reference_final - 1), error=abs(final / exact - 1),
+                     time_error=abs(final / reference_final[level] - 1), error=abs(final / exact - 1),
                      wall=s["Wall time"][-1], steps=len(s["Time"]) - 1, rejected=int(s["Rejected steps"][-1])))
 columns = ["level", "integrator", "tolerance", "time_error", "error", "wall", "steps", "rejected"]
 with open(os.path.join(out, "summary.csv"), "w") as f:

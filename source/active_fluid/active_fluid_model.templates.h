@@ -41,6 +41,7 @@
 #include <topofem/mesh/mesh.h>
 #include <topofem/stokes/stokes_solver.h>
 
+#include <array>
 #include <cmath>
 #include <complex>
 #include <fstream>
@@ -266,6 +267,12 @@ namespace topofem
     // Extrapolation of the last accepted states to time + dt.
     void
     extrapolate(double dt, unsigned int order, Vector &p_predicted) const;
+    // The times of p^n, p^(n-1), p^(n-2), p^(n-3) relative to t^n.
+    std::array<double, 4>
+    history_times() const
+    {
+      return {0, -dt_1, -(dt_1 + dt_2), -(dt_1 + dt_2 + dt_3)};
+    }
 
     void
     adapt_mesh();
@@ -1134,7 +1141,7 @@ namespace topofem
   ActiveFluidModel<dim>::extrapolate(const double dt, const unsigned int order, Vector &p) const
   {
     // Lagrange extrapolation through the last order + 1 states, to time + dt.
-    const std::vector<double> nodes = {0, -dt_1, -(dt_1 + dt_2), -(dt_1 + dt_2 + dt_3)};
+    const auto                nodes    = history_times();
     const Vector             *states[] = {&state, &state_1, &state_2, &state_3};
     const std::vector<double> w = internal::lagrange_weights({nodes.begin(), nodes.begin() + order + 1}, dt);
     p = state;
@@ -1190,9 +1197,11 @@ namespace topofem
                                : prm.time.order() == 3 && history_length >= 3 ? 3
                                                                               : 2;
     attempt_order            = order;
-    const std::vector<double> times = {dt, 0, -dt_1, -(dt_1 + dt_2)};
-    std::vector<double>       c = internal::lagrange_weights({times.begin(), times.begin() + order + 1}, dt, true);
-    const std::vector<double> b = internal::lagrange_weights({times.begin() + 1, times.begin() + order + 1}, dt);
+    const auto                past  = history_times();
+    std::vector<double>       times = {dt};
+    times.insert(times.end(), past.begin(), past.begin() + order);
+    std::vector<double>       c = internal::lagrange_weights(times, dt, true);
+    const std::vector<double> b = internal::lagrange_weights({times.begin() + 1, times.end()}, dt);
     for (double &x : c)
       x *= dt;
     const double  a0            = c[0];
@@ -1204,11 +1213,7 @@ namespace topofem
       {
         Vector differences(owned_dofs, communicator);
         for (unsigned int j = 2; j <= order; ++j)
-          {
-            Vector difference(state);
-            difference -= *history[j];
-            differences.add(c[j] / a0, difference);
-          }
+          differences.add(c[j] / a0, state, -c[j] / a0, *history[j]);
         mass.vmult(carried, differences);
       }
     const double factor = dt * implicit_scale / a0;
@@ -1346,22 +1351,16 @@ namespace topofem
       }
 
     Vector predicted(owned_dofs, communicator);
-    if (order == 3)
+    if (order >= 2 && history_length >= order)
       {
-        extrapolate(dt, 3, predicted);
-        // BDF3 error constant 3/22 against the cubic extrapolation's
-        // dt (dt+dt1) (dt+dt1+dt2) (dt+dt1+dt2+dt3)/24, in units of y''''.
-        const double c_corrector = 3.0 / 22.0 * std::pow(dt, 4);
-        const double c_predictor = dt * (dt + dt_1) * (dt + dt_1 + dt_2) * (dt + dt_1 + dt_2 + dt_3) / 24;
-        return c_corrector / (c_corrector + c_predictor) * step_difference(p_new, predicted) /
-               prm.time.tolerance;
-      }
-    if (history_length >= 2)
-      {
-        extrapolate(dt, 2, predicted);
-        // BDF2 error constant 2/9 against the extrapolation's (dt (dt+dt1) (dt+dt1+dt2))/6, in units of y'''.
-        const double c_corrector = 2.0 / 9.0 * dt * dt * dt;
-        const double c_predictor = dt * (dt + dt_1) * (dt + dt_1 + dt_2) / 6;
+        // BDFq error constant (2/9, 3/22) dt^(q+1) against the extrapolation's
+        // prod_(k=0..q) (dt - t_k) / (q+1)! through q + 1 past states, in units
+        // of the (q+1)-th derivative.
+        extrapolate(dt, order, predicted);
+        const double c_corrector = (order == 2 ? 2.0 / 9.0 : 3.0 / 22.0) * std::pow(dt, order + 1);
+        double       c_predictor = 1;
+        for (unsigned int k = 0; k <= order; ++k)
+          c_predictor *= (dt - past[k]) / (k + 1);
         return c_corrector / (c_corrector + c_predictor) * step_difference(p_new, predicted) /
                prm.time.tolerance;
       }
@@ -1991,14 +1990,12 @@ namespace topofem
               }
             continue;
           }
-        if (!std::isfinite(error) && !attempt_note.empty())
-          throw std::runtime_error("at t = " + std::to_string(time) + " with the fixed time step " +
-                                   std::to_string(dt) + ", " + attempt_note +
-                                   "; use a smaller step, more 'Coupling iterations' or the adaptive integrator");
         if (!std::isfinite(error))
-          throw std::runtime_error("non-finite polarity at t = " + std::to_string(time + dt) +
-                                   " with the fixed time step " + std::to_string(dt) +
-                                   "; use a smaller step or the adaptive integrator");
+          throw std::runtime_error(
+            "at t = " + std::to_string(time) + " with the fixed time step " + std::to_string(dt) + ", " +
+            (attempt_note.empty() ? "the polarity became non-finite; use a smaller step"
+                                  : attempt_note + "; use a smaller step, more 'Coupling iterations'") +
+            " or the adaptive integrator");
         const bool after_rejection = rejected_in_a_row > 0;
         rejected_in_a_row          = 0;
         Vector raw(p_new);

@@ -184,12 +184,12 @@ namespace topofem
                       "limit (explicit ABM2 on a stiff case: 30% fewer attempts). Both: factor 0.9, at "
                       "most 2x, and no growth right after a rejection.");
     prm.declare_entry("Flow coupling", "extrapolated", Patterns::Selection("extrapolated|implicit"),
-                      "IMEX BDF2: 'extrapolated': the explicit remainder (flow coupling, advection, "
-                      "activity) is extrapolated from the last two states, one Stokes solve per step; "
-                      "'implicit': it is evaluated at the new state, by a fixed-point iteration that "
-                      "solves the Stokes problem at each iterate (the fully implicit BDF2 step; its "
-                      "error constant is the smaller one of BDF2 alone). A step whose iteration does not "
-                      "converge is rejected and retried with a smaller dt.");
+                      "IMEX BDF2/BDF3: 'extrapolated': the explicit remainder (flow coupling, advection, "
+                      "activity) is extrapolated from the last states, one Stokes solve per step; "
+                      "'implicit': it is evaluated at the new state, by an Anderson-accelerated "
+                      "fixed-point iteration that solves the Stokes problem at each iterate (the fully "
+                      "implicit BDF step, without the extrapolation's error and stability limit). A step "
+                      "whose iteration does not converge is rejected and retried with a smaller dt.");
     prm.declare_entry("Coupling tolerance", "0.01", Patterns::Double(0, 1),
                       "'Flow coupling = implicit': the iteration stops when its last correction of p "
                       "(max over the nodes) is below this fraction of 'Tolerance'.");

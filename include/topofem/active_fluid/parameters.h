@@ -139,9 +139,9 @@ namespace topofem
     {
       return integrator == TimeIntegrator::imex_bdf3 ? 3 : 2;
     }
+    bool           pi_control                 = false; // else I control
     // IMEX: the flow coupling (the explicit remainder) at p^(n+1), solved by a
     // fixed-point iteration, instead of extrapolated.
-    bool           pi_control                 = false; // else I control
     bool           implicit_coupling          = false;
     double         coupling_tolerance         = 0.01; // fraction of 'tolerance'
     unsigned int   maximum_coupling_iterations = 20;
