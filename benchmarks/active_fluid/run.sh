@@ -1,18 +1,19 @@
 #!/bin/sh
-# Error against run time for TopoSPAM's periodic cases M1/M2 (t = 0.5) and the
-# Ramaswamy dish (prm/ramaswamy2015_dish.prm, here to t = 2): mesh levels x
-# element degree (Q2/Q1 flow with Q2 polarity, Q3/Q2 with Q3) x integrator x
+# Error against run time for TopoSPAM's periodic cases M1/M2 and the Ramaswamy
+# dish (prm/ramaswamy2015_dish.prm), all at t = 0.5: mesh levels x element
+# degree (Q2/Q1 flow with Q2 polarity, Q3/Q2 with Q3) x integrator x
 # tolerance, each run's p and v at the final time compared at the mesh
-# vertices it shares with a reference (level 6, Q3, IMEX BDF3, tolerance
-# 1e-9). Results in results/, summary and plot by summarize.py (M1 and M2:
-# about 40 min). The dish is opt-in: its level-6 reference takes hours, and
-# levels 2-4 do not resolve it (v errors 0.4-2.4 at t = 0.5 against level 5).
-# Usage: benchmarks/active_fluid/run.sh [build dir] [case ...]   (cases: M1 M2 dish; default M1 M2)
+# vertices it shares with a reference (level 6, Q3, IMEX BDF3; tolerance 1e-9
+# for M1/M2, 1e-8 for the dish, whose start-up transient needs steps of 5e-5
+# at 1e-9). Results in results/, summary and plot by summarize.py (M1 and M2:
+# about 40 min each, the dish about 1 h). The dish sweep starts at level 4 in
+# Q2 (level 3: v error 1.4, it resolves nothing) and level 3 in Q3.
+# Usage: benchmarks/active_fluid/run.sh [build dir] [case ...]   (cases: M1 M2 dish; default all)
 set -e
 here=$(cd "$(dirname "$0")" && pwd)
 build=${1:-$here/../../build}
 [ $# -gt 0 ] && shift
-cases=${*:-M1 M2}
+cases=${*:-M1 M2 dish}
 out=$here/results
 mkdir -p "$out"
 run() { # case level degree integrator tolerance [step control]
@@ -23,7 +24,7 @@ run() { # case level degree integrator tolerance [step control]
   case $1 in
     M1) scene="include $here/../../prm/periodic_topospam.prm"; physics="set dmu = 0"; end=0.5 ;;
     M2) scene="include $here/../../prm/periodic_topospam.prm"; physics="set dmu = 2"; end=0.5 ;;
-    dish) scene="include $here/../../prm/ramaswamy2015_dish.prm"; physics=""; end=2 ;;
+    dish) scene="include $here/../../prm/ramaswamy2015_dish.prm"; physics=""; end=0.5 ;;
   esac
   cat > "$dir/run.prm" <<PRM
 $scene
@@ -55,10 +56,14 @@ PRM
   "$build/topofem" "$dir/run.prm" > "$dir/stdout.txt" 2>&1 || echo "run $name failed (see $dir/stdout.txt)"
 }
 for case in $cases; do
-  run $case 6 3 "IMEX BDF3" 1e-9
+  if [ $case = dish ]; then run $case 6 3 "IMEX BDF3" 1e-8; else run $case 6 3 "IMEX BDF3" 1e-9; fi
   for degree in 2 3; do
-    levels="2 3 4 5"
-    [ $degree = 3 ] && levels="2 3 4"
+    case $case/$degree in
+      dish/2) levels="4 5 6" ;;
+      dish/3) levels="3 4 5" ;;
+      */2) levels="2 3 4 5" ;;
+      */3) levels="2 3 4" ;;
+    esac
     for level in $levels; do
       for tol in 1e-4 1e-6 1e-8; do
         run $case $level $degree "IMEX BDF2" $tol

@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """Errors of the runs of run.sh against their case's reference (level 6, Q3,
-IMEX BDF3, tolerance 1e-9) at the mesh vertices they share (nested uniform
+IMEX BDF3, tolerance REFERENCE_TOLERANCE[case]) at the mesh vertices they share (nested uniform
 meshes: every vertex of a coarse run is a node of the reference output), with
 wall time, steps and DoFs; writes results/summary.csv, the Pareto fronts
 (least wall time reaching an error) in results/pareto.csv, and
@@ -28,6 +28,7 @@ from topofem_statistics import read_statistics  # noqa: E402
 out = sys.argv[1]
 plot_only = sys.argv[2:] == ["--plot-only"]
 CASES = ("M1", "M2", "dish")
+REFERENCE_TOLERANCE = {"M1": "1e-9", "M2": "1e-9", "dish": "1e-8"}
 NAME = re.compile(r"^(M1|M2|dish)_L(\d)_Q(\d)_(IMEXBDF2|IMEXBDF3|explicitABM2)_([0-9e.-]+)$")
 LABEL = {"IMEXBDF2": "IMEX BDF2", "IMEXBDF3": "IMEX BDF3", "explicitABM2": "explicit ABM2"}
 COLUMNS = ["case", "level", "degree", "integrator", "tolerance", "p error", "v error", "wall", "steps",
@@ -56,7 +57,7 @@ if plot_only:
             rows.append({c: (r[c] if c in ("case", "integrator") else float(r[c])) for c in COLUMNS})
 else:
     for case in CASES:
-        references = glob.glob(os.path.join(out, f"{case}_L6_Q3_IMEXBDF3_1e-9"))
+        references = glob.glob(os.path.join(out, f"{case}_L6_Q3_IMEXBDF3_{REFERENCE_TOLERANCE[case]}"))
         if not references:
             continue
         ref_index, ref = last_frame(references[0])
@@ -125,7 +126,7 @@ for ax, case in zip(axes, plotted):
     if case in topospam:
         ax.loglog([topospam[case][0]], [topospam[case][1]], "k*", markersize=12,
                   label="TopoSPAM Gd=54 (Gd 36-54 difference)")
-    ax.set_title(f"{case}: velocity error at t = {'2' if case == 'dish' else '0.5'}")
+    ax.set_title(f"{case}: velocity error at t = 0.5")
     ax.set_xlabel("wall time (s, 1 core)")
     ax.set_ylabel("relative L2 error of v (vertices)")
     ax.legend(fontsize=7)

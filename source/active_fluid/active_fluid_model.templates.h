@@ -194,11 +194,14 @@ namespace topofem
       double angular_velocity = 0; // about Postprocessors/Rotation axis
       double polarity_error = 0, polarity_h1_error = 0;
       unsigned int stokes_iterations = 0;
-      // -(h, d_t p) of the discrete fields: the exact dF_h/dt of the
-      // semi-discrete system. It differs from energy_rate() by the power of
-      // the reactions at strongly anchored nodes (where d_t p_h = 0 but the
-      // rate R is not) and by the Stokes solver's residual.
+      // -(h, R), R = M^-1 r the Galerkin rate: the partner of the physical
+      // powers. It differs from energy_rate() by the power of the reactions
+      // at strongly anchored nodes (where R is held at zero but the rate is
+      // not) and by the Stokes solver's residual.
       double polarity_power = 0;
+      // (h, R - R_T): the power of dropping the rate's part along p at the
+      // nodes (project_to_tangent); dF_h/dt = polarity_power + projection_power.
+      double projection_power = 0;
       // dF/dt predicted by the energy balance.
       double
       energy_rate() const
@@ -233,6 +236,11 @@ namespace topofem
     // `before` (the state before the step; none: p keeps its lengths).
     void
     renormalise(Vector &p, const Vector *before) const;
+    // Drops the part of a nodal rate along p at the nodes renormalise()
+    // holds at their length (the same nodes: independent, not melted, not
+    // zero), so that d_t p_h is tangent to the nodal spheres.
+    void
+    project_to_tangent(const Vector &p, Vector &rate) const;
     // max over the nodes of the part of p_new - p_reference normal to p_new:
     // the local error of a step, blind to the length that renormalisation restores.
     double
@@ -264,6 +272,11 @@ namespace topofem
     // IMEX BDF2 or BDF3 (as the history allows).
     double
     attempt_bdf(double dt, Vector &p_new);
+    // The first fixed step of IMEX BDF3: 2 BDF1(dt/2, dt/2) - BDF1(dt), whose
+    // local error O(dt^3) keeps the scheme third order (BDF1's O(dt^2) on
+    // one step would cap it at second order).
+    double
+    attempt_extrapolated_start(double dt, Vector &p_new);
     // Extrapolation of the last accepted states to time + dt.
     void
     extrapolate(double dt, unsigned int order, Vector &p_predicted) const;
@@ -688,6 +701,36 @@ namespace topofem
 
 
   template <int dim>
+  void
+  ActiveFluidModel<dim>::project_to_tangent(const Vector &p, Vector &rate) const
+  {
+    // Renormalisation is a projection step; a projection method keeps the
+    // order of its integrator only for a flow that stays on the manifold
+    // (Hairer, Lubich, Wanner, Geometric Numerical Integration IV.4). The
+    // nodal rate M^-1 r is not tangent at the nodes (by O(h^k)), and with it
+    // every integrator fell to first order on large-amplitude fields.
+    for (const auto &node : nodes)
+      {
+        if (increment_constraints.is_constrained(node[0]))
+          continue; // anchored or hanging
+        Tensor<1, dim> direction, r;
+        for (unsigned int c = 0; c < dim; ++c)
+          {
+            direction[c] = p[node[c]];
+            r[c]         = rate[node[c]];
+          }
+        const double norm2 = direction.norm_square();
+        if (norm2 == 0 || (!prm.time.keep_nodal_length && norm2 < melted_core_length * melted_core_length))
+          continue; // a zero or a melted core: renormalise() leaves its length free
+        const double along = (r * direction) / norm2;
+        for (unsigned int c = 0; c < dim; ++c)
+          rate[node[c]] = r[c] - along * direction[c];
+      }
+    rate.compress(VectorOperation::insert);
+  }
+
+
+  template <int dim>
   double
   ActiveFluidModel<dim>::step_difference(const Vector &p_new, const Vector &p_reference) const
   {
@@ -1068,6 +1111,19 @@ namespace topofem
     assemble_rate(t, with_explicit_part, e);
     solve_mass(e.assembled, e.rate);
     e.diagnostics.polarity_power = -(molecular_field_load * e.rate);
+    // The tangent rate, and the loads that carry it: r and N = r + B p/gamma
+    // change by M (rate_T - rate), zero on the constrained rows.
+    Vector dropped(e.rate);
+    project_to_tangent(p, e.rate);
+    dropped -= e.rate;
+    increment_constraints.distribute(e.rate);
+    e.diagnostics.projection_power = molecular_field_load * dropped;
+    Vector dropped_load(owned_dofs, communicator);
+    mass.vmult(dropped_load, dropped);
+    increment_constraints.set_zero(dropped_load);
+    e.assembled -= dropped_load;
+    if (with_explicit_part)
+      e.explicit_part -= dropped_load;
   }
 
 
@@ -1176,6 +1232,30 @@ namespace topofem
     if (!internal::finite(p_new))
       return std::numeric_limits<double>::infinity();
     return (first ? 0.5 : 1.0 / 6.0) * step_difference(p_new, predicted) / prm.time.tolerance;
+  }
+
+
+  template <int dim>
+  double
+  ActiveFluidModel<dim>::attempt_extrapolated_start(const double dt, Vector &p_new)
+  {
+    Vector full(owned_dofs, communicator), half(owned_dofs, communicator);
+    if (!std::isfinite(attempt_bdf(dt, full)) || !std::isfinite(attempt_bdf(dt / 2, half)))
+      return std::numeric_limits<double>::infinity();
+    // The second half step from the renormalised midpoint, as the step loop would take it.
+    const Vector     start(state);
+    const Evaluation start_evaluation(current);
+    renormalise(half, &state);
+    state = half;
+    time += dt / 2;
+    evaluate(state, time, true, current);
+    const double error = attempt_bdf(dt / 2, p_new);
+    time -= dt / 2;
+    state   = start;
+    current = start_evaluation;
+    p_new *= 2;
+    p_new -= full;
+    return error;
   }
 
 
@@ -1843,6 +1923,7 @@ namespace topofem
         }
       stats.add("Energy balance residual", residual);
       stats.add("Polarity power", d.polarity_power);
+      stats.add("Tangent projection power", d.projection_power);
       stats.add("Renormalisation energy change", renormalisation_change);
       stats.add("Stokes iterations", d.stokes_iterations);
       if (prm.time.implicit_coupling)
@@ -1965,7 +2046,11 @@ namespace topofem
         dt = std::min({dt, prm.time.maximum_step, end - time});
         surface_tension_step = dt;
         Vector       p_new(owned_dofs, communicator);
-        const double error = imex ? attempt_bdf(dt, p_new) : attempt_abm2(dt, p_new);
+        const bool   extrapolated_start = imex && prm.time.fixed_step && prm.time.order() == 3 &&
+                                        history_length == 0 && !moving_mesh;
+        const double error = extrapolated_start ? attempt_extrapolated_start(dt, p_new)
+                             : imex             ? attempt_bdf(dt, p_new)
+                                                : attempt_abm2(dt, p_new);
         const double exponent = 1.0 / (attempt_order + 1);
         if (!prm.time.fixed_step && !(error <= 1))
           {

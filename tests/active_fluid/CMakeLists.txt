@@ -157,10 +157,10 @@ topofem_shell_words(TABLE_SH ${TABLE})
 topofem_add_scene_test(active_fluid_adaptive_defect_pair ${S}/adaptive_defect_pair.prm
   CHECK sh -c "${TABLE_SH} Defects --min 2 --max 2 && ${TABLE_SH} Cells --min 100 --rows 1 && ${TABLE_SH} 'Max nodal ||p| - 1| outside cores' --max 1e-10")
 # Refinement at the defects (issue 7): both cores in cells of the maximum level 6 from the fourth
-# adaptation on (the last 160 of 184 rows; with Kelly alone at the same 2% they get there only
-# after the tenth); the defects and |p| = 1 kept.
+# adaptation on (step 20: the last 92 of 112 rows; they get there at the third); the defects and
+# |p| = 1 kept.
 topofem_add_scene_test(active_fluid_adaptive_defect_pair_cores ${S}/adaptive_defect_pair_cores.prm
-  CHECK sh -c "${TABLE_SH} 'Min level at defects' --min 6 --rows 160 && ${TABLE_SH} Defects --min 2 --max 2 && ${TABLE_SH} 'Max nodal ||p| - 1| outside cores' --max 1e-10")
+  CHECK sh -c "${TABLE_SH} 'Min level at defects' --min 6 --rows 92 && ${TABLE_SH} Defects --min 2 --max 2 && ${TABLE_SH} 'Max nodal ||p| - 1| outside cores' --max 1e-10")
 
 # Stiff and extreme cases (verification.md §E).
 foreach(case e1_ten_times_threshold e1_hundred_times_threshold)
@@ -199,6 +199,21 @@ topofem_add_scene_test(active_fluid_a10_time_order_fine ${S}/a10_time_order_fine
         --reference ${B}/active_fluid_a10_time_order_reference --min 1.8)
 set_tests_properties(active_fluid_a10_time_order_fine PROPERTIES
   DEPENDS "active_fluid_a10_time_order_coarse;active_fluid_a10_time_order_reference")
+
+# Time order on a large-amplitude field with flow and anchoring (the dish, fixed
+# steps): the kinetic energy at t = 0.2 converges at the integrator's order.
+foreach(scheme bdf2:1.8 abm2:1.8 bdf3:2.7)
+  string(REPLACE ":" ";" scheme ${scheme})
+  list(GET scheme 0 name)
+  list(GET scheme 1 order)
+  set(prefix active_fluid_dish_time_order_${name})
+  topofem_add_scene_test(${prefix}_reference ${S}/dish_time_order_${name}_reference.prm)
+  topofem_add_scene_test(${prefix}_coarse ${S}/dish_time_order_${name}_coarse.prm)
+  topofem_add_scene_test(${prefix}_fine ${S}/dish_time_order_${name}_fine.prm
+    CHECK ${CHECK} time-order ${B}/${prefix}_coarse --reference ${B}/${prefix}_reference
+          --column "Kinetic energy" --min ${order})
+  set_tests_properties(${prefix}_fine PROPERTIES DEPENDS "${prefix}_coarse;${prefix}_reference")
+endforeach()
 
 # A10 (space part): a steady manufactured solution of the full coupled system
 # (activity with varying dmu, flow alignment, anisotropic viscosity, Ericksen

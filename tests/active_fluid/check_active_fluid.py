@@ -37,9 +37,10 @@ so a scene's parameters can change without touching the check.
                             adaptive runs: error of the final mode amplitude against REF, this run
                             (more steps) against OTHER_RUN; the order log(e_other/e)/log(N/N_other)
                             in the number N of accepted steps must reach q
-  time-order OTHER_RUN --reference REF --min q
-                            error of the final mode amplitude against REF (same mesh, smallest
-                            dt), this run (smaller dt) against OTHER_RUN (A10, time order)
+  time-order OTHER_RUN --reference REF --min q [--column C]
+                            error of the final mode amplitude (or of column C) against REF (same
+                            mesh, smallest dt), this run (smaller dt) against OTHER_RUN (A10, time
+                            order)
   space-rates COARSER... --expect COLUMN=q ... [--report COLUMN]
                             observed orders of final error columns from the coarser runs to this
                             one (h from the cell count); the finest pair must reach q (A10, space);
@@ -220,6 +221,7 @@ def main():
                              "BDF) applied to the theory's mode, log(rho(sigma dt))/dt")
     parser.add_argument("--max", type=float)
     parser.add_argument("--reference", help="time-order, steps-order: the most accurate run")
+    parser.add_argument("--column", default="Mode amplitude", help="time-order, steps-order: the compared statistic")
     parser.add_argument("--min", type=float)
     parser.add_argument("--expect", action="append", default=[], help="space-rates: COLUMN=order")
     parser.add_argument("--report", action="append", default=[], help="space-rates: COLUMN, printed only")
@@ -351,13 +353,13 @@ def main():
         def final(run):
             s = read_statistics(os.path.join(run, "statistics"))
             step = s["dt"][1] if a.check == "time-order" else 1 / (len(s["Time"]) - 1)
-            return s["Mode amplitude"][-1], step
+            return s[a.column][-1], step
         unit = (lambda h: f"dt {h:g}") if a.check == "time-order" else (lambda h: f"{round(1 / h)} steps")
         reference = final(a.reference)[0]
         (fine, h_fine), (coarse, h_coarse) = final(a.run), final(a.other)
         e_fine, e_coarse = abs(fine / reference - 1), abs(coarse / reference - 1)
         order = math.log(e_coarse / e_fine) / math.log(h_coarse / h_fine)
-        print(f"relative amplitude error against {unit(final(a.reference)[1])}: {e_coarse:.3g} ({unit(h_coarse)}) "
+        print(f"relative error of the final '{a.column}' against {unit(final(a.reference)[1])}: {e_coarse:.3g} ({unit(h_coarse)}) "
               f"-> {e_fine:.3g} ({unit(h_fine)}): order {order:.3g} (required {a.min})")
         ok = order >= a.min
     elif a.check == "space-rates":
