@@ -69,6 +69,9 @@ for case in $cases; do
         run $case $level $degree "IMEX BDF2" $tol
         run $case $level $degree "IMEX BDF3" $tol
       done
+      # Explicit ABM2 is stability-limited (dt ~ gamma h^2/K): on the dish's finest
+      # meshes (Q2 level 6, Q3 level 5) that is ~10^4 steps, hours; it stops one level below.
+      [ $case = dish ] && [ $((level + degree)) -ge 8 ] && continue
       run $case $level $degree "explicit ABM2" 1e-5 PI
     done
   done

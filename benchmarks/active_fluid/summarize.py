@@ -29,6 +29,8 @@ out = sys.argv[1]
 plot_only = sys.argv[2:] == ["--plot-only"]
 CASES = ("M1", "M2", "dish")
 REFERENCE_TOLERANCE = {"M1": "1e-9", "M2": "1e-9", "dish": "1e-8"}
+# Velocity errors of the Pareto table: the dish's anchored walls keep its errors above 1e-3.
+TARGETS = {"M1": (1e-2, 1e-3, 1e-4), "M2": (1e-2, 1e-3, 1e-4), "dish": (1e-1, 3e-2, 1e-2)}
 NAME = re.compile(r"^(M1|M2|dish)_L(\d)_Q(\d)_(IMEXBDF2|IMEXBDF3|explicitABM2)_([0-9e.-]+)$")
 LABEL = {"IMEXBDF2": "IMEX BDF2", "IMEXBDF3": "IMEX BDF3", "explicitABM2": "explicit ABM2"}
 COLUMNS = ["case", "level", "degree", "integrator", "tolerance", "p error", "v error", "wall", "steps",
@@ -106,7 +108,7 @@ with open(os.path.join(out, "pareto.csv"), "w") as f:
         for integrator, degree in curves:
             points = front([r for r in rows if r["case"] == case and r["integrator"] == integrator
                             and r["degree"] == degree])
-            for target in (1e-2, 1e-3, 1e-4):
+            for target in TARGETS[case]:
                 reach = [w for w, e in points if e <= target]
                 f.write(f"{case},{integrator},{degree},{target},{min(reach) if reach else ''}\n")
 
