@@ -1,8 +1,9 @@
 #!/bin/sh
 # Cost per time step of the 3D active fluid against DoFs (levels 2..5 of a periodic cube,
 # 4 fixed IMEX steps each, one process), strong scaling 1 -> 2 processes at levels 4 and 5, and
-# the 1M-DoF target size (27^3 cells, 1,020,202 DoFs) on 2 processes; levels 3-5 again with the
-# velocity block solved by inner CG (Solver/Velocity block = CG).
+# the 1M-DoF target size (27^3 cells, 1,020,202 DoFs) on 2 processes, all with one AMG V-cycle
+# for the velocity block; levels 3-5 and the 1M-DoF cube again with the velocity block solved by
+# inner CG (Solver/Velocity block = CG, the 3D default of the active fluid since 2026-12-17).
 # Results in results/<run>/ and results/summary.csv (summarize.py); numbers in
 # doc/performance.md. Needs a quiet machine. Usage: benchmarks/active_fluid_3d/run.sh [build dir] [max level]
 set -e
@@ -48,5 +49,6 @@ run L4_np2 4 2
 # The velocity block solved by inner CG: flat outer iterations.
 run L3_np1_cg 3 1 1 CG
 run L4_np1_cg 4 1 1 CG
+[ $max_level -ge 5 ] && run S27_np2_cg 0 2 27 CG
 [ $max_level -ge 5 ] && run L5_np2_cg 5 2 1 CG
 /usr/bin/python3 "$here/summarize.py" "$out"

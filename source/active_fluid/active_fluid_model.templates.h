@@ -1620,7 +1620,7 @@ namespace topofem
         << (prm.time.fixed_step ? ", fixed dt " : ", adaptive dt from ") << prm.time.initial_step;
     if (!prm.time.fixed_step)
       log << ", tolerance " << prm.time.tolerance;
-    log << ", end time " << prm.time.end_time << std::endl;
+    log << ", end time " << prm.time.end_time << "\n  Stokes: " << stokes_parameters.description(dim) << std::endl;
     if (Utilities::MPI::n_mpi_processes(communicator) > 1)
       {
         // The halo a vector update exchanges: per process, the DoFs it reads but does not own.

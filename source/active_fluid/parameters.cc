@@ -205,7 +205,7 @@ namespace topofem
     declare_field_refinement(prm, "p", "p winds by +-2 pi; 3D: a cell with a face that a line defect pierces");
     CheckpointParameters::declare_parameters(
       prm, "the end time, 'Maximum steps', the output, the postprocessors and the checkpoint settings");
-    StokesSolverParameters::declare_parameters(prm);
+    StokesSolverParameters::declare_parameters(prm, "auto");
     FieldOutput<2>::declare_parameters(prm, active_fluid_fields, "polarity, velocity");
     prm.enter_subsection("Output");
     prm.declare_entry("Interval", "0", Patterns::Double(0),

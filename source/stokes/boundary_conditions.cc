@@ -4,6 +4,8 @@
 #include <topofem/fem/expression.h>
 #include <topofem/stokes/stokes_solver.h>
 
+#include <sstream>
+
 namespace topofem
 {
   using namespace dealii;
@@ -78,7 +80,7 @@ namespace topofem
   }
 
   void
-  StokesSolverParameters::declare_parameters(ParameterHandler &prm)
+  StokesSolverParameters::declare_parameters(ParameterHandler &prm, const std::string &velocity_block_default)
   {
     prm.enter_subsection("Solver");
     prm.declare_entry("Type", "iterative", Patterns::Selection("iterative|direct"),
@@ -89,10 +91,11 @@ namespace topofem
                       "Outer residual reduction required of the iterative solver.");
     prm.declare_entry("Maximum iterations", "1000", Patterns::Integer(1),
                       "Outer iterations after which the solve fails with a report.");
-    prm.declare_entry("Velocity block", "V-cycle", Patterns::Selection("V-cycle|CG"),
+    prm.declare_entry("Velocity block", velocity_block_default, Patterns::Selection("auto|V-cycle|CG"),
                       "Approximate inverse of the velocity block inside the preconditioner: one "
-                      "AMG V-cycle (cheap) or AMG-preconditioned CG to 1e-2 (fewer outer "
-                      "iterations on hard problems).");
+                      "AMG V-cycle (cheap) or AMG-preconditioned CG to 1e-2 (outer iterations "
+                      "independent of the mesh: 9 on levels 3-5 of the 3D active fluid, where "
+                      "the V-cycle's grow 24 -> 43); 'auto': CG in 3D, the V-cycle in 2D.");
     prm.declare_entry("AMG matrix", "component blocks", Patterns::Selection("component blocks|full velocity block"),
                       "Matrix the velocity AMG is built from: the velocity block without its "
                       "couplings between components (cheaper set-up and V-cycles; the usual "
@@ -119,6 +122,17 @@ namespace topofem
     prm.leave_subsection();
   }
 
+  std::string
+  StokesSolverParameters::description(const unsigned int dim) const
+  {
+    if (direct)
+      return "direct solver (sparse LU)";
+    std::ostringstream s;
+    s << "FGMRES, velocity block " << (inner_cg(dim) ? "AMG-CG to 1e-2" : "one AMG V-cycle") << ", Schur complement "
+      << (diagonal_schur ? "diagonal" : "CG") << " on the pressure mass, relative tolerance " << relative_tolerance;
+    return s.str();
+  }
+
   void
   StokesSolverParameters::parse_parameters(ParameterHandler &prm)
   {
@@ -126,7 +140,8 @@ namespace topofem
     direct                  = prm.get("Type") == "direct";
     relative_tolerance      = prm.get_double("Relative tolerance");
     maximum_iterations      = prm.get_integer("Maximum iterations");
-    inner_cg_velocity_block = prm.get("Velocity block") == "CG";
+    inner_cg_velocity_block     = prm.get("Velocity block") == "CG";
+    velocity_block_by_dimension = prm.get("Velocity block") == "auto";
     amg_on_component_blocks = prm.get("AMG matrix") == "component blocks";
     amg_smoother            = prm.get("AMG smoother");
     amg_smoother_sweeps       = prm.get_integer("AMG smoother sweeps");

@@ -462,7 +462,7 @@ namespace topofem
     log << "  mesh: " << mesh.description() << ", " << triangulation.n_global_active_cells()
         << " cells, mapping degree " << mesh.mapping_degree(velocity_degree) << "; Q"
         << velocity_degree << "/Q" << velocity_degree - 1 << " elements; "
-        << (solver_parameters.direct ? "direct solver" : "FGMRES + block AMG preconditioner")
+        << solver_parameters.description(dim)
         << "; " << cycles << (adaptive ? " adaptive" : " global") << " cycle(s)" << std::endl;
 
     Statistics &stats = context.statistics();

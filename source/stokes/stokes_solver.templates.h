@@ -751,7 +751,7 @@ namespace topofem
     const internal::BlockSchurPreconditioner preconditioner(system_matrix,
                                                             preconditioner_matrix.block(1, 1),
                                                             *velocity_amg, *mass_jacobi,
-                                                            parameters.inner_cg_velocity_block,
+                                                            parameters.inner_cg(dim),
                                                             parameters.diagonal_schur);
 
     remove_net_force(system_rhs.block(0));

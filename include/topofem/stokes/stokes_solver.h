@@ -70,8 +70,9 @@ namespace topofem
 
   struct StokesSolverParameters
   {
+    // velocity_block_default: the model's default of 'Velocity block'.
     static void
-    declare_parameters(dealii::ParameterHandler &prm);
+    declare_parameters(dealii::ParameterHandler &prm, const std::string &velocity_block_default = "V-cycle");
     // Reads subsection "Solver" of the current subsection.
     void
     parse_parameters(dealii::ParameterHandler &prm);
@@ -79,7 +80,17 @@ namespace topofem
     bool         direct                  = false;
     double       relative_tolerance      = 1e-10;
     unsigned int maximum_iterations      = 1000;
-    bool         inner_cg_velocity_block = false;
+    // 'Velocity block = auto' resolves by dimension: CG in 3D, the V-cycle in 2D.
+    bool         velocity_block_by_dimension = false;
+    bool         inner_cg_velocity_block     = false;
+    bool
+    inner_cg(const unsigned int dim) const
+    {
+      return velocity_block_by_dimension ? dim == 3 : inner_cg_velocity_block;
+    }
+    // For start-up logs: "FGMRES, velocity block AMG-CG to 1e-2" and the like.
+    std::string
+    description(unsigned int dim) const;
     // Build the velocity AMG from the velocity block without its couplings
     // between components (cheaper hierarchy, spectrally equivalent by Korn's
     // inequality) instead of the full symmetric-gradient block.
