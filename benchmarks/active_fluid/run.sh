@@ -71,7 +71,7 @@ for case in $cases; do
       done
       # Explicit ABM2 is stability-limited (dt ~ gamma h^2/K): on the dish's finest
       # meshes (Q2 level 6, Q3 level 5) that is ~10^4 steps, hours; it stops one level below.
-      [ $case = dish ] && [ $((level + degree)) -ge 8 ] && continue
+      case $case/Q$degree/L$level in dish/Q2/L6 | dish/Q3/L5) continue ;; esac
       run $case $level $degree "explicit ABM2" 1e-5 PI
     done
   done

@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """Errors of the runs of run.sh against their case's reference (level 6, Q3,
-IMEX BDF3, tolerance REFERENCE_TOLERANCE[case]) at the mesh vertices they share (nested uniform
+IMEX BDF3, the tightest tolerance run.sh gives it) at the mesh vertices they share (nested uniform
 meshes: every vertex of a coarse run is a node of the reference output), with
 wall time, steps and DoFs; writes results/summary.csv, the Pareto fronts
 (least wall time reaching an error) in results/pareto.csv, and
@@ -28,7 +28,6 @@ from topofem_statistics import read_statistics  # noqa: E402
 out = sys.argv[1]
 plot_only = sys.argv[2:] == ["--plot-only"]
 CASES = ("M1", "M2", "dish")
-REFERENCE_TOLERANCE = {"M1": "1e-9", "M2": "1e-9", "dish": "1e-8"}
 # Velocity errors of the Pareto table: the dish's anchored walls keep its errors above 1e-3.
 TARGETS = {"M1": (1e-2, 1e-3, 1e-4), "M2": (1e-2, 1e-3, 1e-4), "dish": (1e-1, 3e-2, 1e-2)}
 NAME = re.compile(r"^(M1|M2|dish)_L(\d)_Q(\d)_(IMEXBDF2|IMEXBDF3|explicitABM2)_([0-9e.-]+)$")
@@ -59,9 +58,11 @@ if plot_only:
             rows.append({c: (r[c] if c in ("case", "integrator") else float(r[c])) for c in COLUMNS})
 else:
     for case in CASES:
-        references = glob.glob(os.path.join(out, f"{case}_L6_Q3_IMEXBDF3_{REFERENCE_TOLERANCE[case]}"))
+        references = glob.glob(os.path.join(out, f"{case}_L6_Q3_IMEXBDF3_*"))
         if not references:
             continue
+        if len(references) > 1:
+            sys.exit(f"several references for {case}: {references}")
         ref_index, ref = last_frame(references[0])
         for run in sorted(glob.glob(os.path.join(out, f"{case}_L*"))):
             match = NAME.match(os.path.basename(run))

@@ -236,9 +236,12 @@ namespace topofem
     // `before` (the state before the step; none: p keeps its lengths).
     void
     renormalise(Vector &p, const Vector *before) const;
-    // Drops the part of a nodal rate along p at the nodes renormalise()
-    // holds at their length (the same nodes: independent, not melted, not
-    // zero), so that d_t p_h is tangent to the nodal spheres.
+    // Whether renormalise() rescales this node, of squared length norm2: not
+    // anchored or hanging, not zero, and (unit lengths) not a melted core.
+    bool
+    holds_length(const std::array<types::global_dof_index, dim> &node, double norm2) const;
+    // Drops the part of a nodal rate along p at the nodes holds_length()
+    // selects, so that d_t p_h is tangent to the nodal spheres.
     void
     project_to_tangent(const Vector &p, Vector &rate) const;
     // max over the nodes of the part of p_new - p_reference normal to p_new:
@@ -676,27 +679,37 @@ namespace topofem
       return;
     for (const auto &node : nodes)
       {
-        if (increment_constraints.is_constrained(node[0]))
-          continue; // anchored or hanging
         double norm2 = 0, target2 = 1;
         for (unsigned int c = 0; c < dim; ++c)
           norm2 += p[node[c]] * p[node[c]];
+        if (!holds_length(node, norm2))
+          continue;
         if (keep_length)
           {
             target2 = 0;
             for (unsigned int c = 0; c < dim; ++c)
               target2 += (*before)[node[c]] * (*before)[node[c]];
-            if (target2 == 0 || norm2 == 0)
+            if (target2 == 0)
               continue; // a zero stays a zero; a node that left zero keeps its length
           }
-        else if (norm2 < melted_core_length * melted_core_length)
-          continue; // a melted defect core is left as it is
         const double scale = keep_length ? std::sqrt(target2 / norm2) : 1 / std::sqrt(norm2);
         for (unsigned int c = 0; c < dim; ++c)
           p[node[c]] *= scale;
       }
     p.compress(VectorOperation::insert);
     field_constraints.distribute(p);
+  }
+
+
+  template <int dim>
+  bool
+  ActiveFluidModel<dim>::holds_length(const std::array<types::global_dof_index, dim> &node, const double norm2) const
+  {
+    if (increment_constraints.is_constrained(node[0]))
+      return false; // anchored or hanging
+    if (norm2 == 0)
+      return false;
+    return prm.time.keep_nodal_length || norm2 >= melted_core_length * melted_core_length; // melted cores stay
   }
 
 
@@ -711,8 +724,6 @@ namespace topofem
     // every integrator fell to first order on large-amplitude fields.
     for (const auto &node : nodes)
       {
-        if (increment_constraints.is_constrained(node[0]))
-          continue; // anchored or hanging
         Tensor<1, dim> direction, r;
         for (unsigned int c = 0; c < dim; ++c)
           {
@@ -720,8 +731,8 @@ namespace topofem
             r[c]         = rate[node[c]];
           }
         const double norm2 = direction.norm_square();
-        if (norm2 == 0 || (!prm.time.keep_nodal_length && norm2 < melted_core_length * melted_core_length))
-          continue; // a zero or a melted core: renormalise() leaves its length free
+        if (!holds_length(node, norm2))
+          continue;
         const double along = (r * direction) / norm2;
         for (unsigned int c = 0; c < dim; ++c)
           rate[node[c]] = r[c] - along * direction[c];

@@ -140,8 +140,10 @@ namespace topofem
     direct                  = prm.get("Type") == "direct";
     relative_tolerance      = prm.get_double("Relative tolerance");
     maximum_iterations      = prm.get_integer("Maximum iterations");
-    inner_cg_velocity_block     = prm.get("Velocity block") == "CG";
-    velocity_block_by_dimension = prm.get("Velocity block") == "auto";
+    const std::string block = prm.get("Velocity block");
+    velocity_block          = block == "auto" ? VelocityBlock::automatic
+                              : block == "CG" ? VelocityBlock::cg
+                                              : VelocityBlock::v_cycle;
     amg_on_component_blocks = prm.get("AMG matrix") == "component blocks";
     amg_smoother            = prm.get("AMG smoother");
     amg_smoother_sweeps       = prm.get_integer("AMG smoother sweeps");

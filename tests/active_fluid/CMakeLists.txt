@@ -157,10 +157,10 @@ topofem_shell_words(TABLE_SH ${TABLE})
 topofem_add_scene_test(active_fluid_adaptive_defect_pair ${S}/adaptive_defect_pair.prm
   CHECK sh -c "${TABLE_SH} Defects --min 2 --max 2 && ${TABLE_SH} Cells --min 100 --rows 1 && ${TABLE_SH} 'Max nodal ||p| - 1| outside cores' --max 1e-10")
 # Refinement at the defects (issue 7): both cores in cells of the maximum level 6 from the fourth
-# adaptation on (step 20: the last 92 of 112 rows; they get there at the third); the defects and
-# |p| = 1 kept.
+# adaptation on (every 5 steps: the rows after step 20; they get there at the third); the defects
+# and |p| = 1 kept.
 topofem_add_scene_test(active_fluid_adaptive_defect_pair_cores ${S}/adaptive_defect_pair_cores.prm
-  CHECK sh -c "${TABLE_SH} 'Min level at defects' --min 6 --rows 92 && ${TABLE_SH} Defects --min 2 --max 2 && ${TABLE_SH} 'Max nodal ||p| - 1| outside cores' --max 1e-10")
+  CHECK sh -c "${TABLE_SH} 'Min level at defects' --min 6 --skip 21 && ${TABLE_SH} Defects --min 2 --max 2 && ${TABLE_SH} 'Max nodal ||p| - 1| outside cores' --max 1e-10")
 
 # Stiff and extreme cases (verification.md §E).
 foreach(case e1_ten_times_threshold e1_hundred_times_threshold)

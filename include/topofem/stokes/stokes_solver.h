@@ -80,13 +80,19 @@ namespace topofem
     bool         direct                  = false;
     double       relative_tolerance      = 1e-10;
     unsigned int maximum_iterations      = 1000;
-    // 'Velocity block = auto' resolves by dimension: CG in 3D, the V-cycle in 2D.
-    bool         velocity_block_by_dimension = false;
-    bool         inner_cg_velocity_block     = false;
+    // Inverse of the velocity block inside the preconditioner; 'automatic'
+    // resolves by dimension: CG in 3D, the V-cycle in 2D.
+    enum class VelocityBlock
+    {
+      automatic,
+      v_cycle,
+      cg
+    };
+    VelocityBlock velocity_block = VelocityBlock::v_cycle;
     bool
     inner_cg(const unsigned int dim) const
     {
-      return velocity_block_by_dimension ? dim == 3 : inner_cg_velocity_block;
+      return velocity_block == VelocityBlock::automatic ? dim == 3 : velocity_block == VelocityBlock::cg;
     }
     // For start-up logs: "FGMRES, velocity block AMG-CG to 1e-2" and the like.
     std::string
