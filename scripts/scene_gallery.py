@@ -31,9 +31,26 @@ def entry(lines, name):
     return ""
 
 
-def resolved(lines, name):
-    """An entry of the scene, from its run's parameters.json (includes resolved) if it ran."""
+def included_entry(lines, name, directory, depth=0):
+    """An entry of the scene or, if it does not set it, of the scenes it includes (the last
+    include that sets it wins, as in topofem; includes are relative to the including file)."""
     value = entry(lines, name)
+    if value or depth > 8:
+        return value
+    for line in reversed(lines):
+        m = re.match(r"\s*include\s+(\S+)", line)
+        if m:
+            path = os.path.normpath(os.path.join(directory, m.group(1)))
+            if os.path.exists(path):
+                value = included_entry(open(path).read().splitlines(), name, os.path.dirname(path), depth + 1)
+                if value:
+                    return value
+    return ""
+
+
+def resolved(lines, name, directory="prm"):
+    """An entry of the scene (includes followed), else from its run's parameters.json if it ran."""
+    value = included_entry(lines, name, directory)
     out = entry(lines, "Output directory")
     path = os.path.join(out, "parameters.json") if out else ""
     if not value and path and os.path.exists(path):
@@ -61,8 +78,28 @@ def run_summary(scene):
     return [l.strip() for l in lines[start:finished]][-6:], seconds
 
 
+def previous_summaries(page):
+    """Per scene, the 'Last run' block of the page as it stands: a scene whose output is not
+    here (a fresh checkout, or only some scenes rerun) keeps the numbers of its last run."""
+    if not os.path.exists(page):
+        return {}
+    blocks, scene, block = {}, None, None
+    for line in open(page).read().splitlines():
+        m = re.match(r"### `prm/(.+)\.prm`", line)
+        if m:
+            scene, block = m.group(1), None
+        elif scene and line.startswith("Last run"):
+            block = [line]
+        elif block is not None:
+            block.append(line)
+            if line == "```" and block.count("```") == 2:
+                blocks[scene], block = block + [""], None
+    return blocks
+
+
 def main():
     out = sys.argv[1]
+    kept = previous_summaries(out)
     scenes = sorted(glob.glob("prm/*.prm"))
     by_model = {}
     for prm in scenes:
@@ -84,13 +121,15 @@ def main():
             scene = os.path.splitext(os.path.basename(prm))[0]
             dim = resolved(lines, "Dimension")
             md += [f"### `{prm}`" + (f" ({dim}D)" if dim else ""), "", header_comment(lines), ""]
-            image = f"images/scenes/{scene}.png"
-            if os.path.exists(os.path.join(os.path.dirname(out), image)):
-                md += [f"![{scene}]({image})", ""]
+            for image in (f"images/scenes/{scene}.png", f"images/scenes/{scene}_rendered.png"):
+                if os.path.exists(os.path.join(os.path.dirname(out), image)):
+                    md += [f"![{os.path.splitext(os.path.basename(image))[0]}]({image})", ""]
             summary, seconds = run_summary(scene)
             if summary:
                 md += ["Last run" + (f" ({seconds} s wall):" if seconds is not None else ":"), "", "```"]
                 md += summary + ["```", ""]
+            elif scene in kept:
+                md += kept[scene]
     tmp = out + ".tmp"
     with open(tmp, "w") as f:
         f.write("\n".join(md).rstrip() + "\n")

@@ -27,7 +27,8 @@
 // quasi-statically, the rest relaxed): mean and largest, in units of K A0^2.
 // Arguments: [SEEDS (default 2)] [Nc... (default 400 1600)] [--iterations N
 // (L-BFGS budget per relaxation, default 3000)] [--points random|repulsion]
-// [--no-barriers].
+// [--no-barriers] [--perimeter-stiffness GAMMA (default 0.5; Bi et al.'s r)]
+// [--t1-cutoff L (default 0.02; opening length 1.25 L)] [--p0 P,P,... (the p0 grid, ascending)].
 
 #include "../../tests/vertex_model/check.h"
 #include "../../tests/vertex_model/rigidity_relaxation.h"
@@ -79,12 +80,24 @@ main(int argc, char **argv)
   unsigned int              seeds = 0, iterations = 3000;
   bool                      barriers = true;
   PointDistribution         points   = PointDistribution::random;
+  RigidityProtocol          protocol;
   std::vector<unsigned int> sizes;
+  std::vector<double>       grid = {3.5, 3.7, 3.8, 3.82, 3.84, 3.86, 3.88, 3.9, 3.92, 3.95, 4.0, 4.1};
   for (int i = 1; i < argc; ++i)
     if (std::strcmp(argv[i], "--no-barriers") == 0)
       barriers = false;
     else if (std::strcmp(argv[i], "--iterations") == 0 && i + 1 < argc)
       iterations = std::atoi(argv[++i]);
+    else if (std::strcmp(argv[i], "--perimeter-stiffness") == 0 && i + 1 < argc)
+      protocol.perimeter_stiffness = std::atof(argv[++i]);
+    else if (std::strcmp(argv[i], "--p0") == 0 && i + 1 < argc)
+      {
+        grid.clear();
+        for (char *value = std::strtok(argv[++i], ","); value; value = std::strtok(nullptr, ","))
+          grid.push_back(std::atof(value));
+      }
+    else if (std::strcmp(argv[i], "--t1-cutoff") == 0 && i + 1 < argc)
+      protocol.t1_cutoff = std::atof(argv[++i]);
     else if (std::strcmp(argv[i], "--points") == 0 && i + 1 < argc)
       points = std::strcmp(argv[++i], "repulsion") == 0 ? PointDistribution::repulsion : PointDistribution::random;
     else if (seeds == 0)
@@ -95,9 +108,9 @@ main(int argc, char **argv)
     seeds = 2;
   if (sizes.empty())
     sizes = {400, 1600};
-  const std::vector<double> grid = {3.5, 3.7, 3.8, 3.82, 3.84, 3.86, 3.88, 3.9, 3.92, 3.95, 4.0, 4.1};
   std::cout << std::setprecision(4) << seeds << " seeds, at most " << iterations << " L-BFGS iterations, "
-            << (points == PointDistribution::random ? "uniformly random" : "repulsion-relaxed") << " points\n\n"
+            << (points == PointDistribution::random ? "uniformly random" : "repulsion-relaxed") << " points, Gamma = "
+            << protocol.perimeter_stiffness << " (K = A0 = 1), T1 cutoff " << protocol.t1_cutoff << "\n\n"
             << "| Nc | p0 | q | mean P/P0 - 1 | e/(Gamma P0^2) | T1 | iterations | before the budget | delta Nc | p0 mean(A^-1/2) |\n"
                "|---|---|---|---|---|---|---|---|---|---|\n";
   for (const unsigned int Nc : sizes)
@@ -111,7 +124,7 @@ main(int argc, char **argv)
           unsigned int  converged = 0;
           for (unsigned int seed = 1; seed <= seeds; ++seed)
             {
-              const RelaxedTissue r = relax_random_tissue(Nc, p0, seed, iterations, nullptr, points);
+              const RelaxedTissue r = relax_random_tissue(Nc, p0, seed, iterations, nullptr, points, protocol);
               mean.shape_index += r.shape_index / seeds;
               mean.fluid_shape_index += r.fluid_shape_index / seeds;
               mean.mean_perimeter += r.mean_perimeter / seeds;
@@ -120,15 +133,15 @@ main(int argc, char **argv)
               mean.t1 += r.t1;
               mean.iterations += r.iterations;
               converged += r.stop != RelaxationStop::iterations;
-              excess[seed - 1].push_back(r.excess / (0.5 * p0 * p0));
+              excess[seed - 1].push_back(r.excess / (protocol.perimeter_stiffness * p0 * p0));
               if (p0 <= 3.7)
-                plateau[seed - 1] += r.shape_index / 2;
+                plateau[seed - 1] += r.shape_index / std::count_if(grid.begin(), grid.end(), [](double x) { return x <= 3.7; });
             }
           if (converged > 0)
             stuck = 0;
           else if (stuck == 0)
             stuck = p0;
-          const double relative_excess = mean.excess / (0.5 * p0 * p0);
+          const double relative_excess = mean.excess / (protocol.perimeter_stiffness * p0 * p0);
           std::cout << "| " << Nc << " | " << p0 << " | " << mean.shape_index << " | " << mean.mean_perimeter / p0 - 1
                     << " | " << relative_excess << " | " << mean.t1 / seeds << " | " << mean.iterations / seeds << " | "
                     << converged << "/" << seeds << " | " << (1 - mean.mean_area) * Nc << " | "
@@ -145,7 +158,7 @@ main(int argc, char **argv)
         {
           onsets.push_back(floppy_onset(grid, excess[s], 1e-5));
           std::cout << "Nc = " << Nc << ", seed " << s + 1 << ": e/(Gamma P0^2) < 1e-5 from p0 = " << onsets.back()
-                    << ", solid q (mean of p0 = 3.5, 3.7) = " << plateau[s] << '\n';
+                    << ", solid q (mean over p0 <= 3.7) = " << plateau[s] << '\n';
         }
       print_spread("Nc = " + std::to_string(Nc) + ": onset (e/(Gamma P0^2) < 1e-5)", onsets);
       print_spread("Nc = " + std::to_string(Nc) + ": solid q", plateau);
@@ -159,8 +172,8 @@ main(int argc, char **argv)
   for (const double p0 : {3.5, 3.7, 3.8, 3.85, 3.9, 3.95, 4.0})
     {
       Tissue tissue;
-      relax_random_tissue(sizes[0], p0, 1, iterations, &tissue, points);
-      const std::vector<double> b = t1_barriers(tissue, p0, 12);
+      relax_random_tissue(sizes[0], p0, 1, iterations, &tissue, points, protocol);
+      const std::vector<double> b = t1_barriers(tissue, p0, 12, protocol);
       double mean = 0;
       for (const double x : b)
         mean += x / b.size();

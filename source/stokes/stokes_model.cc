@@ -49,6 +49,10 @@ namespace topofem
                       "Adaptive: fraction of cells coarsened per cycle.");
     prm.declare_entry("Minimum level", "0", Patterns::Integer(0), "No cell is coarsened below this level.");
     prm.declare_entry("Maximum level", "12", Patterns::Integer(0), "No cell is refined beyond this level.");
+    prm.declare_entry("Refine every", "0", Patterns::Integer(0),
+                      "Moving-mesh runs: adapt the mesh every N time steps with the Strategy, fractions and levels "
+                      "above (the displacement and the flow are carried over, and the flow is solved again on the "
+                      "new mesh); 0: one mesh for the whole run.");
     prm.leave_subsection();
 
     prm.enter_subsection("Convergence study");

@@ -17,6 +17,7 @@
 #include <topofem/fem/expression.h>
 #include <topofem/fem/field_output.h>
 #include <topofem/fem/postprocessors.h>
+#include <topofem/fem/refinement.h>
 #include <topofem/mesh/moving_mesh.h>
 #include <topofem/stokes/exact_solution.h>
 #include <topofem/stokes/stokes_model.h>
@@ -76,6 +77,9 @@ namespace topofem
     }
     void
     check_boundary_ids(const Triangulation<dim> &triangulation) const;
+    // Flags the cells to refine and coarsen (Strategy, fractions and levels of 'Mesh refinement').
+    void
+    mark_cells(const StokesSolver<dim> &solver, parallel::distributed::Triangulation<dim> &triangulation) const;
     void
     refine(StokesSolver<dim> &solver, parallel::distributed::Triangulation<dim> &triangulation);
     void
@@ -99,6 +103,7 @@ namespace topofem
     std::shared_ptr<FunctionParser<dim>>      exact_expression; // "expressions"
     bool exact_boundary_data = true;
     unsigned int cycles = 1;
+    unsigned int refine_every = 0; // moving-mesh runs: adapt the mesh every N steps (0: never)
     bool         adaptive = false;
     double       refine_fraction = 0.3, coarsen_fraction = 0.0;
     unsigned int min_level = 0, max_level = 12;
@@ -175,11 +180,17 @@ namespace topofem
     coarsen_fraction = prm.get_double("Coarsen fraction");
     min_level        = prm.get_integer("Minimum level");
     max_level        = prm.get_integer("Maximum level");
+    refine_every     = prm.get_integer("Refine every");
     prm.leave_subsection();
+    if (refine_every > 0 && !moving_mesh_parameters.enabled())
+      throw InputError("Stokes/Mesh refinement/Refine every",
+                       "is for moving-mesh runs (Stokes/Moving mesh), which have time steps; a steady run "
+                       "refines between its 'Cycles'");
     if (moving_mesh_parameters.enabled())
       {
         if (cycles > 1)
-          throw InputError("Stokes/Mesh refinement/Cycles", "a moving mesh runs on one mesh: Cycles must be 1");
+          throw InputError("Stokes/Mesh refinement/Cycles",
+                           "a moving-mesh run has no cycles: Cycles must be 1 (adapt its mesh with 'Refine every')");
         for (const auto id : moving_mesh_parameters.free_surfaces)
           if (boundary_conditions.no_slip.count(id) || boundary_conditions.prescribed.count(id) ||
               boundary_conditions.free_slip.count(id) || boundary_conditions.traction.count(id) ||
@@ -319,7 +330,8 @@ namespace topofem
 
   template <int dim>
   void
-  StokesModel<dim>::refine(StokesSolver<dim> &solver, parallel::distributed::Triangulation<dim> &triangulation)
+  StokesModel<dim>::mark_cells(const StokesSolver<dim>                   &solver,
+                               parallel::distributed::Triangulation<dim> &triangulation) const
   {
     if (adaptive)
       {
@@ -335,14 +347,14 @@ namespace topofem
       for (const auto &cell : triangulation.active_cell_iterators())
         if (cell->is_locally_owned())
           cell->set_refine_flag();
-    for (const auto &cell : triangulation.active_cell_iterators())
-      if (cell->is_locally_owned())
-        {
-          if (cell->level() >= int(max_level))
-            cell->clear_refine_flag();
-          if (cell->level() <= int(min_level))
-            cell->clear_coarsen_flag();
-        }
+    clamp_refinement_flags(triangulation, min_level, max_level);
+  }
+
+  template <int dim>
+  void
+  StokesModel<dim>::refine(StokesSolver<dim> &solver, parallel::distributed::Triangulation<dim> &triangulation)
+  {
+    mark_cells(solver, triangulation);
 
     // The solution on the new mesh is the initial guess of the next solve.
     parallel::distributed::SolutionTransfer<dim, typename StokesSolver<dim>::BlockVector> transfer(
@@ -587,7 +599,11 @@ namespace topofem
     log << "  mesh: " << mesh.description() << ", " << triangulation.n_global_active_cells() << " cells; Q"
         << velocity_degree << "/Q" << velocity_degree - 1 << " elements; moving mesh (ALE, harmonic extension, Q"
         << mesh.mapping_degree(velocity_degree) << " displacement): " << motion.description() << "; dt " << dt
-        << " to t = " << motion.end_time << std::endl;
+        << " to t = " << motion.end_time;
+    if (refine_every > 0)
+      log << "; mesh " << (adaptive ? "adapted (Kelly, velocity)" : "refined globally") << " every " << refine_every
+          << " steps, levels " << min_level << " to " << max_level;
+    log << std::endl;
 
     // The quality of the current mesh, computed once per mesh position.
     typename MovingMesh<dim>::Quality quality = moving_mesh.quality();
@@ -616,6 +632,8 @@ namespace topofem
       stats.add("Min Jacobian ratio", quality.minimum_jacobian_ratio);
       stats.add("Max distortion", quality.maximum_distortion);
       stats.add("Max nodal velocity", solver.solution().block(0).linfty_norm());
+      if (refine_every > 0)
+        stats.add("Cells", double(triangulation.n_global_active_cells()));
       if (motion.surface_mode > 0)
         {
           const auto [a, b] = moving_mesh.surface_mode(motion.surface_mode);
@@ -664,6 +682,26 @@ namespace topofem
         write_fingerprint(directory / "parameters.txt", fingerprint);
       });
       log << "  checkpoint at t = " << t << ", step " << step << ": " << directory.string() << std::endl;
+    };
+    // Adapts the mesh at the current time: the displacement and the flow move to the new mesh, and
+    // the flow is solved again there (the quasi-static flow of the same shape); no statistics row.
+    auto adapt_mesh = [&]() {
+      mark_cells(solver, triangulation);
+      triangulation.prepare_coarsening_and_refinement();
+      parallel::distributed::SolutionTransfer<dim, BlockVector> flow_transfer(solver.get_dof_handler());
+      flow_transfer.prepare_for_coarsening_and_refinement(solver.solution());
+      moving_mesh.prepare_for_refinement();
+      triangulation.execute_coarsening_and_refinement();
+      moving_mesh.finish_refinement();
+      solver.setup_dofs(t);
+      BlockVector flow(solver.owned_partitioning(), communicator);
+      flow_transfer.interpolate(flow);
+      solver.set_solution(flow);
+      solver.assemble(data);
+      solver.solve();
+      previous.reinit(solver.owned_partitioning(), communicator);
+      previous = solver.solution();
+      quality = moving_mesh.quality();
     };
     unsigned int last_checkpoint      = std::numeric_limits<unsigned int>::max();
     double       last_checkpoint_wall = 0;
@@ -714,6 +752,8 @@ namespace topofem
             throw std::runtime_error(why.str());
           }
         solve_at(t, step);
+        if (refine_every > 0 && step % refine_every == 0 && t < motion.end_time * (1 - 1e-12))
+          adapt_mesh();
         progress.report(step, t, step_size, t >= motion.end_time * (1 - 1e-12));
         if (checkpoint_parameters.due(step, wall.wall_time() - last_checkpoint_wall, communicator))
           {

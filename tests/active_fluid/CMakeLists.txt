@@ -367,6 +367,13 @@ topofem_add_scene_test(active_fluid_ale_drop_extensile_mpi2 ${S}/ale_drop_extens
 set_tests_properties(active_fluid_ale_drop_extensile_mpi2 PROPERTIES DEPENDS active_fluid_ale_drop_extensile PROCESSORS 2)
 topofem_add_scene_test(active_fluid_ale_drop_passive_3d ${S}/ale_drop_passive_3d.prm
   CHECK ${MOVING} mode-rate . --dimension 3 --mode 2 --tolerance 0.03)
+# Active drops in 3D (uniform p = e_z): a(t) = a* (1 - exp(-lambda_2 t)) with
+# a* = 19 zeta dmu R^2/(60 sigma) = +-0.0126667 and lambda_2 = 20/19 (the passive 3D rate at
+# this dt is 1.9% low, hence 3%).
+topofem_add_scene_test(active_fluid_ale_drop_extensile_3d ${S}/ale_drop_extensile_3d.prm
+  CHECK ${MOVING} approach . --target 0.012666667 --rate 1.052631579 --tolerance 0.03)
+topofem_add_scene_test(active_fluid_ale_drop_contractile_3d ${S}/ale_drop_contractile_3d.prm
+  CHECK ${MOVING} approach . --target=-0.012666667 --rate 1.052631579 --tolerance 0.03)
 # Adaptive refinement on the moving mesh (192 -> 576 cells): the same a(t).
 topofem_add_scene_test(active_fluid_ale_drop_extensile_adaptive ${S}/ale_drop_extensile_adaptive.prm
   CHECK sh -c "${MOVING_SH} approach . --target 0.01 --rate 1 --tolerance 0.01 && ${TABLE_SH} Cells --min 500 --rows 1")
@@ -390,3 +397,9 @@ topofem_add_scene_test(active_fluid_ale_rotation_fine ${S}/ale_rotation_fine.prm
   CHECK sh -c "${MOVING_SH} frame-order 'Frank energy' --min 1.8 --max 1e-7 ${ROTATION_RUNS} && ${MOVING_SH} frame-order 'Elastic dissipation' --min 1.8 --max 2e-6 ${ROTATION_RUNS}")
 set_tests_properties(active_fluid_ale_rotation_fine PROPERTIES
   DEPENDS "active_fluid_ale_rotation;active_fluid_ale_rotation_fixed;active_fluid_ale_rotation_fine_fixed")
+
+# Rendered 3D views (scripts/render_3d.py, VTK offscreen under xvfb-run): a 3D run cut open,
+# coloured, with director arrows and streamlines; the picture is not blank and shows the field,
+# and bad calls fail with a message and leave no picture.
+topofem_add_scene_test(active_fluid_render_3d ${S}/render_3d.prm
+  CHECK ${TOPOFEM_PYTHON} ${CMAKE_SOURCE_DIR}/tests/render_check.py ${CMAKE_SOURCE_DIR}/scripts/render_3d.py . view.png)

@@ -93,6 +93,9 @@ topofem_add_scene_test(stokes_ale_drop_mode2 ${S}/ale_drop_mode2.prm
   CHECK ${MOVING} mode-rate . --mode 2 --tolerance 0.01)
 topofem_add_scene_test(stokes_ale_drop_mode3 ${S}/ale_drop_mode3.prm
   CHECK ${MOVING} mode-rate . --mode 3 --tolerance 0.01)
+# The same drop on a mesh adapted every 20 steps (level 2 up to 4): the same rate, on more cells.
+topofem_add_scene_test(stokes_ale_drop_mode3_adaptive ${S}/ale_drop_mode3_adaptive.prm
+  CHECK sh -c "${MOVING_SH} mode-rate . --mode 3 --tolerance 0.01 && ${TOPOFEM_PYTHON} ${CMAKE_SOURCE_DIR}/tests/check_table.py statistics.csv Cells --min 300 --rows 1")
 foreach(dt 0.04 0.02)
   topofem_add_scene_test(stokes_ale_drop_mode3_dt${dt} ${S}/ale_drop_mode3_dt${dt}.prm)
 endforeach()

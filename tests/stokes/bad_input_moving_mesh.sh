@@ -23,11 +23,15 @@ stokes free_and_prescribed "" "" "    set Prescribed boundaries = 0\n    set Fre
 stokes zero_step "" "" "    set Free surfaces = 0\n    set Time step = 0" \
   "zero_step.prm:" "entry 'Stokes/Moving mesh/Time step'" "must be positive"
 stokes cycles "" "  subsection Mesh refinement\n    set Cycles = 2\n  end" "    set Free surfaces = 0" \
-  "cycles.prm:" "entry 'Stokes/Mesh refinement/Cycles'" "a moving mesh runs on one mesh"
+  "cycles.prm:" "entry 'Stokes/Mesh refinement/Cycles'" "a moving-mesh run has no cycles"
 stokes bad_displacement "" "" "    set Prescribed boundaries = 0\n    set Boundary displacement = x +; 0" \
   "bad_displacement.prm:" "Stokes/Moving mesh/Boundary displacement"
 stokes bad_id "" "" "    set Free surfaces = zero" \
   "bad_id.prm:" "entry 'Stokes/Moving mesh/Free surfaces'"
+
+# 'Refine every' without a moving mesh (a steady run refines between its cycles).
+printf 'set Model = Stokes\nset Dimension = 2\nset Output directory = out_refine_every\nsubsection Stokes\n  subsection Mesh refinement\n    set Refine every = 5\n  end\nend\n' > refine_every.prm
+refused refine_every "refine_every.prm:" "entry 'Stokes/Mesh refinement/Refine every'" "is for moving-mesh runs"
 
 # The active fluid: a periodic mesh cannot move.
 printf 'set Model = active fluid\nset Dimension = 2\nset Output directory = out_periodic\nsubsection Mesh\n  set Source = box\n  set Periodic boundary pairs = 0 1 x\nend\nsubsection Active fluid\n  subsection Moving mesh\n    set Prescribed boundaries = 2\n  end\nend\n' > periodic.prm

@@ -26,6 +26,12 @@ topofem_add_unit_test(vertex_implicit_integrator implicit_integrator.cc LIBRARIE
 # the torque identity holds to round-off at every step.
 topofem_add_scene_test(vertex_organoid_rotation ${CMAKE_SOURCE_DIR}/prm/organoid_rotation.prm
   CHECK ${CHECK} rotation-rate 0.04 200 396 0.02 1 3.9894228 -- max "max torque residual" 1e-12)
+# Its last frame as a rendered 3D view (scripts/render_3d.py, VTK offscreen): the tissue's
+# polygons shaded by shape index with polarity arrows; not blank, the field shown, bad calls refused.
+add_test(NAME vertex_render_3d
+         COMMAND ${TOPOFEM_PYTHON} ${CMAKE_SOURCE_DIR}/tests/render_check.py ${CMAKE_SOURCE_DIR}/scripts/render_3d.py
+                 ${CMAKE_CURRENT_BINARY_DIR}/vertex_organoid_rotation ${CMAKE_CURRENT_BINARY_DIR}/vertex_render_3d.png)
+set_tests_properties(vertex_render_3d PROPERTIES DEPENDS vertex_organoid_rotation)
 
 # The same scene with the Rosenbrock integrator (steps capped by the frame interval 2).
 topofem_add_scene_test(vertex_organoid_rotation_rosenbrock ${CMAKE_SOURCE_DIR}/prm/organoid_rotation_rosenbrock.prm

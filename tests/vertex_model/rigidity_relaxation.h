@@ -37,14 +37,24 @@ namespace vm_test
     RelaxationStop   stop = RelaxationStop::iterations;
   };
 
+  // What the relaxation protocol leaves free (the benchmark varies it; the
+  // CI test uses the defaults): the perimeter stiffness Gamma (K = A0 = 1, so
+  // Bi et al.'s r = K_P / (K_A A0) = Gamma) and the T1 cutoff length (the
+  // opening length is 1.25 times it).
+  struct RigidityProtocol
+  {
+    double perimeter_stiffness = 0.5;
+    double t1_cutoff           = 0.02;
+  };
+
   inline MechanicalParameters
-  rigidity_mechanics(const double p0)
+  rigidity_mechanics(const double p0, const RigidityProtocol &protocol = {})
   {
     MechanicalParameters mech;
     mech.cell_area           = CellArea::polygon;
     mech.area_stiffness      = 1;
     mech.preferred_area      = 1;
-    mech.perimeter_stiffness = 0.5;
+    mech.perimeter_stiffness = protocol.perimeter_stiffness;
     mech.bond_tension        = 2 * (-p0 * mech.perimeter_stiffness); // Lambda = 2 c
     return mech;
   }
@@ -54,19 +64,20 @@ namespace vm_test
   // relaxed towards a nearly hexagonal tissue, another preparation).
   inline RelaxedTissue
   relax_random_tissue(const unsigned int Nc, const double p0, const unsigned int seed, const unsigned int max_iterations,
-                      Tissue *relaxed = nullptr, const PointDistribution points = PointDistribution::random)
+                      Tissue *relaxed = nullptr, const PointDistribution points = PointDistribution::random,
+                      const RigidityProtocol &protocol = {})
   {
     Tissue       tissue = voronoi_tissue(sphere_points(Nc, points, seed));
     const double R      = std::sqrt(Nc / (4 * M_PI)); // A0 = 1
     tissue.place_on_sphere(R);
-    const MechanicalParameters mech = rigidity_mechanics(p0);
+    const MechanicalParameters mech = rigidity_mechanics(p0, protocol);
     RelaxationParameters rp;
     rp.method             = RelaxationMethod::lbfgs;
     rp.max_iterations     = max_iterations;
     rp.gradient_tolerance = 1e-7;
     rp.sphere_radius      = R;
     rp.t2_area            = 0.01;
-    const T1Parameters     t1{0.02, 0.025, CellArea::polygon};
+    const T1Parameters     t1{protocol.t1_cutoff, 1.25 * protocol.t1_cutoff, CellArea::polygon};
     const RelaxationResult r = relax_tissue(tissue, mech, rp, &t1);
 
     RelaxedTissue out;
@@ -111,10 +122,10 @@ namespace vm_test
   // each time without T1s; the barrier is the largest W rise over that path
   // from the tissue relaxed without T1s. Returns the barriers in units of K A0^2.
   inline std::vector<double>
-  t1_barriers(const Tissue &tissue, const double p0, const unsigned int n_bonds)
+  t1_barriers(const Tissue &tissue, const double p0, const unsigned int n_bonds, const RigidityProtocol &protocol = {})
   {
     const Network              net  = tissue.network();
-    const MechanicalParameters mech = rigidity_mechanics(p0);
+    const MechanicalParameters mech = rigidity_mechanics(p0, protocol);
     const double               R    = norm(tissue.positions()[0]);
     RelaxationParameters       rp;
     rp.method             = RelaxationMethod::lbfgs;
