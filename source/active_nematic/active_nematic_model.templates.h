@@ -24,6 +24,7 @@
 #include <topofem/fem/dof_numbering.h>
 #include <topofem/active_nematic/active_nematic_model.h>
 #include <topofem/active_nematic/maxwell_stress.h>
+#include <topofem/active_nematic/disclination_lines.h>
 #include <topofem/active_nematic/nematic_defects.h>
 #include <topofem/active_nematic/parameters.h>
 #include <topofem/core/atomic_file.h>
@@ -1203,7 +1204,7 @@ namespace topofem
         apply_strong_anchoring(state);
         field_constraints.distribute(state);
         run.dt = prm.time.initial_step;
-        run.defect_table << "step,time,x,y,charge,vx,vy\n";
+        run.defect_table << (dim == 2 ? "step,time,x,y,charge,vx,vy\n" : "step,time,x,y,z\n");
       }
     report_startup(log);
 
@@ -1217,7 +1218,7 @@ namespace topofem
     const double  wall_before = run.wall_time;
     progress.set_step_budget(step, std::max(step, prm.time.maximum_steps));
     Evaluation current, previous, trial; // trial: at the first adaptive step's SBDF1 state
-    const bool defects_wanted  = dim == 2 && prm.count_defects;
+    const bool defects_wanted  = prm.count_defects;
     std::vector<NematicDefectPoint> &last_defects = run.last_defects;
     std::ostringstream              &defect_table = run.defect_table;
     defect_table << std::setprecision(12);
@@ -1303,6 +1304,16 @@ namespace topofem
                                                                  : 0.);
             last_defects = defects;
             if (step > 0 && prm.stop_at_defects >= 0 && defects.size() == std::size_t(prm.stop_at_defects))
+              stop_now = true;
+          }
+      if constexpr (dim == 3)
+        if (defects_wanted)
+          {
+            const auto piercings = find_disclination_piercings(*dof_handler, order_ghosted, communicator);
+            for (const auto &x : piercings)
+              defect_table << step << ',' << time << ',' << x[0] << ',' << x[1] << ',' << x[2] << '\n';
+            stats.add("Disclination piercings", double(piercings.size()));
+            if (step > 0 && prm.stop_at_defects >= 0 && piercings.size() == std::size_t(prm.stop_at_defects))
               stop_now = true;
           }
       if (prm.refinement.every > 0)

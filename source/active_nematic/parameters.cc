@@ -143,10 +143,12 @@ namespace topofem
                       "or +-2 pi (+-1); statistics 'Defects', 'Positive defects', 'Negative defects' "
                       "and, with exactly two, 'Defect separation'; every defect with its position "
                       "(the zero of the interpolated Q in its cell) and velocity (matched to the "
-                      "previous step's) in defects.csv.");
+                      "previous step's) in defects.csv. 3D: the cell faces pierced by a disclination "
+                      "line (the director, carried around the face, comes back reversed); statistics "
+                      "'Disclination piercings', the piercing points (face centres) in defects.csv.");
     prm.declare_entry("Stop at defect count", "-1", Patterns::Integer(-1),
                       "If >= 0 (with 'Count defects'): the run ends at the first step after the start "
-                      "whose defect count is this number (e.g. 0: when a pair has annihilated). A run resumed "
+                      "whose defect count (3D: disclination piercings) is this number (e.g. 0: when a pair has annihilated). A run resumed "
                       "from the checkpoint of that step ends at once, without a step.");
     prm.leave_subsection();
     prm.leave_subsection();
@@ -428,9 +430,6 @@ namespace topofem
     stop_at_defects = prm.get_integer("Stop at defect count");
     if (stop_at_defects >= 0 && !count_defects)
       throw InputError(section + "Postprocessors/Stop at defect count", "needs 'Count defects = true'");
-    if (count_defects && dim == 3)
-      throw InputError(section + "Postprocessors/Count defects",
-                       "defect detection of the nematic is implemented in 2D only");
     prm.leave_subsection();
     checkpoint.parse_parameters(prm);
     prm.leave_subsection();

@@ -374,6 +374,10 @@ topofem_add_scene_test(active_fluid_ale_drop_extensile_3d ${S}/ale_drop_extensil
   CHECK ${MOVING} approach . --target 0.012666667 --rate 1.052631579 --tolerance 0.03)
 topofem_add_scene_test(active_fluid_ale_drop_contractile_3d ${S}/ale_drop_contractile_3d.prm
   CHECK ${MOVING} approach . --target=-0.012666667 --rate 1.052631579 --tolerance 0.03)
+# The 3D extensile drop on 2 processes: the same mode, volume, mesh quality and active power.
+topofem_add_scene_test(active_fluid_ale_drop_extensile_3d_mpi2 ${S}/ale_drop_extensile_3d.prm NPROC 2
+  CHECK ${MOVING} same . ${B}/active_fluid_ale_drop_extensile_3d "Surface mode cos" Volume "Min Jacobian ratio" "Active power" --rtol 1e-8)
+set_tests_properties(active_fluid_ale_drop_extensile_3d_mpi2 PROPERTIES DEPENDS active_fluid_ale_drop_extensile_3d PROCESSORS 2)
 # Adaptive refinement on the moving mesh (192 -> 576 cells): the same a(t).
 topofem_add_scene_test(active_fluid_ale_drop_extensile_adaptive ${S}/ale_drop_extensile_adaptive.prm
   CHECK sh -c "${MOVING_SH} approach . --target 0.01 --rate 1 --tolerance 0.01 && ${TABLE_SH} Cells --min 500 --rows 1")

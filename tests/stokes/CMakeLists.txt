@@ -110,6 +110,9 @@ topofem_add_scene_test(stokes_ale_drop_3d_mode2 ${S}/ale_drop_3d_mode2.prm
 topofem_add_scene_test(stokes_ale_drop_mode3_mpi2 ${S}/ale_drop_mode3.prm NPROC 2
   CHECK ${MOVING} same . ${B}/stokes_ale_drop_mode3 "Surface mode cos" "Volume" "Min Jacobian ratio" --rtol 1e-8)
 set_tests_properties(stokes_ale_drop_mode3_mpi2 PROPERTIES DEPENDS stokes_ale_drop_mode3 PROCESSORS 2)
+topofem_add_scene_test(stokes_ale_drop_3d_mode2_mpi2 ${S}/ale_drop_3d_mode2.prm NPROC 2
+  CHECK ${MOVING} same . ${B}/stokes_ale_drop_3d_mode2 "Surface mode cos" "Volume" "Min Jacobian ratio" --rtol 1e-8)
+set_tests_properties(stokes_ale_drop_3d_mode2_mpi2 PROPERTIES DEPENDS stokes_ale_drop_3d_mode2 PROCESSORS 2)
 # Bad moving-mesh input (Stokes and the active fluid): named entry, nothing written.
 add_test(NAME stokes_ale_bad_input COMMAND ${S}/bad_input_moving_mesh.sh $<TARGET_FILE:topofem> ${B}/ale_bad_input)
 
