@@ -1309,11 +1309,12 @@ namespace topofem
       if constexpr (dim == 3)
         if (defects_wanted)
           {
-            const auto piercings = find_disclination_piercings(*dof_handler, order_ghosted, communicator);
-            for (const auto &x : piercings)
+            const Disclinations lines = find_disclinations(*dof_handler, order_ghosted, communicator);
+            for (const auto &x : lines.piercings)
               defect_table << step << ',' << time << ',' << x[0] << ',' << x[1] << ',' << x[2] << '\n';
-            stats.add("Disclination piercings", double(piercings.size()));
-            if (step > 0 && prm.stop_at_defects >= 0 && piercings.size() == std::size_t(prm.stop_at_defects))
+            stats.add("Disclination piercings", double(lines.piercings.size()));
+            stats.add("Disclination lines", double(lines.lines));
+            if (step > 0 && prm.stop_at_defects >= 0 && lines.piercings.size() == std::size_t(prm.stop_at_defects))
               stop_now = true;
           }
       if (prm.refinement.every > 0)

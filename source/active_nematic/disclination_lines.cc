@@ -6,7 +6,12 @@
 #include <topofem/active_nematic/q_tensor.h>
 
 #include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <map>
 #include <tuple>
+#include <utility>
 
 namespace topofem
 {
@@ -62,26 +67,102 @@ namespace topofem
     }
   } // namespace
 
-  std::vector<Point<3>>
-  find_disclination_piercings(const DoFHandler<3> &dof_handler, const TrilinosWrappers::MPI::Vector &q,
-                              const MPI_Comm communicator)
+  namespace
   {
-    std::vector<Point<3>>                local;
-    std::vector<types::global_dof_index> dofs(dof_handler.get_fe().n_dofs_per_cell());
+    // Union-find over piercing points, keyed by their rounded coordinates.
+    class PiercingSets
+    {
+    public:
+      explicit PiercingSets(const double resolution)
+        : resolution(resolution)
+      {}
+
+      void
+      join(const Point<3> &a, const Point<3> &b)
+      {
+        const unsigned int ra = root(index(a)), rb = root(index(b));
+        if (ra != rb)
+          parent[ra] = rb;
+      }
+
+      unsigned int
+      n_sets()
+      {
+        unsigned int n = 0;
+        for (unsigned int i = 0; i < parent.size(); ++i)
+          n += root(i) == i;
+        return n;
+      }
+
+    private:
+      unsigned int
+      index(const Point<3> &x)
+      {
+        const std::array<long long, 3> key = {std::llround(x[0] / resolution), std::llround(x[1] / resolution),
+                                              std::llround(x[2] / resolution)};
+        const auto [it, added] = indices.emplace(key, parent.size());
+        if (added)
+          parent.push_back(parent.size());
+        return it->second;
+      }
+
+      unsigned int
+      root(unsigned int i)
+      {
+        while (parent[i] != i)
+          i = parent[i] = parent[parent[i]];
+        return i;
+      }
+
+      double                                          resolution;
+      std::map<std::array<long long, 3>, unsigned int> indices;
+      std::vector<unsigned int>                        parent;
+    };
+  } // namespace
+
+  Disclinations
+  find_disclinations(const DoFHandler<3> &dof_handler, const TrilinosWrappers::MPI::Vector &q,
+                     const MPI_Comm communicator)
+  {
+    std::vector<Point<3>>                          local;
+    std::vector<std::pair<Point<3>, Point<3>>>     links; // pierced faces on one line
+    std::vector<types::global_dof_index>           dofs(dof_handler.get_fe().n_dofs_per_cell());
+    double                                         smallest_cell = std::numeric_limits<double>::max();
     for (const auto &cell : dof_handler.active_cell_iterators())
       if (cell->is_locally_owned())
         {
+          smallest_cell = std::min(smallest_cell, cell->minimum_vertex_distance());
           cell->get_dof_indices(dofs);
+          std::vector<Point<3>> pierced_faces;
           for (const unsigned int f : cell->face_indices())
-            if (evaluates_face(cell, f) && pierced(cell->get_fe(), dofs, q, f))
-              local.push_back(cell->face(f)->center());
+            if (pierced(cell->get_fe(), dofs, q, f))
+              {
+                const Point<3> centre = cell->face(f)->center();
+                pierced_faces.push_back(centre);
+                if (evaluates_face(cell, f))
+                  local.push_back(centre);
+                if (cell->has_periodic_neighbor(f))
+                  {
+                    const auto neighbor = cell->periodic_neighbor(f);
+                    links.emplace_back(centre, neighbor->face(cell->periodic_neighbor_face_no(f))->center());
+                  }
+              }
+          for (unsigned int k = 1; k < pierced_faces.size(); ++k)
+            links.emplace_back(pierced_faces[0], pierced_faces[k]);
+          if (pierced_faces.size() == 1) // a line ends in no cell; keep it as its own set
+            links.emplace_back(pierced_faces[0], pierced_faces[0]);
         }
-    std::vector<Point<3>> all;
+    Disclinations result;
     for (const auto &part : Utilities::MPI::all_gather(communicator, local))
-      all.insert(all.end(), part.begin(), part.end());
-    std::sort(all.begin(), all.end(), [](const Point<3> &a, const Point<3> &b) {
+      result.piercings.insert(result.piercings.end(), part.begin(), part.end());
+    std::sort(result.piercings.begin(), result.piercings.end(), [](const Point<3> &a, const Point<3> &b) {
       return std::tie(a[0], a[1], a[2]) < std::tie(b[0], b[1], b[2]);
     });
-    return all;
+    PiercingSets sets(1e-6 * Utilities::MPI::min(smallest_cell, communicator));
+    for (const auto &part : Utilities::MPI::all_gather(communicator, links))
+      for (const auto &[a, b] : part)
+        sets.join(a, b);
+    result.lines = sets.n_sets();
+    return result;
   }
 } // namespace topofem

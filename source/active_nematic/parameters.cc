@@ -145,7 +145,8 @@ namespace topofem
                       "(the zero of the interpolated Q in its cell) and velocity (matched to the "
                       "previous step's) in defects.csv. 3D: the cell faces pierced by a disclination "
                       "line (the director, carried around the face, comes back reversed); statistics "
-                      "'Disclination piercings', the piercing points (face centres) in defects.csv.");
+                      "'Disclination piercings' and 'Disclination lines' (the piercings joined into connected lines), "
+                      "the piercing points (face centres) in defects.csv.");
     prm.declare_entry("Stop at defect count", "-1", Patterns::Integer(-1),
                       "If >= 0 (with 'Count defects'): the run ends at the first step after the start "
                       "whose defect count (3D: disclination piercings) is this number (e.g. 0: when a pair has annihilated). A run resumed "

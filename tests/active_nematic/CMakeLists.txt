@@ -126,8 +126,13 @@ add_test(NAME active_nematic_gel_sigkill_resume COMMAND ${S}/gel_sigkill_resume.
 # lines of opposite charge, a tilted line, and a twisted field without lines.
 set(DISCLINATIONS ${TOPOFEM_PYTHON} ${S}/check_disclinations.py .)
 topofem_add_scene_test(active_nematic_disclinations_3d ${S}/disclinations_3d.prm
-  CHECK ${DISCLINATIONS} --cells 8 --line 0.3 0.53 0 --line 0.7 0.53 0 --exact-count 18)
+  CHECK ${DISCLINATIONS} --cells 8 --line 0.3 0.53 0 --line 0.7 0.53 0 --exact-count 18 --lines 2)
 topofem_add_scene_test(active_nematic_disclinations_3d_tilted ${S}/disclinations_3d_tilted.prm
-  CHECK ${DISCLINATIONS} --cells 8 --line 0.3 0.53 0.35)
+  CHECK ${DISCLINATIONS} --cells 8 --line 0.3 0.53 0.35 --lines 1)
 topofem_add_scene_test(active_nematic_disclinations_3d_twist ${S}/disclinations_3d_twist.prm
-  CHECK ${DISCLINATIONS} --cells 8 --exact-count 0)
+  CHECK ${DISCLINATIONS} --cells 8 --exact-count 0 --lines 0)
+topofem_add_scene_test(active_nematic_disclinations_3d_periodic ${S}/disclinations_3d_periodic.prm
+  CHECK ${DISCLINATIONS} --cells 8 --line 0.3 0.53 0 --line 0.7 0.53 0 --exact-count 16 --lines 2 --periodic-z)
+topofem_add_scene_test(active_nematic_disclinations_3d_periodic_mpi2 ${S}/disclinations_3d_periodic.prm NPROC 2
+  CHECK ${DISCLINATIONS} --cells 8 --line 0.3 0.53 0 --line 0.7 0.53 0 --exact-count 16 --lines 2 --periodic-z)
+set_tests_properties(active_nematic_disclinations_3d_periodic_mpi2 PROPERTIES PROCESSORS 2)

@@ -14,10 +14,19 @@
 
 namespace topofem
 {
-  // The pierced faces' centres on every process, each face once (a face between two cells of
-  // the same level is evaluated from the cell with the smaller id, a hanging face from its fine
-  // side), sorted lexicographically; q ghosted.
-  std::vector<dealii::Point<3>>
-  find_disclination_piercings(const dealii::DoFHandler<3> &dof_handler, const dealii::TrilinosWrappers::MPI::Vector &q,
-                              MPI_Comm communicator);
+  struct Disclinations
+  {
+    // The pierced faces' centres, each face once (a face between two cells of the same level is
+    // evaluated from the cell with the smaller id, a hanging face from its fine side), sorted
+    // lexicographically.
+    std::vector<dealii::Point<3>> piercings;
+    // Connected lines: two pierced faces of one cell belong to the same line (a line enters and
+    // leaves a cell through two of its faces), and so do the two sides of a periodic face.
+    unsigned int lines = 0;
+  };
+
+  // On every process; q ghosted.
+  Disclinations
+  find_disclinations(const dealii::DoFHandler<3> &dof_handler, const dealii::TrilinosWrappers::MPI::Vector &q,
+                     MPI_Comm communicator);
 } // namespace topofem
