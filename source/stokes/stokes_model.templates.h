@@ -683,8 +683,9 @@ namespace topofem
       });
       log << "  checkpoint at t = " << t << ", step " << step << ": " << directory.string() << std::endl;
     };
-    // Adapts the mesh at the current time: the displacement and the flow move to the new mesh, and
-    // the flow is solved again there (the quasi-static flow of the same shape); no statistics row.
+    // Adapts the mesh at the current time, after the step's statistics and checkpoint: the
+    // displacement and the flow move to the new mesh, and the flow is solved again there (the
+    // quasi-static flow of the same shape); no statistics row.
     auto adapt_mesh = [&]() {
       mark_cells(solver, triangulation);
       triangulation.prepare_coarsening_and_refinement();
@@ -702,6 +703,9 @@ namespace topofem
       previous.reinit(solver.owned_partitioning(), communicator);
       previous = solver.solution();
       quality = moving_mesh.quality();
+    };
+    auto adaptation_due = [&]() {
+      return refine_every > 0 && step > 0 && step % refine_every == 0 && t < motion.end_time * (1 - 1e-12);
     };
     unsigned int last_checkpoint      = std::numeric_limits<unsigned int>::max();
     double       last_checkpoint_wall = 0;
@@ -729,6 +733,10 @@ namespace topofem
         last_checkpoint = step;
         log << "  resumed from the checkpoint " << resume_from->string() << " at t = " << t << ", step " << step
             << std::endl;
+        // A checkpoint holds the step's state before its adaptation: the resumed run adapts
+        // here as the uninterrupted run did after writing it, by the same code.
+        if (adaptation_due())
+          adapt_mesh();
       }
     else
       solve_at(t, step);
@@ -752,8 +760,6 @@ namespace topofem
             throw std::runtime_error(why.str());
           }
         solve_at(t, step);
-        if (refine_every > 0 && step % refine_every == 0 && t < motion.end_time * (1 - 1e-12))
-          adapt_mesh();
         progress.report(step, t, step_size, t >= motion.end_time * (1 - 1e-12));
         if (checkpoint_parameters.due(step, wall.wall_time() - last_checkpoint_wall, communicator))
           {
@@ -761,6 +767,8 @@ namespace topofem
             last_checkpoint      = step;
             last_checkpoint_wall = wall.wall_time();
           }
+        if (adaptation_due())
+          adapt_mesh();
       }
     if (checkpoint_parameters.enabled() && last_checkpoint != step)
       write_checkpoint();
