@@ -91,7 +91,6 @@ def is_volume(data):
 
 def pick_array(data, name, preferred):
     """(association 'point'|'cell', array name, component or -1 for magnitude, label)."""
-    import vtk  # noqa: F401
     fields = {"point": data.GetPointData(), "cell": data.GetCellData()}
 
     def find(n):
@@ -131,7 +130,7 @@ def pick_array(data, name, preferred):
 
 
 def colour_mapper(mapper, data, choice):
-    """Colours the mapper's input by the chosen array (viridis); returns its range."""
+    """Colours the mapper's input by the chosen array (viridis); returns the lookup table."""
     import vtk
     where, name, component, _ = choice
     fd = data.GetPointData() if where == "point" else data.GetCellData()
@@ -195,7 +194,6 @@ def arrows(source, vector_name, scale, max_points, colour):
     arrow.SetShaftResolution(12)
     glyph = vtk.vtkGlyph3D()
     glyph.SetInputData(masked)
-    glyph.SetSourceConnection(arrow.GetOutputPort())
     glyph.SetVectorModeToUseVector()
     glyph.SetScaleModeToScaleByVector()
     glyph.SetScaleFactor(scale)
@@ -383,7 +381,6 @@ def surface_scene(renderer, data, choice):
             centres.SetInputData(surface)
             centres.Update()
             source = centres.GetOutput()
-        # Arrows a little outside the surface so that they are not hidden by it.
         renderer.AddActor(arrows(source, "polarity", 0.06 * size / array.GetRange(-1)[1], 2000, (0.95, 0.3, 0.2)))
         break
     return lut, None
@@ -399,7 +396,7 @@ def render(args):
     data = read(path)
     volume = is_volume(data)
     preferred = (["velocity", "polarity", "director", "pressure"] if volume
-                 else ["shape index", "shape_index", "area", "height", "polarity"])
+                 else ["shape index", "area", "polarity"])
     choice = pick_array(data, args.field, preferred)
 
     renderer = vtk.vtkRenderer()

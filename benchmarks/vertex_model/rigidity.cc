@@ -113,6 +113,7 @@ main(int argc, char **argv)
             << protocol.perimeter_stiffness << " (K = A0 = 1), T1 cutoff " << protocol.t1_cutoff << "\n\n"
             << "| Nc | p0 | q | mean P/P0 - 1 | e/(Gamma P0^2) | T1 | iterations | before the budget | delta Nc | p0 mean(A^-1/2) |\n"
                "|---|---|---|---|---|---|---|---|---|---|\n";
+  const auto solid_points = std::count_if(grid.begin(), grid.end(), [](double x) { return x <= 3.7; });
   for (const unsigned int Nc : sizes)
     {
       std::vector<std::vector<double>> excess(seeds); // per seed, per p0
@@ -135,7 +136,7 @@ main(int argc, char **argv)
               converged += r.stop != RelaxationStop::iterations;
               excess[seed - 1].push_back(r.excess / (protocol.perimeter_stiffness * p0 * p0));
               if (p0 <= 3.7)
-                plateau[seed - 1] += r.shape_index / std::count_if(grid.begin(), grid.end(), [](double x) { return x <= 3.7; });
+                plateau[seed - 1] += r.shape_index / solid_points;
             }
           if (converged > 0)
             stuck = 0;

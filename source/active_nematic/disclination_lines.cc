@@ -19,36 +19,35 @@ namespace topofem
 
   namespace
   {
-    // The director at the cell's vertex v: the eigenvector of the largest eigenvalue of Q.
-    Tensor<1, 3>
-    vertex_director(const FiniteElement<3> &fe, const std::vector<types::global_dof_index> &dofs,
-                    const TrilinosWrappers::MPI::Vector &q, const unsigned int v)
+    // The directors at the cell's vertices: the eigenvectors of Q's largest eigenvalue.
+    std::array<Tensor<1, 3>, GeometryInfo<3>::vertices_per_cell>
+    vertex_directors(const FiniteElement<3> &fe, const std::vector<types::global_dof_index> &dofs,
+                     const TrilinosWrappers::MPI::Vector &q)
     {
-      std::array<double, nematic::n_components<3>()> coordinates;
-      for (unsigned int a = 0; a < coordinates.size(); ++a)
-        coordinates[a] = q[dofs[fe.component_to_system_index(a, v)]];
-      const SymmetricTensor<2, 3> Q = symmetrize(nematic::tensor<3>(coordinates));
-      return eigenvectors(Q)[0].second; // sorted by descending eigenvalue
+      std::array<Tensor<1, 3>, GeometryInfo<3>::vertices_per_cell> directors;
+      for (unsigned int v = 0; v < directors.size(); ++v)
+        {
+          std::array<double, nematic::n_components<3>()> coordinates;
+          for (unsigned int a = 0; a < coordinates.size(); ++a)
+            coordinates[a] = q[dofs[fe.component_to_system_index(a, v)]];
+          directors[v] = eigenvectors(symmetrize(nematic::tensor<3>(coordinates)))[0].second; // descending
+        }
+      return directors;
     }
 
-    // True if the director, carried around the face's vertices, comes back reversed.
+    // True if the director, carried around the face's vertices with the sign that keeps it
+    // closest, comes back reversed: it is flipped once per edge whose directors point apart, so
+    // it returns reversed when an odd number of edges do.
     bool
-    pierced(const FiniteElement<3> &fe, const std::vector<types::global_dof_index> &dofs,
-            const TrilinosWrappers::MPI::Vector &q, const unsigned int face)
+    pierced(const std::array<Tensor<1, 3>, GeometryInfo<3>::vertices_per_cell> &directors, const unsigned int face)
     {
-      // A face's vertices are numbered lexicographically: 0, 1, 3, 2 is a loop.
-      const unsigned int loop[4] = {0, 1, 3, 2};
-      const Tensor<1, 3> start   = vertex_director(fe, dofs, q, GeometryInfo<3>::face_to_cell_vertices(face, loop[0]));
-      Tensor<1, 3>       carried = start;
-      for (unsigned int k = 1; k <= 4; ++k)
-        {
-          Tensor<1, 3> next = vertex_director(fe, dofs, q, GeometryInfo<3>::face_to_cell_vertices(face, loop[k % 4]));
-          if (next * carried < 0)
-            next = -next;
-          carried = next;
-        }
-      // After the full loop `carried` sits on the start vertex again: it is +-start.
-      return carried * start < 0;
+      const unsigned int loop[4] = {0, 1, 3, 2}; // a face's vertices are numbered lexicographically
+      unsigned int       flips   = 0;
+      for (unsigned int k = 0; k < 4; ++k)
+        flips += directors[GeometryInfo<3>::face_to_cell_vertices(face, loop[k])] *
+                   directors[GeometryInfo<3>::face_to_cell_vertices(face, loop[(k + 1) % 4])] <
+                 0;
+      return flips % 2 == 1;
     }
 
     // Whether this cell evaluates its face f, so that every face is counted once.
@@ -98,8 +97,8 @@ namespace topofem
       unsigned int
       index(const Point<3> &x)
       {
-        const std::array<long long, 3> key = {std::llround(x[0] / resolution), std::llround(x[1] / resolution),
-                                              std::llround(x[2] / resolution)};
+        const std::array<long long, 3> key = {{std::llround(x[0] / resolution), std::llround(x[1] / resolution),
+                                               std::llround(x[2] / resolution)}};
         const auto [it, added] = indices.emplace(key, parent.size());
         if (added)
           parent.push_back(parent.size());
@@ -133,9 +132,10 @@ namespace topofem
         {
           smallest_cell = std::min(smallest_cell, cell->minimum_vertex_distance());
           cell->get_dof_indices(dofs);
+          const auto            directors = vertex_directors(cell->get_fe(), dofs, q);
           std::vector<Point<3>> pierced_faces;
           for (const unsigned int f : cell->face_indices())
-            if (pierced(cell->get_fe(), dofs, q, f))
+            if (pierced(directors, f))
               {
                 const Point<3> centre = cell->face(f)->center();
                 pierced_faces.push_back(centre);

@@ -80,8 +80,11 @@ namespace topofem
     // Flags the cells to refine and coarsen (Strategy, fractions and levels of 'Mesh refinement').
     void
     mark_cells(const StokesSolver<dim> &solver, parallel::distributed::Triangulation<dim> &triangulation) const;
+    // Refines and coarsens the mesh; the flow (and a moving mesh's displacement) moves to the new
+    // mesh, the flow as the next solve's initial guess. `time`: that of the solver's boundary data.
     void
-    refine(StokesSolver<dim> &solver, parallel::distributed::Triangulation<dim> &triangulation);
+    refine(StokesSolver<dim> &solver, parallel::distributed::Triangulation<dim> &triangulation,
+           MovingMesh<dim> *moving_mesh = nullptr, double time = 0);
     void
     output(const StokesSolver<dim> &solver, double time_or_cycle, RunContext &context);
     // Quasi-static Stokes on a moving mesh (ALE), to "Moving mesh/End time".
@@ -352,17 +355,21 @@ namespace topofem
 
   template <int dim>
   void
-  StokesModel<dim>::refine(StokesSolver<dim> &solver, parallel::distributed::Triangulation<dim> &triangulation)
+  StokesModel<dim>::refine(StokesSolver<dim> &solver, parallel::distributed::Triangulation<dim> &triangulation,
+                           MovingMesh<dim> *moving_mesh, const double time)
   {
     mark_cells(solver, triangulation);
 
-    // The solution on the new mesh is the initial guess of the next solve.
     parallel::distributed::SolutionTransfer<dim, typename StokesSolver<dim>::BlockVector> transfer(
       solver.get_dof_handler());
     triangulation.prepare_coarsening_and_refinement();
     transfer.prepare_for_coarsening_and_refinement(solver.solution());
+    if (moving_mesh)
+      moving_mesh->prepare_for_refinement();
     triangulation.execute_coarsening_and_refinement();
-    solver.setup_dofs();
+    if (moving_mesh)
+      moving_mesh->finish_refinement();
+    solver.setup_dofs(time);
     typename StokesSolver<dim>::BlockVector transferred(solver.owned_partitioning(),
                                                         triangulation.get_communicator());
     transfer.interpolate(transferred);
@@ -687,17 +694,7 @@ namespace topofem
     // displacement and the flow move to the new mesh, and the flow is solved again there (the
     // quasi-static flow of the same shape); no statistics row.
     auto adapt_mesh = [&]() {
-      mark_cells(solver, triangulation);
-      triangulation.prepare_coarsening_and_refinement();
-      parallel::distributed::SolutionTransfer<dim, BlockVector> flow_transfer(solver.get_dof_handler());
-      flow_transfer.prepare_for_coarsening_and_refinement(solver.solution());
-      moving_mesh.prepare_for_refinement();
-      triangulation.execute_coarsening_and_refinement();
-      moving_mesh.finish_refinement();
-      solver.setup_dofs(t);
-      BlockVector flow(solver.owned_partitioning(), communicator);
-      flow_transfer.interpolate(flow);
-      solver.set_solution(flow);
+      refine(solver, triangulation, &moving_mesh, t);
       solver.assemble(data);
       solver.solve();
       previous.reinit(solver.owned_partitioning(), communicator);

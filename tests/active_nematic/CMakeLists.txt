@@ -123,12 +123,13 @@ set_tests_properties(active_nematic_gel_restart_mpi2 PROPERTIES PROCESSORS 2)
 add_test(NAME active_nematic_gel_sigkill_resume COMMAND ${S}/gel_sigkill_resume.sh $<TARGET_FILE:topofem> ${B}/gel_sigkill_resume ${S})
 
 # 3D disclination lines (Z2 holonomy of the director around each cell face): two straight
-# lines of opposite charge, a tilted line, and a twisted field without lines.
+# lines of opposite charge, a tilted line (9 z levels and the 3 planes x = 3/8, 1/2, 5/8 it
+# crosses between x = 0.3 and 0.65: 12 piercings), and a twisted field without lines.
 set(DISCLINATIONS ${TOPOFEM_PYTHON} ${S}/check_disclinations.py .)
 topofem_add_scene_test(active_nematic_disclinations_3d ${S}/disclinations_3d.prm
   CHECK ${DISCLINATIONS} --cells 8 --line 0.3 0.53 0 --line 0.7 0.53 0 --exact-count 18 --lines 2)
 topofem_add_scene_test(active_nematic_disclinations_3d_tilted ${S}/disclinations_3d_tilted.prm
-  CHECK ${DISCLINATIONS} --cells 8 --line 0.3 0.53 0.35 --lines 1)
+  CHECK ${DISCLINATIONS} --cells 8 --line 0.3 0.53 0.35 --exact-count 12 --lines 1)
 topofem_add_scene_test(active_nematic_disclinations_3d_twist ${S}/disclinations_3d_twist.prm
   CHECK ${DISCLINATIONS} --cells 8 --exact-count 0 --lines 0)
 topofem_add_scene_test(active_nematic_disclinations_3d_periodic ${S}/disclinations_3d_periodic.prm
