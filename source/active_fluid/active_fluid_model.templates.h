@@ -28,8 +28,10 @@
 #include <topofem/active_fluid/active_fluid_model.h>
 #include <topofem/active_fluid/defects.h>
 #include <topofem/active_fluid/parameters.h>
+#include <topofem/fem/maxwell_stress.h>
 #include <topofem/core/atomic_file.h>
 #include <topofem/core/checkpoint.h>
+#include <topofem/core/energy_balance.h>
 #include <topofem/core/input_error.h>
 #include <topofem/core/progress.h>
 #include <topofem/core/run_context.h>
@@ -218,6 +220,9 @@ namespace topofem
       Vector      explicit_part; // IMEX: r + B p / gamma, assembled
       Vector      assembled;     // r, assembled
       Diagnostics diagnostics;
+      // Gels: the Maxwell stress's explicit load and moments at this state.
+      Vector                               polymer_load;
+      typename MaxwellStress<dim>::Moments polymer_moments;
     };
 
     // Mesh-dependent set-up.
@@ -378,6 +383,8 @@ namespace topofem
     double       implicit_scale = 1;
     bool         stokes_matrix_current = false;
     bool         stokes_matrix_depends_on_p = false;
+    std::unique_ptr<MaxwellStress<dim>> polymer;      // viscoelastic gels only
+    double       assembled_polymer_viscosity = 0;     // b eta_p in the assembled Stokes matrix
     unsigned int total_rejected = 0;
     // The checkpoint this run continues from (Resume), if any.
     std::optional<std::filesystem::path> resume_from;
@@ -395,6 +402,8 @@ namespace topofem
     stokes_parameters.parse_parameters(handler);
     field_output.parse_parameters(handler, active_fluid_fields);
     handler.leave_subsection();
+    if (!prm.physics.polymer.enabled() && field_output.enabled() && field_output.wants("polymer stress"))
+      throw InputError("Active fluid/Output/Fields", "'polymer stress' needs 'Physics/Polymer viscosity' > 0");
     if (prm.polarity_degree > prm.velocity_degree)
       throw InputError("Active fluid/Polarity degree",
                        "may not exceed the velocity degree (" + std::to_string(prm.velocity_degree) +
@@ -873,6 +882,14 @@ namespace topofem
     const double c_aniso     = physics.anisotropic_viscosity();
     const double zeta_eff    = physics.zeta_eff();
 
+    // A gel's Maxwell stress: the implicit viscosity b eta_p of the step and its explicit part A.
+    const double implicit_polymer_viscosity =
+      polymer ? polymer->implicit_viscosity_factor() * physics.polymer.viscosity : 0.;
+    if (implicit_polymer_viscosity != assembled_polymer_viscosity)
+      stokes_matrix_current = false;
+    assembled_polymer_viscosity = implicit_polymer_viscosity;
+    std::vector<Tensor<2, dim>> polymer_stress(quadrature.size());
+
     typename StokesSolver<dim>::Data data;
     data.cell_anisotropic_viscosity = alignment;
     data.cell_extra_stress          = true;
@@ -881,6 +898,8 @@ namespace topofem
       const typename DoFHandler<dim>::active_cell_iterator cell(&dof_handler->get_triangulation(), tria_cell->level(),
                                                                 tria_cell->index(), dof_handler.get());
       values.reinit(cell);
+      if (polymer)
+        polymer->explicit_stress(tria_cell, polymer_stress);
       values[components].get_function_values(polarity, p_values);
       values[components].get_function_gradients(polarity, p_gradients);
       values[components].get_function_values(molecular_field, h_values);
@@ -891,7 +910,7 @@ namespace topofem
           const Tensor<1, dim>          &h = h_values[q];
           const Tensor<1, dim>           h_perp = internal::normal_projector(p) * h;
           const SymmetricTensor<2, dim>  order  = internal::order_tensor(p);
-          c.viscosity = physics.eta;
+          c.viscosity = physics.eta + implicit_polymer_viscosity;
           if (alignment)
             {
               c.anisotropic_viscosity = c_aniso;
@@ -907,6 +926,8 @@ namespace topofem
             c.extra_stress += 0.5 * physics.nu * (ph + hp);
           if (active)
             c.extra_stress -= zeta_eff * physics.dmu->value(values.quadrature_point(q)) * Tensor<2, dim>(order);
+          if (polymer)
+            c.extra_stress += polymer_stress[q];
           c.body_force = Tensor<1, dim>();
           if (physics.external_force)
             for (unsigned int d = 0; d < dim; ++d)
@@ -1117,6 +1138,12 @@ namespace topofem
     polarity = p;
     compute_molecular_field(polarity, e.diagnostics.frank_energy);
     solve_flow(t, e.diagnostics);
+    // A gel's stress follows the flow of each accepted state (only those start a step).
+    if (polymer && start_of_step)
+      {
+        polymer->complete_step(stokes->get_dof_handler(), stokes->solution());
+        e.polymer_moments = polymer->assemble_load(stokes->get_dof_handler(), stokes->solution(), e.polymer_load);
+      }
     if (moving_mesh && start_of_step)
       moving_mesh->compute_velocity(t, stokes->get_dof_handler(), stokes->solution(), true);
     assemble_rate(t, with_explicit_part, e);
@@ -1564,6 +1591,8 @@ namespace topofem
       data_out.add_data_vector(stokes->get_dof_handler(), flow, vorticity);
     if (field_output.wants("strain rate"))
       data_out.add_data_vector(stokes->get_dof_handler(), flow, strain_rate);
+    if (polymer && field_output.wants("polymer stress"))
+      polymer->add_to_output(data_out);
     dealii::Vector<float> partition(triangulation->n_active_cells());
     if (field_output.wants("partition"))
       {
@@ -1611,6 +1640,9 @@ namespace topofem
       log << ", external force";
     if (physics.polarity_source)
       log << ", polarity source";
+    if (polymer)
+      log << ", upper-convected Maxwell stress (eta_p " << physics.polymer.viscosity << ", tau "
+          << physics.polymer.relaxation_time << "; SBDF2 with the flow of each new state)";
     if (moving_mesh)
       log << "\n  moving mesh (ALE, p transported with v - w): " << prm.moving_mesh.description();
     log << "\n  polarity boundaries:";
@@ -1857,6 +1889,18 @@ namespace topofem
       }
 
     RunState run_state;
+    if (prm.physics.polymer.enabled())
+      {
+        if (resume_from) // the parameters refuse checkpoints for gels; one left by another scene
+          throw std::runtime_error("a viscoelastic gel cannot resume from the checkpoint " + resume_from->string() +
+                                   " (its Maxwell stress is not saved): remove it or set 'Checkpoint/Resume = false'");
+        polymer = std::make_unique<MaxwellStress<dim>>(*triangulation, *mapping, prm.polarity_degree,
+                                                       prm.velocity_degree + 1, mesh.periodic_pairs(),
+                                                       prm.physics.polymer.viscosity,
+                                                       prm.physics.polymer.relaxation_time,
+                                                       "Active fluid/Physics/Initial polymer stress",
+                                                       prm.physics.polymer.initial_stress);
+      }
     if (resume_from)
       read_checkpoint(*resume_from, context, run_state);
     else
@@ -1864,6 +1908,8 @@ namespace topofem
         time = prm.time.start_time;
         stokes->setup_dofs(time);
         setup_polarity_space();
+        if (polymer)
+          polymer->setup(communicator);
         // Initial polarity at the nodes, then the anchoring values.
         struct Initial : public Function<dim>
         {
@@ -1897,6 +1943,7 @@ namespace topofem
     const bool    imex        = prm.time.imex();
     const bool    third_order = prm.time.order() == 3;
     double        renormalisation_change = 0; // F(renormalised p) - F(p) of the last step, to first order
+    bool          previous_energy_defined = true; // gels: F_p existed at the last row
 
     // The moving mesh's quality, computed once per mesh position.
     typename MovingMesh<dim>::Quality mesh_quality;
@@ -1921,18 +1968,20 @@ namespace topofem
         stats.add("Polarity source power", d.source_power);
       if (velocity_bc.has_wall_friction())
         stats.add("Wall friction dissipation", d.wall_friction_dissipation);
-      // Energy balance over the step: measured dF/dt against the trapezoidal
-      // mean of the predicted rates, relative to the largest term.
-      double residual = 0;
-      if (step > 0)
-        {
-          const double measured  = (d.frank_energy - previous_energy) / step_dt;
-          const double predicted = 0.5 * (previous_rate + d.energy_rate());
-          const double scale     = std::max({std::abs(predicted), d.elastic_dissipation, d.viscous_dissipation,
-                                         d.wall_friction_dissipation, std::abs(d.active_power), 1e-300});
-          residual = std::abs(measured - predicted) / scale;
-        }
-      stats.add("Energy balance residual", residual);
+      // A gel stores the Maxwell elastic energy F_p too (fem/maxwell_stress.h):
+      // d(F + F_p)/dt = (the viscous fluid's rate) - the polymer's relaxation dissipation.
+      const auto  &m            = current.polymer_moments;
+      const bool   with_polymer = polymer && m.energy_defined;
+      const double energy       = d.frank_energy + (with_polymer ? m.elastic_energy : 0.);
+      const double rate         = d.energy_rate() - (with_polymer ? m.relaxation_dissipation : 0.);
+      const double residual =
+        step > 0 ? energy_balance_residual(energy, previous_energy, rate, previous_rate, step_dt,
+                                           {d.elastic_dissipation, d.viscous_dissipation, d.wall_friction_dissipation,
+                                            d.active_power, with_polymer ? m.relaxation_dissipation : 0.})
+                 : 0.;
+      if (polymer)
+        m.add_to(stats);
+      add_energy_balance(stats, residual, !polymer || with_polymer, previous_energy_defined);
       stats.add("Polarity power", d.polarity_power);
       stats.add("Tangent projection power", d.projection_power);
       stats.add("Renormalisation energy change", renormalisation_change);
@@ -2017,8 +2066,8 @@ namespace topofem
       stats.add("Cells", double(triangulation->n_global_active_cells()));
       stats.add("Wall time", wall_before + wall.wall_time());
       stats.end_row();
-      previous_energy = d.frank_energy;
-      previous_rate   = d.energy_rate();
+      previous_energy = energy;
+      previous_rate   = rate;
     };
     // Mesh adaptation every N steps; the previous evaluation is needed on the new mesh too.
     auto adapt = [&]() {
@@ -2102,6 +2151,13 @@ namespace topofem
             state_3 = state_2;
             dt_3    = dt_2;
             std::swap(previous_2, previous);
+          }
+        if (polymer) // SBDF2 weights of the step (SBDF1 for the first)
+          {
+            const bool   second = history_length > 0;
+            const double w      = second ? dt / dt_1 : 0;
+            polymer->prepare_step(second ? (1 + 2 * w) / (1 + w) : 1, second ? 1 + w : 1, second ? w * w / (1 + w) : 0,
+                                  w, dt, current.polymer_load, second ? previous.polymer_load : current.polymer_load);
           }
         state_2 = state_1;
         state_1 = state;

@@ -18,7 +18,7 @@ namespace topofem
 
   const std::string active_fluid_fields =
     "polarity|polarity magnitude|velocity|pressure|vorticity|strain rate|molecular field|"
-    "frank energy|partition|defects";
+    "frank energy|partition|defects|polymer stress";
 
   void
   declare_field_refinement(ParameterHandler &prm, const std::string &field, const std::string &defect_cells)
@@ -76,6 +76,7 @@ namespace topofem
 
     prm.enter_subsection("Physics");
     prm.declare_entry("eta", "1", Patterns::Double(0), "Shear viscosity (> 0).");
+    declare_maxwell_parameters(prm);
     prm.declare_entry("gamma", "1", Patterns::Double(0), "Rotational viscosity (> 0).");
     prm.declare_entry("nu", "0", Patterns::Double(), "Flow-alignment parameter (|nu| > 1: flow aligning).");
     prm.declare_entry("zeta", "0", Patterns::Double(),
@@ -378,6 +379,7 @@ namespace topofem
     physics.frank.splay = prm.get_double("Ks");
     physics.frank.twist = prm.get_double("Kt");
     physics.frank.bend  = prm.get_double("Kb");
+    physics.polymer = parse_maxwell_parameters(prm, section + "Physics/");
     if (physics.eta <= 0)
       throw InputError(section + "Physics/eta", "the viscosity must be positive");
     if (physics.gamma <= 0)
@@ -547,6 +549,25 @@ namespace topofem
     postprocessors.defects = prm.get_bool("Count defects");
     prm.leave_subsection();
     prm.leave_subsection();
+
+    // The gel's Maxwell stress is advanced once per step with the flow of the new state
+    // (SBDF2): only for fixed IMEX BDF2 steps without trial flows, on a fixed mesh.
+    if (physics.polymer.enabled())
+      {
+        const std::string why = "is not supported with a Maxwell stress ('Physics/Polymer viscosity' > 0) yet";
+        if (time.integrator != TimeIntegrator::imex_bdf2)
+          throw InputError(section + "Time stepping/Integrator", "'" + std::string(time.integrator == TimeIntegrator::imex_bdf3 ? "IMEX BDF3" : "explicit ABM2") + "' " + why + "; use 'IMEX BDF2'");
+        if (!time.fixed_step)
+          throw InputError(section + "Time stepping/Fixed time step", "the adaptive step " + why + "; set it to true");
+        if (time.implicit_coupling)
+          throw InputError(section + "Time stepping/Flow coupling", "'implicit' " + why + "; use 'explicit'");
+        if (moving_mesh.enabled())
+          throw InputError(section + "Moving mesh/" + std::string(moving_mesh.prescribed.empty() ? "Free surfaces" : "Prescribed boundaries"), "a moving mesh " + why);
+        if (refinement.every > 0)
+          throw InputError(section + "Mesh refinement/Refine every", "adaptive meshes are " + why.substr(3));
+        if (checkpoint.enabled())
+          throw InputError(section + "Checkpoint/" + std::string(checkpoint.every_steps > 0 ? "Every steps" : "Every wall seconds"), "checkpoints are " + why.substr(3));
+      }
   }
 
   template struct ActiveFluidPhysics<2>;

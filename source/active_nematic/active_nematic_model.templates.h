@@ -23,12 +23,13 @@
 
 #include <topofem/fem/dof_numbering.h>
 #include <topofem/active_nematic/active_nematic_model.h>
-#include <topofem/active_nematic/maxwell_stress.h>
+#include <topofem/fem/maxwell_stress.h>
 #include <topofem/active_nematic/disclination_lines.h>
 #include <topofem/active_nematic/nematic_defects.h>
 #include <topofem/active_nematic/parameters.h>
 #include <topofem/core/atomic_file.h>
 #include <topofem/core/checkpoint.h>
+#include <topofem/core/energy_balance.h>
 #include <topofem/core/input_error.h>
 #include <topofem/core/progress.h>
 #include <topofem/core/run_context.h>
@@ -164,6 +165,8 @@ namespace topofem
     {
       double free_energy = 0, kinetic_energy = 0, max_velocity = 0, mean_order = 0;
       double relaxational_dissipation = 0, viscous_dissipation = 0, active_power = 0;
+      // 2 eta int |D|^2; viscous_dissipation adds a gel's implicit polymer part b eta_p.
+      double solvent_dissipation       = 0;
       double wall_friction_dissipation = 0; // beta int |v_t|^2 on Navier-slip walls
       // int H : (-(v.grad)Q + S(grad v, Q)): by the momentum equation tested
       // with v_h it equals viscous dissipation - active power, exactly (to the
@@ -175,7 +178,7 @@ namespace topofem
       double
       energy_rate() const
       {
-        return -relaxational_dissipation - viscous_dissipation - wall_friction_dissipation + active_power;
+        return -relaxational_dissipation - solvent_dissipation - wall_friction_dissipation + active_power;
       }
     };
     // At a state q: H, the flow, and the explicit load of the Q equation.
@@ -238,8 +241,11 @@ namespace topofem
       double       wall_time     = 0;     // of the run up to the checkpoint
       bool         adapted       = false; // the mesh was adapted after the last step
       bool         adapt_pending = false; // the last step skipped a due mesh adaptation (the run's last)
+      bool         previous_energy_defined = true; // gels: F_p existed at the last row
       std::vector<NematicDefectPoint> last_defects;
       std::ostringstream              defect_table; // defects.csv so far
+      std::vector<DisclinationLine>   last_lines;   // 3D
+      std::ostringstream              line_table;   // 3D: disclination_lines.csv so far
     };
     // Triangulation with q^n, q^(n-1), q^(n-2) and the flows (v^n; gels: v^n,
     // v^(n-1), Sigma^n, Sigma^(n-1)), the scalars (17 digits), the defect
@@ -266,6 +272,7 @@ namespace topofem
     FieldOutput<dim>                field_output;
     double                          stabilisation = 0;          // s: Gamma s M implicit, Gamma s q explicit
     double                          backflow_stabilisation = 0; // s_b: Gamma s_b B implicit and explicit
+    double                          order_runaway          = 0; // a larger max |Q_ij| stops the run
 
     MPI_Comm                                                   communicator;
     std::unique_ptr<parallel::distributed::Triangulation<dim>> triangulation;
@@ -327,6 +334,8 @@ namespace topofem
     // bounding it by an implicit multiple of B keeps SBDF2 stable at any dt.
     const double S_max =
       std::max({prm.physics.bulk.template equilibrium_order<dim>(), prm.initial.order, prm.order_bc.order});
+    // The bulk energy's C (tr Q^2)^2 holds |Q| near S_eq; a hundred times more is a runaway.
+    order_runaway = 100 * std::max(1.0, S_max);
     backflow_stabilisation = prm.time.backflow_stabilisation >= 0 ? prm.time.backflow_stabilisation
                              : !prm.physics.flow                   ? 0.
                                                                    : std::pow(std::abs(prm.physics.xi) + S_max, 2) / (2 * prm.physics.eta * prm.physics.Gamma);
@@ -745,7 +754,7 @@ namespace topofem
     Diagnostics &d = e.diagnostics;
     double       volume = 0, order_integral = 0;
     d.free_energy = d.kinetic_energy = d.max_velocity = 0;
-    d.relaxational_dissipation = d.viscous_dissipation = d.active_power = d.coupling_power = 0;
+    d.relaxational_dissipation = d.viscous_dissipation = d.solvent_dissipation = d.active_power = d.coupling_power = 0;
     d.mean_solvent_shear_stress = d.mean_shear_rate = 0;
     for (const auto &cell : dof_handler->active_cell_iterators())
       {
@@ -801,6 +810,7 @@ namespace topofem
                 d.max_velocity = std::max(d.max_velocity, v_values[k].norm());
                 d.relaxational_dissipation += physics.Gamma * scalar_product(H, H) * JxW;
                 d.viscous_dissipation += 2 * (physics.eta + assembled_polymer_viscosity) * scalar_product(D, D) * JxW;
+                d.solvent_dissipation += 2 * physics.eta * scalar_product(D, D) * JxW;
                 d.mean_solvent_shear_stress += 2 * physics.eta * D[0][1] * JxW;
                 d.mean_shear_rate += 2 * D[0][1] * JxW;
                 if (physics.active())
@@ -833,11 +843,12 @@ namespace topofem
     e.explicit_load.compress(VectorOperation::add);
     e.explicit_load.add(physics.Gamma, anchoring_load);
     field_constraints.set_zero(e.explicit_load);
-    const double sums[10] = {d.free_energy,    d.kinetic_energy, d.relaxational_dissipation,    d.viscous_dissipation,
+    const double sums[11] = {d.free_energy,    d.kinetic_energy, d.relaxational_dissipation,    d.viscous_dissipation,
                              d.active_power,   order_integral,   volume,                        d.coupling_power,
-                             d.mean_shear_rate, d.mean_solvent_shear_stress};
-    double       total[10];
-    Utilities::MPI::sum(ArrayView<const double>(sums, 10), communicator, ArrayView<double>(total, 10));
+                             d.mean_shear_rate, d.mean_solvent_shear_stress, d.solvent_dissipation};
+    double       total[11];
+    Utilities::MPI::sum(ArrayView<const double>(sums, 11), communicator, ArrayView<double>(total, 11));
+    d.solvent_dissipation       = total[10];
     d.coupling_power            = total[7];
     d.mean_shear_rate           = total[8] / total[6];
     d.mean_solvent_shear_stress = total[9] / total[6];
@@ -1069,12 +1080,20 @@ namespace topofem
       write_file_atomically(directory / "state.txt", [&](std::ostream &out) {
         out << std::setprecision(17) << run.step << ' ' << run.history << ' ' << run.rejected << ' ' << run.time << ' '
             << run.dt << ' ' << run.dt_1 << ' ' << run.dt_2 << ' ' << run.previous_energy << ' ' << run.previous_rate
-            << ' ' << run.next_output << ' ' << run.wall_time << ' ' << run.adapted << ' ' << run.adapt_pending << '\n'
+            << ' ' << run.next_output << ' ' << run.wall_time << ' ' << run.adapted << ' ' << run.adapt_pending << ' '
+            << run.previous_energy_defined << '\n'
             << run.last_defects.size() << '\n';
         for (const NematicDefectPoint &d : run.last_defects)
           out << d.x << ' ' << d.y << ' ' << d.charge << ' ' << d.vx << ' ' << d.vy << '\n';
+        out << run.last_lines.size() << '\n';
+        for (const DisclinationLine &l : run.last_lines)
+          out << l.piercings << ' ' << l.centroid << ' ' << l.radius << ' ' << l.velocity << ' ' << l.radius_rate
+              << '\n';
       });
       write_file_atomically(directory / "defects.csv", [&](std::ostream &out) { out << run.defect_table.str(); });
+      if (dim == 3)
+        write_file_atomically(directory / "disclination_lines.csv",
+                              [&](std::ostream &out) { out << run.line_table.str(); });
       write_file_atomically(directory / "statistics.txt", [&](std::ostream &out) { context.statistics().save(out); });
       write_file_atomically(directory / "output.txt", [&](std::ostream &out) { field_output.save(out); });
       write_fingerprint(directory / "parameters.txt", prm.fingerprint);
@@ -1093,12 +1112,29 @@ namespace topofem
     std::size_t   n_defects = 0;
     in >> run.step >> run.history >> run.rejected >> run.time >> run.dt >> run.dt_1 >> run.dt_2 >>
       run.previous_energy >> run.previous_rate >> run.next_output >> run.wall_time >> run.adapted >>
-      run.adapt_pending >> n_defects;
+      run.adapt_pending >> run.previous_energy_defined >> n_defects;
     run.last_defects.resize(in ? n_defects : 0);
     for (NematicDefectPoint &d : run.last_defects)
       in >> d.x >> d.y >> d.charge >> d.vx >> d.vy;
+    std::size_t n_lines = 0;
+    in >> n_lines;
+    run.last_lines.resize(in ? n_lines : 0);
+    for (DisclinationLine &l : run.last_lines)
+      {
+        in >> l.piercings >> l.centroid >> l.radius;
+        for (unsigned int i = 0; i < 3; ++i)
+          in >> l.velocity[i];
+        in >> l.radius_rate;
+      }
     std::ifstream defects(directory / "defects.csv");
     run.defect_table << defects.rdbuf();
+    if (dim == 3)
+      {
+        std::ifstream lines(directory / "disclination_lines.csv");
+        run.line_table << lines.rdbuf();
+        if (!lines)
+          throw std::runtime_error("the checkpoint " + directory.string() + " is unreadable (disclination_lines.csv)");
+      }
     if (!in || !defects)
       throw std::runtime_error("the checkpoint " + directory.string() + " is unreadable (state.txt, defects.csv)");
 
@@ -1204,7 +1240,9 @@ namespace topofem
         apply_strong_anchoring(state);
         field_constraints.distribute(state);
         run.dt = prm.time.initial_step;
-        run.defect_table << (dim == 2 ? "step,time,x,y,charge,vx,vy\n" : "step,time,x,y,z\n");
+        run.defect_table << (dim == 2 ? "step,time,x,y,charge,vx,vy\n" : "step,time,x,y,z,line\n");
+        if (dim == 3)
+          run.line_table << "step,time,line,piercings,x,y,z,radius,vx,vy,vz,radius_rate\n";
       }
     report_startup(log);
 
@@ -1212,6 +1250,7 @@ namespace topofem
     unsigned int &step = run.step, &history = run.history, &rejected = run.rejected;
     double       &time = run.time, &dt = run.dt, &dt_1 = run.dt_1, &dt_2 = run.dt_2;
     double       &previous_energy = run.previous_energy, &previous_rate = run.previous_rate;
+    bool         &previous_energy_defined = run.previous_energy_defined;
     double       &next_output = run.next_output;
     Progress      progress(log, time, prm.time.end_time);
     Timer         wall;
@@ -1222,6 +1261,7 @@ namespace topofem
     std::vector<NematicDefectPoint> &last_defects = run.last_defects;
     std::ostringstream              &defect_table = run.defect_table;
     defect_table << std::setprecision(12);
+    run.line_table << std::setprecision(12);
     const std::array<double, 2> period = periods();
     bool                        stop_now = false; // Stop at defect count reached
 
@@ -1249,27 +1289,26 @@ namespace topofem
         stats.add("Wall friction dissipation", d.wall_friction_dissipation);
       if (prm.physics.active())
         stats.add("Active power", d.active_power);
-      // Measured dF/dt over the step against the trapezoidal mean of the
-      // predicted rates, relative to the largest term.
-      double residual = 0;
-      if (step > 0)
+      // A gel stores the Maxwell stress's elastic energy F_p too: the balance is
+      // d(F + F_p)/dt = -Gamma|H|^2 - 2 eta|D|^2 + active power - relaxation dissipation
+      // (the polymer's power int Sigma : D moves energy between F and F_p).
+      const auto  &m            = current.polymer_moments;
+      const bool   with_polymer = polymer && m.energy_defined;
+      const double energy       = d.free_energy + (with_polymer ? m.elastic_energy : 0.);
+      const double rate         = d.energy_rate() - (with_polymer ? m.relaxation_dissipation : 0.);
+      const double residual =
+        step > 0 ? energy_balance_residual(energy, previous_energy, rate, previous_rate, step_dt,
+                                           {d.relaxational_dissipation, d.viscous_dissipation,
+                                            d.wall_friction_dissipation, d.active_power,
+                                            with_polymer ? m.relaxation_dissipation : 0.})
+                 : 0.;
+      if (polymer)
+        m.add_to(stats);
+      add_energy_balance(stats, residual, !polymer || with_polymer, previous_energy_defined);
+      if (polymer)
         {
-          const double measured  = (d.free_energy - previous_energy) / step_dt;
-          const double predicted = 0.5 * (previous_rate + d.energy_rate());
-          const double scale     = std::max({std::abs(predicted), d.relaxational_dissipation, d.viscous_dissipation,
-                                         d.wall_friction_dissipation, std::abs(d.active_power), 1e-300});
-          residual               = std::abs(measured - predicted) / scale;
-        }
-      // The Maxwell stress's elastic energy is not in F: no balance for gels.
-      if (!polymer)
-        stats.add("Energy balance residual", residual);
-      else
-        {
-          const auto &m = current.polymer_moments;
           stats.add("Mean shear rate", d.mean_shear_rate);
           stats.add("Mean shear stress", d.mean_solvent_shear_stress + m.mean_xy);
-          stats.add("Mean polymer stress xy", m.mean_xy);
-          stats.add("Mean normal stress difference", m.mean_normal_difference);
         }
       // The identity needs the test function v_h to vanish where v is prescribed.
       if (stokes && velocity_bc.prescribed.empty())
@@ -1309,9 +1348,26 @@ namespace topofem
       if constexpr (dim == 3)
         if (defects_wanted)
           {
-            const Disclinations lines = find_disclinations(*dof_handler, order_ghosted, communicator);
-            for (const auto &x : lines.piercings)
-              defect_table << step << ',' << time << ',' << x[0] << ',' << x[1] << ',' << x[2] << '\n';
+            Disclinations lines = find_disclinations(*dof_handler, order_ghosted, communicator);
+            for (unsigned int k = 0; k < lines.piercings.size(); ++k)
+              {
+                const Point<3> &x = lines.piercings[k];
+                defect_table << step << ',' << time << ',' << x[0] << ',' << x[1] << ',' << x[2] << ','
+                             << lines.line_of_piercing[k] << '\n';
+              }
+            match_disclination_lines(lines.line_summaries, run.last_lines, step_dt);
+            for (unsigned int k = 0; k < lines.line_summaries.size(); ++k)
+              {
+                const DisclinationLine &l = lines.line_summaries[k];
+                run.line_table << step << ',' << time << ',' << k << ',' << l.piercings;
+                for (unsigned int i = 0; i < 3; ++i)
+                  run.line_table << ',' << l.centroid[i];
+                run.line_table << ',' << l.radius;
+                for (unsigned int i = 0; i < 3; ++i)
+                  run.line_table << ',' << l.velocity[i];
+                run.line_table << ',' << l.radius_rate << '\n';
+              }
+            run.last_lines = lines.line_summaries;
             stats.add("Disclination piercings", double(lines.piercings.size()));
             stats.add("Disclination lines", double(lines.lines));
             if (step > 0 && prm.stop_at_defects >= 0 && lines.piercings.size() == std::size_t(prm.stop_at_defects))
@@ -1334,8 +1390,8 @@ namespace topofem
         }
       stats.add("Wall time", wall_before + wall.wall_time());
       stats.end_row();
-      previous_energy = d.free_energy;
-      previous_rate   = d.energy_rate();
+      previous_energy = energy;
+      previous_rate   = rate;
     };
 
     Vector rhs, increment, scratch;
@@ -1385,13 +1441,19 @@ namespace topofem
       if (defects_wanted && context.is_root())
         write_file_atomically(context.output_directory() / "defects.csv",
                               [&](std::ostream &out) { out << defect_table.str(); });
+      if (dim == 3 && defects_wanted && context.is_root())
+        write_file_atomically(context.output_directory() / "disclination_lines.csv",
+                              [&](std::ostream &out) { out << run.line_table.str(); });
       if (!field_output.enabled())
         context.set_main_result("statistics.csv");
     };
     // A run that stopped at 'Stop at defect count' took its checkpoint at the
     // stop: the count of that step, judged by the scene's criterion, ends it again.
+    std::size_t last_count = last_defects.size(); // 3D: the piercings
+    for (const DisclinationLine &l : run.last_lines)
+      last_count += l.piercings;
     if (resume_from && defects_wanted && step > 0 && prm.stop_at_defects >= 0 &&
-        last_defects.size() == std::size_t(prm.stop_at_defects))
+        last_count == std::size_t(prm.stop_at_defects))
       {
         log << "  the run had already ended: the defect count reached " << prm.stop_at_defects << " at step " << step
             << ", t = " << time << " ('Active nematic/Postprocessors/Stop at defect count'); no further step"
@@ -1536,6 +1598,11 @@ namespace topofem
         if (!std::isfinite(q_new.linfty_norm()))
           throw std::runtime_error("non-finite Q at t = " + std::to_string(time + dt) + " with dt " + std::to_string(dt) +
                                    ": use a smaller 'Time step' or the adaptive step (Fixed time step = false)");
+        if (q_new.linfty_norm() > order_runaway)
+          throw std::runtime_error("Q ran away at t = " + std::to_string(time + dt) + " with dt " + std::to_string(dt) +
+                                   ": max |Q_ij| " + std::to_string(q_new.linfty_norm()) + " > 100 max(1, S_eq) (the "
+                                   "explicit flow coupling is unstable at this step); use a smaller 'Time step' or "
+                                   "the adaptive step (Fixed time step = false)");
         if (polymer)
           polymer->prepare_step(alpha, beta, c, w, dt, current.polymer_load,
                                 second ? previous.polymer_load : current.polymer_load);

@@ -2,6 +2,7 @@
 #include <topofem/core/input_error.h>
 #include <topofem/fem/expression.h>
 #include <topofem/fem/field_output.h>
+#include <topofem/fem/maxwell_parameters.h>
 #include <topofem/fem/seeded_noise.h>
 #include <topofem/mesh/mesh.h>
 #include <topofem/stokes/stokes_solver.h>
@@ -53,15 +54,7 @@ namespace topofem
                       "Coefficient of tr Q^3 / 3 (3D only; tr Q^3 = 0 in 2D, where B must be 0).");
     prm.declare_entry("C", "1", Patterns::Double(0), "Coefficient of (tr Q^2)^2 / 4 (> 0).");
     prm.declare_entry("L1", "1", Patterns::Double(0), "One-constant elasticity L1/2 |grad Q|^2.");
-    prm.declare_entry("Polymer viscosity", "0", Patterns::Double(0),
-                      "Viscoelastic gel: viscosity eta_p of an upper-convected Maxwell stress Sigma, "
-                      "tau (d_t Sigma + (v.grad) Sigma - grad v Sigma - Sigma grad v^T) + Sigma = 2 eta_p D, "
-                      "added to the stress; the solvent keeps 'eta'. 0: a viscous fluid (nothing built). "
-                      "tau -> 0 recovers the viscous fluid of viscosity eta + eta_p.");
-    prm.declare_entry("Relaxation time", "1", Patterns::Double(0), "Maxwell relaxation time tau (> 0).");
-    prm.declare_entry("Initial polymer stress", "", Patterns::Anything(),
-                      "If not empty: Sigma at t = 0 as expressions in x, y, (z) of its components xx; yy; "
-                      "xy (2D) or xx; yy; zz; xy; xz; yz (3D); empty: Sigma = 0.");
+    declare_maxwell_parameters(prm);
     prm.declare_entry("L2", "0", Patterns::Double(),
                       "Second elastic constant: L2/2 |div Q|^2 (splay-bend anisotropy; L1 + L2 > 0).");
     prm.leave_subsection();
@@ -333,15 +326,12 @@ namespace topofem
     physics.bulk.C = prm.get_double("C");
     physics.L1     = prm.get_double("L1");
     physics.L2     = prm.get_double("L2");
-    physics.polymer_viscosity      = prm.get_double("Polymer viscosity");
-    physics.relaxation_time        = prm.get_double("Relaxation time");
-    physics.initial_polymer_stress = prm.get("Initial polymer stress");
-    if (physics.viscoelastic() && !(physics.relaxation_time > 0))
-      throw InputError(section + "Physics/Relaxation time", "must be positive for a viscoelastic gel");
+    const MaxwellParameters polymer = parse_maxwell_parameters(prm, section + "Physics/");
+    physics.polymer_viscosity      = polymer.viscosity;
+    physics.relaxation_time        = polymer.relaxation_time;
+    physics.initial_polymer_stress = polymer.initial_stress;
     if (physics.viscoelastic() && !physics.flow)
       throw InputError(section + "Physics/Polymer viscosity", "the Maxwell stress needs the flow ('Flow = true')");
-    if (!physics.viscoelastic() && !physics.initial_polymer_stress.empty())
-      throw InputError(section + "Physics/Initial polymer stress", "needs 'Polymer viscosity' > 0");
     if (physics.eta <= 0)
       throw InputError(section + "Physics/eta", "the viscosity must be positive");
     if (!physics.flow && physics.zeta != 0)

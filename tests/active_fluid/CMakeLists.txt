@@ -279,6 +279,24 @@ set_tests_properties(active_fluid_snapshot_csv_gd54 PROPERTIES DEPENDS "active_f
 # Bad input: missing file, missing field, wrong dimension, conflicts.
 add_test(NAME active_fluid_bad_input COMMAND ${S}/bad_input.sh $<TARGET_FILE:topofem> ${B}/bad_input)
 
+# Viscoelastic active gel (upper-convected Maxwell stress, fem/maxwell_stress.h): the A1 bend
+# mode's growth rate from the Maxwell linear theory, sigma = sigma_A1(eta + eta_p/(1 + sigma tau))
+# (0.5%, fitted where the start from Sigma = 0 has relaxed), tau -> 0 approaching the viscous
+# fluid of eta + eta_p at first order, the energy balance with the stored Maxwell energy, and
+# stress relaxation at rest in closed form; the same on 2 processes.
+set(GEL_RATE ${CHECK} growth-rate --skip 0.5 --tolerance 0.005)
+topofem_add_scene_test(active_fluid_gel_a1_bend ${S}/gel_a1_bend.prm
+  CHECK sh -c "${CHECK_SH} growth-rate --skip 0.5 --tolerance 0.005 && ${CHECK_SH} energy-balance --max 1e-4 --skip 0.25")
+topofem_add_scene_test(active_fluid_gel_a1_bend_tau0.1 ${S}/gel_a1_bend_tau0.1.prm CHECK ${GEL_RATE})
+topofem_add_scene_test(active_fluid_gel_a1_bend_tau0.05 ${S}/gel_a1_bend_tau0.05.prm
+  CHECK sh -c "${CHECK_SH} growth-rate --skip 0.5 --tolerance 0.005 && ${CHECK_SH} viscous-limit ${B}/active_fluid_gel_a1_bend_tau0.1 --skip 0.5 --min 0.9 --max 1.1")
+set_tests_properties(active_fluid_gel_a1_bend_tau0.05 PROPERTIES DEPENDS active_fluid_gel_a1_bend_tau0.1)
+topofem_add_scene_test(active_fluid_gel_a1_bend_mpi2 ${S}/gel_a1_bend.prm NPROC 2
+  CHECK ${CHECK} same-as ${B}/active_fluid_gel_a1_bend --max 1e-8)
+set_tests_properties(active_fluid_gel_a1_bend_mpi2 PROPERTIES PROCESSORS 2 DEPENDS active_fluid_gel_a1_bend)
+topofem_add_scene_test(active_fluid_gel_relaxation ${S}/gel_relaxation.prm
+  CHECK sh -c "${CHECK_SH} relaxation --tolerance 2e-3 && ${CHECK_SH} elastic-energy --tolerance 4e-3 && ${CHECK_SH} energy-balance --max 1e-3 --skip 0.15")
+
 # Checkpoint/restart: 16 steps at once and 8 + 8 with a restart give identical
 # statistics and final state; changed parameters and a missing checkpoint refused.
 add_test(NAME active_fluid_restart COMMAND ${S}/restart.sh $<TARGET_FILE:topofem> ${B}/restart ${S})

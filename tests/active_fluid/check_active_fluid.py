@@ -12,7 +12,16 @@ so a scene's parameters can change without touching the check.
       mode, log(rho(sigma dt))/dt
   decays | grows            sign of the measured rate (A3 brackets, sign flips; --theory slab too)
   threshold OTHER_RUN       the threshold interpolated from this and another run (A3, 1%; --theory slab too)
-  energy-balance --max r    the per-step energy residual (A5)
+  energy-balance --max r    the per-step energy residual (A5; with --skip from t >= skip * t_end)
+  relaxation --tolerance r  Maxwell gel at rest (uniform Sigma(0), periodic): <Sigma_xy>, <Sigma_xx -
+                            Sigma_yy> against Sigma(0) exp(-t/tau), relative to Sigma(0)
+  elastic-energy --tolerance r
+                            the same gel: its stored elastic energy and relaxation dissipation
+                            against their closed forms (tests/maxwell_checks.py)
+  viscous-limit OTHER_RUN --min a --max b [--skip s]
+                            tau -> 0 of a gel's growth rate: the distance of the measured rate from
+                            the viscous fluid's (eta + eta_p) of OTHER_RUN (larger tau) over this
+                            run's, divided by the ratio of their tau, lies in [a, b] (first order)
   power-identity --max r    -(h, d_t p_h) (the exact dF_h/dt) against the sum of the physical powers
                             (-elastic - viscous dissipation + active power, - wall friction
                             dissipation, + external and polarity source power where the scene has them) at every state, relative to the
@@ -75,6 +84,9 @@ sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "..", "scripts"
 from topofem_statistics import read_statistics  # noqa: E402
 import slab_linear_modes  # noqa: E402
 
+sys.path.insert(0, os.path.join(os.path.dirname(__file__), ".."))
+from maxwell_checks import elastic_energy_deviations, relaxation_error  # noqa: E402
+
 
 def parameters(run):
     raw = json.load(open(os.path.join(run, "parameters.json")))
@@ -92,6 +104,10 @@ def parameters(run):
     except ValueError:
         physics["dmu"] = math.nan
     physics["zeta_eff_dmu"] = (physics["zeta"] + physics["nu"] * physics["gamma"] * physics["lambda"]) * physics["dmu"]
+    physics["eta_p"] = float(get("Active fluid/Physics/Polymer viscosity"))
+    physics["tau"] = float(get("Active fluid/Physics/Relaxation time"))
+    physics["initial polymer stress"] = [float(v) for v in get("Active fluid/Physics/Initial polymer stress").split(";")
+                                         if v.strip()]
     wave = get("Active fluid/Postprocessors/Mode wave vector")
     physics["k"] = [float(v) for v in wave.split(",")] if wave.strip() else None
     # Perpendicular anchoring: the base state p = e_y (initial angle pi/2 + ...).
@@ -179,6 +195,21 @@ def slab(P):
     return slab_linear_modes.growth_rate(*args), slab_linear_modes.threshold(*args)
 
 
+def with_maxwell_viscosity(rate_of, P):
+    """A linear mode ~ exp(sigma t) of a Maxwell gel: the linearised stress is
+    Sigma = 2 eta_p D/(1 + sigma tau), so the rate solves sigma = rate_of(eta + eta_p/(1 + sigma tau))
+    (fixed point from the viscous eta + eta_p; the viscous rate when eta_p = 0)."""
+    if P["eta_p"] == 0:
+        return rate_of(P)
+    sigma = rate_of(dict(P, eta=P["eta"] + P["eta_p"]))
+    for _ in range(200):
+        new = rate_of(dict(P, eta=P["eta"] + P["eta_p"] / (1 + sigma * P["tau"])))
+        if abs(new - sigma) <= 1e-14 * max(abs(new), 1e-300):
+            return new
+        sigma = new
+    raise SystemExit("the viscoelastic growth rate did not converge")
+
+
 def linear_theory(P, theory):
     """(rate, threshold) of the channel (A3) or of a slab mode."""
     return slab(P) if theory == "slab" else channel(P)
@@ -239,7 +270,8 @@ def main():
         if a.theory == "twist":  # 3D: delta p_z with k normal to p0
             theory = -P["Kt"] * sum(k * k for k in P["k"]) / P["gamma"]
         else:
-            theory = bulk_rate(P) if a.theory == "bulk" else linear_theory(P, a.theory)[0]
+            theory = with_maxwell_viscosity(
+                bulk_rate if a.theory == "bulk" else (lambda Q: linear_theory(Q, a.theory)[0]), P)
         if a.scheme:
             theory = discrete_rate(theory, P, a.scheme)
         error = abs(sigma / theory - 1)
@@ -265,9 +297,35 @@ def main():
         ok = error <= 0.01 and s1 * s2 < 0
     elif a.check == "energy-balance":
         s = read_statistics(os.path.join(a.run, "statistics"))
-        worst = s["Energy balance residual"][1:].max()
-        print(f"largest energy-balance residual over {len(s['Time']) - 1} steps: {worst:.3g} (allowed {a.max})")
+        kept = s["Energy balance residual"][1:][s["Time"][1:] >= a.skip * s["Time"][-1]]
+        worst = kept.max()
+        print(f"largest energy-balance residual over {len(kept)} steps (t >= {a.skip * s['Time'][-1]:g}): "
+              f"{worst:.3g} (allowed {a.max})")
         ok = worst <= a.max
+    elif a.check in ("relaxation", "elastic-energy"):
+        s = read_statistics(os.path.join(a.run, "statistics"))
+        if a.check == "relaxation":
+            error = relaxation_error(s, P["eta_p"], P["tau"], P["initial polymer stress"])
+            print(f"largest relative deviation from Sigma(0) exp(-t/tau): {error:.3e} (allowed {a.tolerance})")
+            ok = error <= a.tolerance
+        else:
+            raw = json.load(open(os.path.join(a.run, "parameters.json")))["Mesh"]["Box"]
+            volume = float(np.prod([float(u) - float(l) for u, l in zip(raw["Upper corner"]["value"].split(","),
+                                                                        raw["Lower corner"]["value"].split(","))][:P["dim"]]))
+            ok = True
+            for column, (worst, initial) in elastic_energy_deviations(s, P["eta_p"], P["tau"],
+                                                                      P["initial polymer stress"], volume).items():
+                print(f"{column} against its closed form: largest deviation {worst:.3e} of the initial {initial:.6g} "
+                      f"(allowed {a.tolerance})")
+                ok = ok and worst <= a.tolerance
+    elif a.check == "viscous-limit":
+        Q = parameters(a.other)
+        viscous = bulk_rate(dict(P, eta=P["eta"] + P["eta_p"]))
+        near, far = measured_rate(a.run, a.source, a.skip), measured_rate(a.other, a.source, a.skip)
+        ratio = (abs(far - viscous) / abs(near - viscous)) / (Q["tau"] / P["tau"])
+        print(f"growth rates {far:.6g} (tau {Q['tau']:g}) and {near:.6g} (tau {P['tau']:g}) against the viscous "
+              f"{viscous:.6g} (eta + eta_p): distance ratio / tau ratio = {ratio:.4f} (allowed [{a.min}, {a.max}])")
+        ok = a.min <= ratio <= a.max
     elif a.check == "power-identity":
         s = read_statistics(os.path.join(a.run, "statistics"))
         supplied = [s[c] for c in ("External power", "Polarity source power") if c in s]

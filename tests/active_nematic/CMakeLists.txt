@@ -62,10 +62,13 @@ set_tests_properties(active_nematic_pair_flow_d4_mpi2 PROPERTIES DEPENDS active_
 # Viscoelastic gel (upper-convected Maxwell stress): stress relaxation at rest
 # (second order in dt), oscillatory shear against the Maxwell moduli (0.5%) at
 # w tau = 0.5, 1, 2, and tau -> 0 approaching the viscous modulus at first order.
+# The energy balance includes the stored elastic energy F_p = int G/2 (tr C - d - ln det C),
+# C = I + Sigma/G, which relaxes at G/(2 tau) int tr(C + C^-1 - 2I) (closed forms at rest; to
+# twice the stress's tolerance, as both are quadratic in Sigma).
 topofem_add_scene_test(active_nematic_maxwell_relaxation ${S}/maxwell_relaxation.prm
-  CHECK ${CHECK} relaxation --tolerance 2e-3)
+  CHECK sh -c "${CHECK_SH} relaxation --tolerance 2e-3 && ${CHECK_SH} elastic-energy --tolerance 4e-3 && ${CHECK_SH} energy-balance --max 1e-3 --skip 0.3")
 topofem_add_scene_test(active_nematic_maxwell_relaxation_fine ${S}/maxwell_relaxation_fine.prm
-  CHECK ${CHECK} relaxation-order ${B}/active_nematic_maxwell_relaxation --min 3.5)
+  CHECK sh -c "${CHECK_SH} relaxation-order ${B}/active_nematic_maxwell_relaxation --min 3.5 && ${CHECK_SH} second-order ${B}/active_nematic_maxwell_relaxation --min 3.5 --skip 0.3")
 set_tests_properties(active_nematic_maxwell_relaxation_fine PROPERTIES DEPENDS active_nematic_maxwell_relaxation)
 foreach(case w0.5 w1 w2)
   topofem_add_scene_test(active_nematic_maxwell_shear_${case} ${S}/maxwell_shear_${case}.prm
@@ -84,7 +87,11 @@ topofem_add_scene_test(active_nematic_viscoelastic_channel_above ${S}/viscoelast
   CHECK sh -c "${CHECK_SH} grows --skip 0.5 && ${CHECK_SH} threshold ${B}/active_nematic_viscoelastic_channel_below --skip 0.5")
 set_tests_properties(active_nematic_viscoelastic_channel_above PROPERTIES DEPENDS active_nematic_viscoelastic_channel_below)
 topofem_add_scene_test(active_nematic_viscoelastic_channel_growth ${S}/viscoelastic_channel_growth.prm
-  CHECK sh -c "${CHECK_SH} growth-rate --tolerance 0.005 --skip 0.5 && ${CHECK_SH} power-identity --max 1e-7")
+  CHECK sh -c "${CHECK_SH} growth-rate --tolerance 0.005 --skip 0.5 && ${CHECK_SH} power-identity --max 1e-7 && ${CHECK_SH} energy-balance --max 2e-4 --skip 0.5")
+# With the Maxwell energy the active gel's energy balance is second order in dt.
+topofem_add_scene_test(active_nematic_viscoelastic_channel_growth_dt0.01 ${S}/viscoelastic_channel_growth_dt0.01.prm
+  CHECK ${CHECK} second-order ${B}/active_nematic_viscoelastic_channel_growth --min 3.5 --skip 0.5)
+set_tests_properties(active_nematic_viscoelastic_channel_growth_dt0.01 PROPERTIES DEPENDS active_nematic_viscoelastic_channel_growth)
 # Adaptive mesh: the cores reach the finest level (that of pair_dry_d4) and the
 # pair annihilates within 5% of the uniform mesh's time.
 topofem_add_scene_test(active_nematic_pair_dry_d4_adaptive ${S}/pair_dry_d4_adaptive.prm
@@ -137,3 +144,12 @@ topofem_add_scene_test(active_nematic_disclinations_3d_periodic ${S}/disclinatio
 topofem_add_scene_test(active_nematic_disclinations_3d_periodic_mpi2 ${S}/disclinations_3d_periodic.prm NPROC 2
   CHECK ${DISCLINATIONS} --cells 8 --line 0.3 0.53 0 --line 0.7 0.53 0 --exact-count 16 --lines 2 --periodic-z)
 set_tests_properties(active_nematic_disclinations_3d_periodic_mpi2 PROPERTIES PROCESSORS 2)
+# A disclination loop shrinking under its line tension (R^2 linear in t at 2 L1 Gamma c, c in
+# [1, 2]; 44 piercings at first from the geometry), also on 2 processes (the same lines).
+set(RING ${TOPOFEM_PYTHON} ${S}/check_disclination_ring.py . --piercings 44 --r0 3 --c-min 1 --c-max 2)
+topofem_add_scene_test(active_nematic_disclination_ring ${S}/disclination_ring.prm CHECK ${RING})
+topofem_add_scene_test(active_nematic_disclination_ring_mpi2 ${S}/disclination_ring.prm NPROC 2
+  CHECK ${RING} --same-as ${B}/active_nematic_disclination_ring)
+set_tests_properties(active_nematic_disclination_ring_mpi2 PROPERTIES PROCESSORS 2 DEPENDS active_nematic_disclination_ring)
+add_test(NAME active_nematic_disclination_ring_restart
+         COMMAND ${S}/ring_restart.sh $<TARGET_FILE:topofem> ${B}/ring_restart ${S})

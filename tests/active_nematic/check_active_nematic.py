@@ -39,6 +39,11 @@ Every theoretical number is computed here from the run's own parameters.json.
   same-as OTHER_RUN --max r   the same steps and defect counts; F, kinetic energy, mean order to r
   relaxation --tolerance r    Maxwell gel at rest: the mean polymer stress Sigma_xy(t) and normal
                               stress difference against Sigma(0) exp(-t/tau), relative to Sigma(0)
+  elastic-energy --tolerance r
+                              Maxwell gel at rest: the stored elastic energy against its closed form
+                              G/2 (tr C - d - ln det C) x volume, C = I + Sigma(0) exp(-t/tau)/G,
+                              G = eta_p/tau, and its relaxation dissipation against
+                              G/(2 tau) tr(C + C^-1 - 2I) x volume, relative to the initial values
   relaxation-order OTHER_RUN --min q
                               the largest relaxation error of OTHER_RUN (twice the step) over this
                               run's is at least q
@@ -64,6 +69,9 @@ import numpy as np
 
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "..", "scripts"))
 from topofem_statistics import read_statistics  # noqa: E402
+
+sys.path.insert(0, os.path.join(os.path.dirname(__file__), ".."))
+from maxwell_checks import elastic_energy_deviations, relaxation_error  # noqa: E402
 
 
 def parameters(run):
@@ -288,20 +296,23 @@ def main():
             if "Defects" in s:
                 report("same defect counts", bool(np.all(s["Defects"] == o["Defects"])))
     elif a.check in ("relaxation", "relaxation-order"):
-        def relaxation_error(r, Pr):
-            sr = read_statistics(os.path.join(r, "statistics"))
-            xx, yy, xy = Pr["initial polymer stress"]
-            decay = np.exp(-sr["Time"] / Pr["tau"])
-            return max(np.max(np.abs(sr["Mean polymer stress xy"] - xy * decay)) / abs(xy),
-                       np.max(np.abs(sr["Mean normal stress difference"] - (xx - yy) * decay)) / abs(xx - yy))
-        error = relaxation_error(run, P)
+        def run_error(r, Pr):
+            return relaxation_error(read_statistics(os.path.join(r, "statistics")), Pr["eta_p"], Pr["tau"],
+                                    Pr["initial polymer stress"])
+        error = run_error(run, P)
         if a.check == "relaxation":
             report(f"largest relative deviation from Sigma(0) exp(-t/tau): {error:.3e} <= {a.tolerance}",
                    error <= a.tolerance)
         else:
-            coarse = relaxation_error(a.others[0], parameters(a.others[0]))
+            coarse = run_error(a.others[0], parameters(a.others[0]))
             report(f"relaxation error {coarse:.3e} -> {error:.3e} when dt halves: falls by {coarse / error:.3f} "
                    f"(>= {a.min})", coarse / error >= a.min)
+    elif a.check == "elastic-energy":
+        deviations = elastic_energy_deviations(s, P["eta_p"], P["tau"], P["initial polymer stress"],
+                                               float(np.prod(P["extent"])))
+        for column, (worst, initial) in deviations.items():
+            report(f"{column} against its closed form: largest deviation {worst:.3e} of the initial "
+                   f"{initial:.6g} <= {a.tolerance}", worst <= a.tolerance)
     elif a.check in ("moduli", "viscous-limit"):
         def moduli(r, Pr):
             sr = read_statistics(os.path.join(r, "statistics"))

@@ -47,12 +47,13 @@ grep -q "polymer_stress_xy" out_full/solution/solution_00000.0.vtu || grep -q "p
   || { echo "FAIL: the frames lack the polymer stress"; failures=$((failures + 1)); }
 
 if [ $# -gt 0 ]; then
-  # On processes: the same run as on one (F, energies, stresses to 1e-8; Stokes iterations differ by one).
+  # On processes: the same run as on one (F, energies, stresses to 1e-8; Stokes iterations differ by one;
+  # the two residuals are differences of nearly equal terms, so their round-off is not 1e-8 of them).
   echo "1 process against $(grep -o -- "-np [0-9]*" <<< "$*"):"
   sed 's/out_full/out_serial/' full.prm > serial.prm
   "$topofem" serial.prm > serial.log 2>&1 || { echo "FAIL: serial run"; cat serial.log; exit 1; }
   /usr/bin/python3 "$here/../resume_check.py" out_serial out_full --rows 17 --exact "Step,Defects" \
-    --ignore "Wall time,Stokes iterations,Power identity residual" --rtol 1e-8 || failures=$((failures + 1))
+    --ignore "Wall time,Stokes iterations,Power identity residual,Energy balance residual" --rtol 1e-8 || failures=$((failures + 1))
   restart_finish
 fi
 # Changed gel parameters: refused, naming each entry and both values.

@@ -19,3 +19,6 @@ topofem_add_scene_test(extreme_lattice_contraction_half ${S}/lattice_contraction
 add_test(NAME extreme_lattice_overdamped_unstable_step
          COMMAND ${S}/clean_stop.sh $<TARGET_FILE:topofem> ${S}/lattice_overdamped_unstable_step.prm
                  ${B}/lattice_overdamped_unstable_step "diverged" "no relaxed shape is written")
+add_test(NAME extreme_nematic_runaway_step
+         COMMAND ${S}/clean_stop.sh $<TARGET_FILE:topofem> ${S}/nematic_runaway_step.prm ${B}/nematic_runaway_step
+                 "Q ran away" "use a smaller 'Time step' or the adaptive step")

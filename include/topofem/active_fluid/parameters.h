@@ -8,6 +8,7 @@
 #include <topofem/active_fluid/frank_elasticity.h>
 #include <topofem/active_fluid/polarity_file.h>
 #include <topofem/core/checkpoint.h>
+#include <topofem/fem/maxwell_parameters.h>
 #include <topofem/mesh/moving_mesh.h>
 
 #include <map>
@@ -27,6 +28,7 @@ namespace topofem
   {
     double eta = 1, gamma = 1, nu = 0, zeta = 0, lambda = 0;
     FrankElasticity<dim> frank;
+    MaxwellParameters    polymer; // a viscoelastic active gel when enabled
     // dmu(x, t); null when the scene is passive (dmu = 0).
     std::shared_ptr<dealii::FunctionParser<dim>> dmu;
     // External force density; null when absent.

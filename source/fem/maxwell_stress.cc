@@ -1,4 +1,5 @@
 #include <deal.II/base/quadrature_lib.h>
+#include <deal.II/base/symmetric_tensor.h>
 #include <deal.II/dofs/dof_tools.h>
 #include <deal.II/fe/fe_q.h>
 #include <deal.II/fe/fe_values.h>
@@ -6,9 +7,11 @@
 #include <deal.II/lac/solver_control.h>
 #include <deal.II/numerics/vector_tools.h>
 
-#include <topofem/active_nematic/maxwell_stress.h>
+#include <topofem/fem/maxwell_stress.h>
 #include <topofem/fem/expression.h>
 #include <topofem/fem/field_constraints.h>
+
+#include <cmath>
 
 namespace topofem
 {
@@ -134,8 +137,10 @@ namespace topofem
     std::vector<Tensor<1, dim>> v(quadrature.size());
     std::vector<Tensor<2, dim>> grad_v(quadrature.size());
     load.reinit(owned, communicator);
-    Moments moments;
-    double  volume = 0;
+    Moments      moments;
+    double       volume = 0, energy = 0, dissipation = 0;
+    unsigned int defined = 1; // C positive definite at every point (its invariants all positive)
+    const double modulus = eta_p / tau;
     for (const auto &cell : dof_handler.active_cell_iterators())
       if (cell->is_locally_owned())
         {
@@ -160,6 +165,15 @@ namespace topofem
                   cell_load(i) += (rate[ij[0]][ij[1]] - v[q] * sigma_gradients[q][u]) * values.shape_value(i, q) *
                                   values.JxW(q);
                 }
+              const SymmetricTensor<2, dim> C = unit_symmetric_tensor<dim>() + symmetrize(Sigma) / modulus;
+              const double                  det = determinant(C);
+              if (det > 0 && trace(C) > 0 && (dim == 2 || second_invariant(C) > 0))
+                {
+                  energy += 0.5 * modulus * (trace(C) - dim - std::log(det)) * values.JxW(q);
+                  dissipation += 0.5 * modulus / tau * (trace(C + invert(C)) - 2 * dim) * values.JxW(q);
+                }
+              else
+                defined = 0;
               moments.mean_xy += Sigma[0][1] * values.JxW(q);
               moments.mean_normal_difference += (Sigma[0][0] - Sigma[1][1]) * values.JxW(q);
               volume += values.JxW(q);
@@ -168,11 +182,26 @@ namespace topofem
           constraints.distribute_local_to_global(cell_load, dofs, load);
         }
     load.compress(VectorOperation::add);
-    const double sums[3] = {moments.mean_xy, moments.mean_normal_difference, volume};
-    double       total[3];
-    Utilities::MPI::sum(ArrayView<const double>(sums, 3), communicator, ArrayView<double>(total, 3));
-    return {total[0] / total[2], total[1] / total[2], explicit_power};
+    const double sums[5] = {moments.mean_xy, moments.mean_normal_difference, volume, energy, dissipation};
+    double       total[5];
+    Utilities::MPI::sum(ArrayView<const double>(sums, 5), communicator, ArrayView<double>(total, 5));
+    return {total[0] / total[2], total[1] / total[2], explicit_power, total[3], total[4],
+            Utilities::MPI::min(defined, communicator) == 1};
   }
+
+  template <int dim>
+  void
+  MaxwellStress<dim>::Moments::add_to(Statistics &statistics) const
+  {
+    statistics.add("Mean polymer stress xy", mean_xy);
+    statistics.add("Mean normal stress difference", mean_normal_difference);
+    if (energy_defined)
+      {
+        statistics.add("Polymer elastic energy", elastic_energy);
+        statistics.add("Polymer relaxation dissipation", relaxation_dissipation);
+      }
+  }
+
 
   template <int dim>
   typename MaxwellStress<dim>::Vector

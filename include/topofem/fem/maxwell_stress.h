@@ -23,6 +23,7 @@
 #include <deal.II/lac/trilinos_vector.h>
 #include <deal.II/numerics/data_out.h>
 
+#include <topofem/core/statistics.h>
 #include <topofem/fem/serialized_vectors.h>
 #include <topofem/mesh/mesh.h>
 
@@ -75,6 +76,17 @@ namespace topofem
     {
       double mean_xy = 0, mean_normal_difference = 0; // <Sigma_xy>, <Sigma_xx - Sigma_yy>
       double explicit_power = 0;                      // int A : grad v of the last flow solve
+      // The stored elastic energy F_p = int G/2 (tr C - d - ln det C) of the conformation
+      // C = I + Sigma/G (G = eta_p/tau), and its relaxation dissipation
+      // G/(2 tau) int tr(C + C^-1 - 2 I): an upper-convected Maxwell gel obeys
+      // dF_p/dt = int Sigma : D - that dissipation. Both need C positive definite
+      // everywhere (`energy_defined`), which the model keeps if Sigma(0) has it.
+      double elastic_energy = 0, relaxation_dissipation = 0;
+      bool   energy_defined = true;
+      // The gel's columns of a model's statistics: the mean stresses and, where defined, F_p
+      // and its relaxation dissipation.
+      void
+      add_to(Statistics &statistics) const;
     };
     // The explicit load (-(v.grad) Sigma + W Sigma + Sigma W^T, phi) of the
     // present state and its flow, and the moments; `previous`: of Sigma^(n-1)
