@@ -220,9 +220,11 @@ namespace topofem
       Vector      explicit_part; // IMEX: r + B p / gamma, assembled
       Vector      assembled;     // r, assembled
       Diagnostics diagnostics;
-      // Gels: the Maxwell stress's explicit load and moments at this state.
+      // Gels: the Maxwell stress's explicit load and moments at this state, and its flow
+      // (checkpoints keep v^n and v^(n-1), from which a resume rebuilds both loads).
       Vector                               polymer_load;
       typename MaxwellStress<dim>::Moments polymer_moments;
+      typename StokesSolver<dim>::BlockVector flow;
     };
 
     // Mesh-dependent set-up.
@@ -307,6 +309,7 @@ namespace topofem
       double       wall_time = 0;       // of the run up to the checkpoint
       bool         adapt_pending = false; // the last step skipped a due mesh adaptation
       double       last_error = 0;        // error/tolerance of the last accepted step (PI control)
+      bool         previous_energy_defined = true; // gels: F_p existed at the last row
     };
     // Triangulation, every FE vector of the state and the integrator's
     // history, the scalars, the statistics table and the output index, into
@@ -1143,6 +1146,7 @@ namespace topofem
       {
         polymer->complete_step(stokes->get_dof_handler(), stokes->solution());
         e.polymer_moments = polymer->assemble_load(stokes->get_dof_handler(), stokes->solution(), e.polymer_load);
+        e.flow            = stokes->solution();
       }
     if (moving_mesh && start_of_step)
       moving_mesh->compute_velocity(t, stokes->get_dof_handler(), stokes->solution(), true);
@@ -1744,7 +1748,18 @@ namespace topofem
     polarity_transfer.prepare_for_serialization(polarity_vectors);
     using BlockVector = std::decay_t<decltype(stokes->solution())>;
     parallel::distributed::SolutionTransfer<dim, BlockVector> flow_transfer(stokes->get_dof_handler());
-    flow_transfer.prepare_for_serialization(stokes->solution());
+    // Gels: v^n and v^(n-1) (the same before the first step), then Sigma^n and Sigma^(n-1).
+    std::vector<BlockVector> gel_flows;
+    std::unique_ptr<SerializedVectors<dim, Vector>> polymer_vectors;
+    if (polymer)
+      {
+        for (const BlockVector *v : {&current.flow, history_length > 0 ? &previous.flow : &current.flow})
+          gel_flows.emplace_back(stokes->owned_partitioning(), stokes->relevant_partitioning(), communicator) = *v;
+        flow_transfer.prepare_for_serialization(std::vector<const BlockVector *>{&gel_flows[0], &gel_flows[1]});
+        polymer_vectors = polymer->prepare_checkpoint();
+      }
+    else
+      flow_transfer.prepare_for_serialization(stokes->solution());
     triangulation->save((directory / "mesh").string());
 
     if (context.is_root())
@@ -1756,7 +1771,8 @@ namespace topofem
           out << std::setprecision(17) << time << ' ' << dt_1 << ' ' << dt_2 << ' ' << history_length << ' '
               << total_rejected << ' ' << run_state.step << ' ' << run_state.dt << ' ' << run_state.next_output << ' '
               << run_state.previous_energy << ' ' << run_state.previous_rate << ' ' << run_state.wall_time << ' '
-              << run_state.adapt_pending << ' ' << run_state.last_error << '\n'
+              << run_state.adapt_pending << ' ' << run_state.last_error << ' ' << run_state.previous_energy_defined
+              << '\n'
               << d.frank_energy << ' ' << d.kinetic_energy << ' ' << d.max_velocity << ' ' << d.elastic_dissipation
               << ' ' << d.viscous_dissipation << ' ' << d.active_power << ' ' << d.external_power << ' '
               << d.source_power << ' ' << d.stokes_iterations << ' ' << d.wall_friction_dissipation;
@@ -1780,7 +1796,7 @@ namespace topofem
     Diagnostics  &d = current.diagnostics;
     in >> time >> dt_1 >> dt_2 >> history_length >> total_rejected >> run_state.step >> run_state.dt >>
       run_state.next_output >> run_state.previous_energy >> run_state.previous_rate >> run_state.wall_time >>
-      run_state.adapt_pending >> run_state.last_error >> d.frank_energy >> d.kinetic_energy >> d.max_velocity >> d.elastic_dissipation >>
+      run_state.adapt_pending >> run_state.last_error >> run_state.previous_energy_defined >> d.frank_energy >> d.kinetic_energy >> d.max_velocity >> d.elastic_dissipation >>
       d.viscous_dissipation >> d.active_power >> d.external_power >> d.source_power >> d.stokes_iterations >>
       d.wall_friction_dissipation;
     if (prm.time.order() == 3)
@@ -1804,7 +1820,23 @@ namespace topofem
     using BlockVector = std::decay_t<decltype(stokes->solution())>;
     BlockVector flow(stokes->owned_partitioning(), communicator);
     parallel::distributed::SolutionTransfer<dim, BlockVector> flow_transfer(stokes->get_dof_handler());
-    flow_transfer.deserialize(flow);
+    if (polymer)
+      {
+        // v^n, v^(n-1), Sigma^n, Sigma^(n-1); the Maxwell loads of both states from them.
+        BlockVector flow_1(stokes->owned_partitioning(), communicator);
+        std::vector<BlockVector *> flows = {&flow, &flow_1};
+        flow_transfer.deserialize(flows);
+        polymer->load_checkpoint(communicator);
+        current.flow  = flow;
+        previous.flow = flow_1;
+        current.polymer_moments =
+          polymer->assemble_load(stokes->get_dof_handler(), current.flow, current.polymer_load);
+        if (history_length > 0)
+          previous.polymer_moments =
+            polymer->assemble_load(stokes->get_dof_handler(), previous.flow, previous.polymer_load, true);
+      }
+    else
+      flow_transfer.deserialize(flow);
     stokes->set_solution(flow);
     if (moving_mesh) // the step's mesh velocity from the flow it was taken from
       moving_mesh->compute_velocity(time, stokes->get_dof_handler(), stokes->solution(), true);
@@ -1891,9 +1923,6 @@ namespace topofem
     RunState run_state;
     if (prm.physics.polymer.enabled())
       {
-        if (resume_from) // the parameters refuse checkpoints for gels; one left by another scene
-          throw std::runtime_error("a viscoelastic gel cannot resume from the checkpoint " + resume_from->string() +
-                                   " (its Maxwell stress is not saved): remove it or set 'Checkpoint/Resume = false'");
         polymer = std::make_unique<MaxwellStress<dim>>(*triangulation, *mapping, prm.polarity_degree,
                                                        prm.velocity_degree + 1, mesh.periodic_pairs(),
                                                        prm.physics.polymer.viscosity,
@@ -1943,7 +1972,7 @@ namespace topofem
     const bool    imex        = prm.time.imex();
     const bool    third_order = prm.time.order() == 3;
     double        renormalisation_change = 0; // F(renormalised p) - F(p) of the last step, to first order
-    bool          previous_energy_defined = true; // gels: F_p existed at the last row
+    bool         &previous_energy_defined = run_state.previous_energy_defined;
 
     // The moving mesh's quality, computed once per mesh position.
     typename MovingMesh<dim>::Quality mesh_quality;

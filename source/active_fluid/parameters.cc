@@ -565,8 +565,6 @@ namespace topofem
           throw InputError(section + "Moving mesh/" + std::string(moving_mesh.prescribed.empty() ? "Free surfaces" : "Prescribed boundaries"), "a moving mesh " + why);
         if (refinement.every > 0)
           throw InputError(section + "Mesh refinement/Refine every", "adaptive meshes are " + why.substr(3));
-        if (checkpoint.enabled())
-          throw InputError(section + "Checkpoint/" + std::string(checkpoint.every_steps > 0 ? "Every steps" : "Every wall seconds"), "checkpoints are " + why.substr(3));
       }
   }
 

@@ -294,6 +294,10 @@ set_tests_properties(active_fluid_gel_a1_bend_tau0.05 PROPERTIES DEPENDS active_
 topofem_add_scene_test(active_fluid_gel_a1_bend_mpi2 ${S}/gel_a1_bend.prm NPROC 2
   CHECK ${CHECK} same-as ${B}/active_fluid_gel_a1_bend --max 1e-8)
 set_tests_properties(active_fluid_gel_a1_bend_mpi2 PROPERTIES PROCESSORS 2 DEPENDS active_fluid_gel_a1_bend)
+add_test(NAME active_fluid_gel_restart COMMAND ${S}/gel_restart.sh $<TARGET_FILE:topofem> ${B}/gel_restart ${S})
+add_test(NAME active_fluid_gel_restart_mpi2
+         COMMAND ${S}/gel_restart.sh $<TARGET_FILE:topofem> ${B}/gel_restart_mpi2 ${S} mpirun --allow-run-as-root --oversubscribe -np 2)
+set_tests_properties(active_fluid_gel_restart_mpi2 PROPERTIES PROCESSORS 2)
 topofem_add_scene_test(active_fluid_gel_relaxation ${S}/gel_relaxation.prm
   CHECK sh -c "${CHECK_SH} relaxation --tolerance 2e-3 && ${CHECK_SH} elastic-energy --tolerance 4e-3 && ${CHECK_SH} energy-balance --max 1e-3 --skip 0.15")
 
