@@ -1827,8 +1827,12 @@ namespace topofem
         std::vector<BlockVector *> flows = {&flow, &flow_1};
         flow_transfer.deserialize(flows);
         polymer->load_checkpoint(communicator);
-        current.flow  = flow;
-        previous.flow = flow_1;
+        // Ghosted, as the solver's solution they were copied from.
+        for (auto [target, source] : {std::pair{&current.flow, &flow}, std::pair{&previous.flow, &flow_1}})
+          {
+            target->reinit(stokes->owned_partitioning(), stokes->relevant_partitioning(), communicator);
+            *target = *source;
+          }
         current.polymer_moments =
           polymer->assemble_load(stokes->get_dof_handler(), current.flow, current.polymer_load);
         if (history_length > 0)
