@@ -1369,7 +1369,7 @@ namespace topofem
               }
             run.last_lines = lines.line_summaries;
             stats.add("Disclination piercings", double(lines.piercings.size()));
-            stats.add("Disclination lines", double(lines.lines));
+            stats.add("Disclination lines", double(lines.line_summaries.size()));
             if (step > 0 && prm.stop_at_defects >= 0 && lines.piercings.size() == std::size_t(prm.stop_at_defects))
               stop_now = true;
           }

@@ -213,7 +213,6 @@ namespace topofem
         result.piercings[k].distance(result.line_summaries[result.line_of_piercing[k]].centroid);
     for (DisclinationLine &line : result.line_summaries)
       line.radius /= line.piercings;
-    result.lines = result.line_summaries.size();
     return result;
   }
 

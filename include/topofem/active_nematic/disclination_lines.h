@@ -32,12 +32,11 @@ namespace topofem
     // evaluated from the cell with the smaller id, a hanging face from its fine side), in the
     // lexicographic order of the faces' centres.
     std::vector<dealii::Point<3>> piercings;
+    // The line of each piercing (numbered by their first piercing in the order above).
     // Connected lines: two pierced faces of one cell belong to the same line (a line enters and
     // leaves a cell through two of its faces), and so do the two sides of a periodic face.
-    unsigned int lines = 0;
-    // The line of each piercing (0 .. lines-1, numbered by their first piercing in the order above).
     std::vector<unsigned int> line_of_piercing;
-    // The lines in that numbering (velocities zero until match_disclination_lines).
+    // The connected lines in that numbering (velocities zero until match_disclination_lines).
     std::vector<DisclinationLine> line_summaries;
   };
 
