@@ -290,6 +290,17 @@ namespace topofem
     // Extrapolation of the last accepted states to time + dt.
     void
     extrapolate(double dt, unsigned int order, Vector &p_predicted) const;
+    // Milne's device for an SBDF step of `order` from history_length >= 1
+    // accepted states: the weights of the extrapolation of p^n, p^(n-1), ...
+    // to time + dt, and the factor that turns its distance from the new state
+    // into the local error estimate.
+    struct ExtrapolationEstimate
+    {
+      std::vector<double> weights;
+      double              factor;
+    };
+    ExtrapolationEstimate
+    extrapolation_estimate(double dt, unsigned int order) const;
     // The times of p^n, p^(n-1), p^(n-2), p^(n-3) relative to t^n.
     std::array<double, 4>
     history_times() const
@@ -1473,27 +1484,36 @@ namespace topofem
       }
 
     Vector predicted(owned_dofs, communicator);
+    if (history_length == 0)
+      {
+        predicted = state;
+        predicted.add(dt, current.rate);
+        return 0.5 * step_difference(p_new, predicted) / prm.time.tolerance;
+      }
+    const ExtrapolationEstimate estimate = extrapolation_estimate(dt, order);
+    extrapolate(dt, estimate.weights.size() - 1, predicted);
+    return estimate.factor * step_difference(p_new, predicted) / prm.time.tolerance;
+  }
+
+
+  template <int dim>
+  typename ActiveFluidModel<dim>::ExtrapolationEstimate
+  ActiveFluidModel<dim>::extrapolation_estimate(const double dt, const unsigned int order) const
+  {
+    const auto past = history_times();
     if (order >= 2 && history_length >= order)
       {
         // BDFq error constant (2/9, 3/22) dt^(q+1) against the extrapolation's
         // prod_(k=0..q) (dt - t_k) / (q+1)! through q + 1 past states, in units
         // of the (q+1)-th derivative.
-        extrapolate(dt, order, predicted);
         const double c_corrector = (order == 2 ? 2.0 / 9.0 : 3.0 / 22.0) * std::pow(dt, order + 1);
         double       c_predictor = 1;
         for (unsigned int k = 0; k <= order; ++k)
           c_predictor *= (dt - past[k]) / (k + 1);
-        return c_corrector / (c_corrector + c_predictor) * step_difference(p_new, predicted) /
-               prm.time.tolerance;
+        return {internal::lagrange_weights({past.begin(), past.begin() + order + 1}, dt),
+                c_corrector / (c_corrector + c_predictor)};
       }
-    if (history_length == 1)
-      extrapolate(dt, 1, predicted);
-    else
-      {
-        predicted = state;
-        predicted.add(dt, current.rate);
-      }
-    return 0.5 * step_difference(p_new, predicted) / prm.time.tolerance;
+    return {internal::lagrange_weights({past.begin(), past.begin() + 2}, dt), 0.5};
   }
 
 
@@ -2141,10 +2161,36 @@ namespace topofem
         Vector       p_new(owned_dofs, communicator);
         const bool   extrapolated_start = imex && prm.time.fixed_step && prm.time.order() == 3 &&
                                         history_length == 0 && !moving_mesh;
-        const double error = extrapolated_start ? attempt_extrapolated_start(dt, p_new)
-                             : imex             ? attempt_bdf(dt, p_new)
-                                                : attempt_abm2(dt, p_new);
+        double error = extrapolated_start ? attempt_extrapolated_start(dt, p_new)
+                       : imex             ? attempt_bdf(dt, p_new)
+                                          : attempt_abm2(dt, p_new);
         const double exponent = 1.0 / (attempt_order + 1);
+        // A gel's stress follows the flow of the new state. With the adaptive
+        // step its error joins that of p, so the new state (renormalised, with
+        // its flow and stress) is evaluated, into `trial`, before the step is accepted.
+        auto prepare_polymer_step = [&] { // SBDF2 weights of the step (SBDF1 for the first)
+          const bool   second = history_length > 0;
+          const double w      = second ? dt / dt_1 : 0;
+          polymer->prepare_step(second ? (1 + 2 * w) / (1 + w) : 1, second ? 1 + w : 1, second ? w * w / (1 + w) : 0,
+                                w, dt, current.polymer_load, second ? previous.polymer_load : current.polymer_load);
+        };
+        Vector     raw(p_new); // before renormalisation
+        const bool candidate_evaluated = polymer && !prm.time.fixed_step && error <= 1;
+        if (candidate_evaluated)
+          {
+            Assert(!moving_mesh && imex, ExcInternalError()); // refused with gels
+            renormalise(p_new, &state);
+            prepare_polymer_step();
+            evaluate(p_new, time + dt, imex, trial, true);
+            if (history_length >= 1)
+              {
+                const ExtrapolationEstimate estimate = extrapolation_estimate(dt, attempt_order);
+                error = std::max(error, estimate.factor * polymer->extrapolation_distance(estimate.weights) /
+                                          prm.time.tolerance);
+              }
+            if (!(error <= 1))
+              polymer->undo_step();
+          }
         if (!prm.time.fixed_step && !(error <= 1))
           {
             ++total_rejected;
@@ -2176,8 +2222,8 @@ namespace topofem
             " or the adaptive integrator");
         const bool after_rejection = rejected_in_a_row > 0;
         rejected_in_a_row          = 0;
-        Vector raw(p_new);
-        renormalise(p_new, &state);
+        if (!candidate_evaluated)
+          renormalise(p_new, &state);
         raw -= p_new;
         if (third_order)
           {
@@ -2185,13 +2231,8 @@ namespace topofem
             dt_3    = dt_2;
             std::swap(previous_2, previous);
           }
-        if (polymer) // SBDF2 weights of the step (SBDF1 for the first)
-          {
-            const bool   second = history_length > 0;
-            const double w      = second ? dt / dt_1 : 0;
-            polymer->prepare_step(second ? (1 + 2 * w) / (1 + w) : 1, second ? 1 + w : 1, second ? w * w / (1 + w) : 0,
-                                  w, dt, current.polymer_load, second ? previous.polymer_load : current.polymer_load);
-          }
+        if (polymer && !candidate_evaluated)
+          prepare_polymer_step();
         state_2 = state_1;
         state_1 = state;
         state   = p_new;
@@ -2212,7 +2253,10 @@ namespace topofem
               throw std::runtime_error("the moving mesh degraded at t = " + std::to_string(time) + ": " + degraded +
                                        "; the last frame written is the last valid state");
           }
-        evaluate(state, time, imex, current, true);
+        if (candidate_evaluated)
+          std::swap(current, trial);
+        else
+          evaluate(state, time, imex, current, true);
         renormalisation_change = raw * molecular_field_load;
         if (!std::isfinite(current.diagnostics.frank_energy) || !std::isfinite(current.diagnostics.max_velocity))
           throw std::runtime_error("the flow or the elastic energy became non-finite at t = " + std::to_string(time));

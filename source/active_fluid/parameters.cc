@@ -551,14 +551,12 @@ namespace topofem
     prm.leave_subsection();
 
     // The gel's Maxwell stress is advanced once per step with the flow of the new state
-    // (SBDF2): only for fixed IMEX BDF2 steps without trial flows, on a fixed mesh.
+    // (SBDF2): only for IMEX BDF2 steps without trial flows (fixed or adaptive), on a fixed mesh.
     if (physics.polymer.enabled())
       {
         const std::string why = "is not supported with a Maxwell stress ('Physics/Polymer viscosity' > 0) yet";
         if (time.integrator != TimeIntegrator::imex_bdf2)
           throw InputError(section + "Time stepping/Integrator", "'" + std::string(time.integrator == TimeIntegrator::imex_bdf3 ? "IMEX BDF3" : "explicit ABM2") + "' " + why + "; use 'IMEX BDF2'");
-        if (!time.fixed_step)
-          throw InputError(section + "Time stepping/Fixed time step", "the adaptive step " + why + "; set it to true");
         if (time.implicit_coupling)
           throw InputError(section + "Time stepping/Flow coupling", "'implicit' " + why + "; use 'explicit'");
         if (moving_mesh.enabled())

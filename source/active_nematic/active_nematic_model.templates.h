@@ -225,8 +225,9 @@ namespace topofem
     write_output(double time, RunContext &context);
     // Kelly on Q (and the defect cells), then the states move to the new mesh
     // (the first is the present one); the spaces and matrices are set up again.
+    // A gel's stresses move with them, and `gel_flows` (v^n, v^(n-1)) too.
     void
-    adapt_mesh(const std::vector<Vector *> &states, double time);
+    adapt_mesh(const std::vector<Vector *> &states, double time, std::vector<BlockVector> *gel_flows);
     void
     report_startup(std::ostream &log) const;
     std::array<double, 2>
@@ -245,11 +246,16 @@ namespace topofem
       std::vector<NematicDefectPoint> last_defects;
       std::ostringstream              defect_table; // defects.csv so far
       std::vector<DisclinationLine>   last_lines;   // 3D
+      std::vector<DisclinationSegment> last_segments; // 3D
       std::ostringstream              line_table;   // 3D: disclination_lines.csv so far
+      std::ostringstream              segment_table; // 3D: disclination_segments.csv so far
     };
     // Triangulation with q^n, q^(n-1), q^(n-2) and the flows (v^n; gels: v^n,
     // v^(n-1), Sigma^n, Sigma^(n-1)), the scalars (17 digits), the defect
     // tracker, the statistics table and the output index, into
+    // 3D: disclination_lines.csv and disclination_segments.csv so far, into `directory`.
+    static void
+    write_line_tables(const std::filesystem::path &directory, const RunState &run);
     // <output>/checkpoint-<step>/, published atomically as <output>/checkpoint.
     void
     write_checkpoint(RunContext &context, const RunState &run, const std::vector<const Vector *> &states,
@@ -312,9 +318,6 @@ namespace topofem
       throw InputError("Boundary conditions/Traction",
                        "the active nematic takes the Ericksen stress as a body force, which is exact only "
                        "without traction boundaries; use no-slip, free-slip, prescribed or periodic boundaries");
-    if (prm.physics.viscoelastic() && !prm.time.fixed_step)
-      throw InputError("Active nematic/Time stepping/Fixed time step",
-                       "viscoelastic gels (Polymer viscosity > 0) are advanced with a fixed step only");
     if (!prm.physics.viscoelastic() && field_output.enabled() && field_output.wants("polymer stress"))
       throw InputError("Active nematic/Output/Fields", "'polymer stress' needs 'Physics/Polymer viscosity' > 0");
     if (!prm.physics.flow)
@@ -901,7 +904,8 @@ namespace topofem
 
   template <int dim>
   void
-  ActiveNematicModel<dim>::adapt_mesh(const std::vector<Vector *> &states, const double time)
+  ActiveNematicModel<dim>::adapt_mesh(const std::vector<Vector *> &states, const double time,
+                                      std::vector<BlockVector> *gel_flows)
   {
     std::vector<Vector> ghosted(states.size(), Vector(owned_dofs, relevant_dofs, communicator));
     for (unsigned int k = 0; k < states.size(); ++k)
@@ -922,11 +926,38 @@ namespace topofem
       old_states.push_back(&v);
     triangulation->prepare_coarsening_and_refinement();
     transfer.prepare_for_coarsening_and_refinement(old_states);
+    std::optional<parallel::distributed::SolutionTransfer<dim, BlockVector>> flow_transfer;
+    std::vector<BlockVector>                                                 old_flows;
+    if (gel_flows)
+      {
+        polymer->prepare_for_refinement();
+        for (const BlockVector &v : *gel_flows)
+          {
+            old_flows.emplace_back(stokes->owned_partitioning(), stokes->relevant_partitioning(), communicator);
+            old_flows.back() = v;
+          }
+        std::vector<const BlockVector *> sources;
+        for (const BlockVector &v : old_flows)
+          sources.push_back(&v);
+        flow_transfer.emplace(stokes->get_dof_handler());
+        flow_transfer->prepare_for_coarsening_and_refinement(sources);
+      }
     triangulation->execute_coarsening_and_refinement();
     if (stokes)
       {
         stokes->setup_dofs(time);
         stokes_matrix_assembled = false;
+      }
+    if (gel_flows)
+      {
+        polymer->interpolate_after_refinement();
+        std::vector<BlockVector *> targets;
+        for (BlockVector &v : *gel_flows)
+          {
+            v.reinit(stokes->owned_partitioning(), communicator);
+            targets.push_back(&v);
+          }
+        flow_transfer->interpolate(targets);
       }
     setup_space();
     for (Vector *v : states)
@@ -1052,6 +1083,16 @@ namespace topofem
 
   template <int dim>
   void
+  ActiveNematicModel<dim>::write_line_tables(const std::filesystem::path &directory, const RunState &run)
+  {
+    write_file_atomically(directory / "disclination_lines.csv", [&](std::ostream &out) { out << run.line_table.str(); });
+    write_file_atomically(directory / "disclination_segments.csv",
+                          [&](std::ostream &out) { out << run.segment_table.str(); });
+  }
+
+
+  template <int dim>
+  void
   ActiveNematicModel<dim>::write_checkpoint(RunContext &context, const RunState &run,
                                             const std::vector<const Vector *> &states,
                                             const std::vector<const BlockVector *> &flows)
@@ -1089,11 +1130,13 @@ namespace topofem
         for (const DisclinationLine &l : run.last_lines)
           out << l.piercings << ' ' << l.centroid << ' ' << l.radius << ' ' << l.velocity << ' ' << l.radius_rate
               << '\n';
+        out << run.last_segments.size() << '\n';
+        for (const DisclinationSegment &g : run.last_segments)
+          out << g.start << ' ' << g.end << ' ' << g.line << '\n';
       });
       write_file_atomically(directory / "defects.csv", [&](std::ostream &out) { out << run.defect_table.str(); });
       if (dim == 3)
-        write_file_atomically(directory / "disclination_lines.csv",
-                              [&](std::ostream &out) { out << run.line_table.str(); });
+        write_line_tables(directory, run);
       write_file_atomically(directory / "statistics.txt", [&](std::ostream &out) { context.statistics().save(out); });
       write_file_atomically(directory / "output.txt", [&](std::ostream &out) { field_output.save(out); });
       write_fingerprint(directory / "parameters.txt", prm.fingerprint);
@@ -1126,14 +1169,21 @@ namespace topofem
           in >> l.velocity[i];
         in >> l.radius_rate;
       }
+    std::size_t n_segments = 0;
+    in >> n_segments;
+    run.last_segments.resize(in ? n_segments : 0);
+    for (DisclinationSegment &g : run.last_segments)
+      in >> g.start >> g.end >> g.line;
     std::ifstream defects(directory / "defects.csv");
     run.defect_table << defects.rdbuf();
     if (dim == 3)
       {
-        std::ifstream lines(directory / "disclination_lines.csv");
+        std::ifstream lines(directory / "disclination_lines.csv"), segments(directory / "disclination_segments.csv");
         run.line_table << lines.rdbuf();
-        if (!lines)
-          throw std::runtime_error("the checkpoint " + directory.string() + " is unreadable (disclination_lines.csv)");
+        run.segment_table << segments.rdbuf();
+        if (!lines || !segments)
+          throw std::runtime_error("the checkpoint " + directory.string() +
+                                   " is unreadable (disclination_lines.csv, disclination_segments.csv)");
       }
     if (!in || !defects)
       throw std::runtime_error("the checkpoint " + directory.string() + " is unreadable (state.txt, defects.csv)");
@@ -1242,7 +1292,10 @@ namespace topofem
         run.dt = prm.time.initial_step;
         run.defect_table << (dim == 2 ? "step,time,x,y,charge,vx,vy\n" : "step,time,x,y,z,line\n");
         if (dim == 3)
-          run.line_table << "step,time,line,piercings,x,y,z,radius,vx,vy,vz,radius_rate\n";
+          {
+            run.line_table << "step,time,line,piercings,x,y,z,radius,vx,vy,vz,radius_rate,normal_speed\n";
+            run.segment_table << "step,time,line,x,y,z,tx,ty,tz,vx,vy,vz\n";
+          }
       }
     report_startup(log);
 
@@ -1256,12 +1309,13 @@ namespace topofem
     Timer         wall;
     const double  wall_before = run.wall_time;
     progress.set_step_budget(step, std::max(step, prm.time.maximum_steps));
-    Evaluation current, previous, trial; // trial: at the first adaptive step's SBDF1 state
+    Evaluation current, previous, trial; // trial: at the first adaptive step's SBDF1 state, or a gel's new state
     const bool defects_wanted  = prm.count_defects;
     std::vector<NematicDefectPoint> &last_defects = run.last_defects;
     std::ostringstream              &defect_table = run.defect_table;
     defect_table << std::setprecision(12);
     run.line_table << std::setprecision(12);
+    run.segment_table << std::setprecision(12);
     const std::array<double, 2> period = periods();
     bool                        stop_now = false; // Stop at defect count reached
 
@@ -1356,6 +1410,7 @@ namespace topofem
                              << lines.line_of_piercing[k] << '\n';
               }
             match_disclination_lines(lines.line_summaries, run.last_lines, step_dt);
+            match_disclination_segments(lines, run.last_segments, step_dt);
             for (unsigned int k = 0; k < lines.line_summaries.size(); ++k)
               {
                 const DisclinationLine &l = lines.line_summaries[k];
@@ -1365,9 +1420,20 @@ namespace topofem
                 run.line_table << ',' << l.radius;
                 for (unsigned int i = 0; i < 3; ++i)
                   run.line_table << ',' << l.velocity[i];
-                run.line_table << ',' << l.radius_rate << '\n';
+                run.line_table << ',' << l.radius_rate << ',' << l.normal_speed << '\n';
               }
-            run.last_lines = lines.line_summaries;
+            for (const DisclinationSegment &g : lines.segments)
+              {
+                const Point<3>     x       = g.midpoint();
+                const Tensor<1, 3> tangent = (g.end - g.start) / std::max((g.end - g.start).norm(), 1e-300);
+                run.segment_table << step << ',' << time << ',' << g.line;
+                for (const auto &v : {Tensor<1, 3>(x), tangent, g.normal_velocity})
+                  for (unsigned int i = 0; i < 3; ++i)
+                    run.segment_table << ',' << v[i];
+                run.segment_table << '\n';
+              }
+            run.last_lines    = lines.line_summaries;
+            run.last_segments = lines.segments;
             stats.add("Disclination piercings", double(lines.piercings.size()));
             stats.add("Disclination lines", double(lines.line_summaries.size()));
             if (step > 0 && prm.stop_at_defects >= 0 && lines.piercings.size() == std::size_t(prm.stop_at_defects))
@@ -1405,18 +1471,22 @@ namespace topofem
       evaluate(state, current, time, flows ? &(*flows)[0] : nullptr);
     };
     // Mesh adaptation (states q^n and those of the history), the spaces set up
-    // again, then the evaluations.
+    // again, then the evaluations. A gel's evaluations use its flows moved to the
+    // new mesh: a Stokes solve would advance its stress.
     auto adapt = [&]() {
       std::vector<Vector *> states{&state};
       if (history >= 1)
         states.push_back(&state_1);
       if (history >= 2)
         states.push_back(&state_2);
-      adapt_mesh(states, time);
+      std::vector<BlockVector> gel_flows;
+      if (polymer)
+        gel_flows = {current.flow, history >= 1 ? previous.flow : current.flow};
+      adapt_mesh(states, time, polymer ? &gel_flows : nullptr);
       for (Vector *v : {&state_1, &state_2})
         if (v->size() != dof_handler->n_dofs())
           v->reinit(owned_dofs, communicator);
-      evaluate_on_new_mesh();
+      evaluate_on_new_mesh(polymer ? &gel_flows : nullptr);
     };
     const auto  &checkpoints     = prm.checkpoint;
     unsigned int last_checkpoint = resume_from ? step : std::numeric_limits<unsigned int>::max();
@@ -1442,8 +1512,7 @@ namespace topofem
         write_file_atomically(context.output_directory() / "defects.csv",
                               [&](std::ostream &out) { out << defect_table.str(); });
       if (dim == 3 && defects_wanted && context.is_root())
-        write_file_atomically(context.output_directory() / "disclination_lines.csv",
-                              [&](std::ostream &out) { out << run.line_table.str(); });
+        write_line_tables(context.output_directory(), run);
       if (!field_output.enabled())
         context.set_main_result("statistics.csv");
     };
@@ -1472,7 +1541,14 @@ namespace topofem
         next_output = prm.output_interval;
       }
     else if (run.adapt_pending)
-      adapt(); // as the uninterrupted run did after this step
+      {
+        if (polymer) // the flows of the checkpoint's states, which the adaptation moves
+          {
+            current.flow  = checkpoint_flows[0];
+            previous.flow = checkpoint_flows[1];
+          }
+        adapt(); // as the uninterrupted run did after this step
+      }
     else if (polymer)
       evaluate_on_new_mesh(&checkpoint_flows); // the saved flows and stresses: no Stokes solve, bit for bit
     else
@@ -1538,10 +1614,26 @@ namespace topofem
           rhs.add(-dt * w, previous.explicit_load);
         Vector q_new(owned_dofs, communicator);
         solve_increment(alpha / (dt * Gamma), rhs, q_new);
+        // A gel's stress follows the flow of the new state. With the adaptive
+        // step its error joins that of Q, so the new state (its flow and
+        // stress) is evaluated, into `trial`, before the step is accepted.
+        auto prepare_polymer_step = [&] {
+          polymer->prepare_step(alpha, beta, c, w, dt, current.polymer_load,
+                                second ? previous.polymer_load : current.polymer_load);
+        };
+        bool candidate_evaluated = false;
+        auto evaluate_candidate  = [&] {
+          prepare_polymer_step();
+          evaluate(q_new, trial, time + dt);
+          candidate_evaluated = true;
+        };
         Vector second_order_step; // the first step's trapezoidal rule (its error estimate)
         if (!second && !prm.time.fixed_step)
           {
-            evaluate(q_new, trial, time + dt);
+            if (polymer)
+              evaluate_candidate();
+            else
+              evaluate(q_new, trial, time + dt);
             // rhs = -dt Gamma K q^n + dt (E^0 + E*)/2, matrix M + dt Gamma K / 2
             rhs = Kq;
             rhs *= -dt * Gamma;
@@ -1555,23 +1647,25 @@ namespace topofem
           {
             // Milne's device against the extrapolation of the accepted states:
             // quadratic once three exist (LTE ~ 2/11 of the difference), else linear (1/2).
-            Vector predicted(state);
-            double factor = 0.5;
+            std::vector<double> weights; // of q^n, q^(n-1), q^(n-2)
+            double              factor = 0.5;
             if (history >= 2)
               {
                 // Lagrange extrapolation through t_n, t_(n-1), t_(n-2) to t_n + dt.
                 const double t0 = 0, t1 = -dt_1, t2 = -dt_1 - dt_2, x = dt;
-                const double l0 = (x - t1) * (x - t2) / ((t0 - t1) * (t0 - t2));
-                const double l1 = (x - t0) * (x - t2) / ((t1 - t0) * (t1 - t2));
-                const double l2 = (x - t0) * (x - t1) / ((t2 - t0) * (t2 - t1));
-                predicted *= l0;
-                predicted.add(l1, state_1, l2, state_2);
-                factor = 2.0 / 11;
+                weights = {(x - t1) * (x - t2) / ((t0 - t1) * (t0 - t2)), (x - t0) * (x - t2) / ((t1 - t0) * (t1 - t2)),
+                           (x - t0) * (x - t1) / ((t2 - t0) * (t2 - t1))};
+                factor  = 2.0 / 11;
               }
             else if (history == 1)
+              weights = {1 + w, -w};
+            Vector predicted(state);
+            if (history >= 1)
               {
-                predicted *= 1 + w;
-                predicted.add(-w, state_1);
+                predicted *= weights[0];
+                predicted.add(weights[1], state_1);
+                if (history >= 2)
+                  predicted.add(weights[2], state_2);
               }
             else
               {
@@ -1580,8 +1674,18 @@ namespace topofem
               }
             predicted -= q_new;
             error = factor * predicted.linfty_norm() / prm.time.tolerance;
+            // The gel's conformation, by the same device (from the second step on).
+            if (polymer && error <= 1)
+              {
+                if (!candidate_evaluated)
+                  evaluate_candidate();
+                if (history >= 1)
+                  error = std::max(error, factor * polymer->extrapolation_distance(weights) / prm.time.tolerance);
+              }
             if (!(error <= 1))
               {
+                if (candidate_evaluated)
+                  polymer->undo_step();
                 ++rejected;
                 const double shrink = std::isfinite(error) ? std::max(0.2, 0.9 * std::pow(error, -1.0 / 3)) : 0.25;
                 log << "  step " << step + 1 << " at t = " << time << " rejected: dt " << dt << ", error/tolerance "
@@ -1603,9 +1707,8 @@ namespace topofem
                                    ": max |Q_ij| " + std::to_string(q_new.linfty_norm()) + " > 100 max(1, S_eq) (the "
                                    "explicit flow coupling is unstable at this step); use a smaller 'Time step' or "
                                    "the adaptive step (Fixed time step = false)");
-        if (polymer)
-          polymer->prepare_step(alpha, beta, c, w, dt, current.polymer_load,
-                                second ? previous.polymer_load : current.polymer_load);
+        if (polymer && !candidate_evaluated)
+          prepare_polymer_step();
         state_2 = state_1;
         state_1 = state;
         state   = q_new;
@@ -1615,7 +1718,10 @@ namespace topofem
         ++step;
         ++history;
         std::swap(previous, current);
-        evaluate(state, current, time);
+        if (candidate_evaluated)
+          std::swap(current, trial);
+        else
+          evaluate(state, current, time);
         if (!std::isfinite(current.diagnostics.free_energy) || !std::isfinite(current.diagnostics.max_velocity))
           throw std::runtime_error("the flow or the free energy became non-finite at t = " + std::to_string(time));
         record(dt, error);

@@ -1,6 +1,9 @@
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/symmetric_tensor.h>
 #include <deal.II/fe/fe.h>
+#include <deal.II/fe/mapping_q1.h>
+#include <deal.II/lac/full_matrix.h>
+#include <deal.II/lac/vector.h>
 
 #include <topofem/active_nematic/disclination_lines.h>
 #include <topofem/active_nematic/q_tensor.h>
@@ -19,50 +22,93 @@ namespace topofem
 
   namespace
   {
-    // The directors at the cell's vertices (the eigenvectors of Q's largest eigenvalue) and
-    // that eigenvalue, the local degree of order.
-    struct VertexOrder
+    // The directors at the cell's vertices (the eigenvectors of Q's largest eigenvalue).
+    std::array<Tensor<1, 3>, GeometryInfo<3>::vertices_per_cell>
+    vertex_directors(const FiniteElement<3> &fe, const std::vector<types::global_dof_index> &dofs,
+                     const TrilinosWrappers::MPI::Vector &q)
     {
       std::array<Tensor<1, 3>, GeometryInfo<3>::vertices_per_cell> directors;
-      std::array<double, GeometryInfo<3>::vertices_per_cell>       largest_eigenvalues;
-    };
-
-    VertexOrder
-    vertex_order(const FiniteElement<3> &fe, const std::vector<types::global_dof_index> &dofs,
-                 const TrilinosWrappers::MPI::Vector &q)
-    {
-      VertexOrder order;
-      for (unsigned int v = 0; v < order.directors.size(); ++v)
+      for (unsigned int v = 0; v < directors.size(); ++v)
         {
           std::array<double, nematic::n_components<3>()> coordinates;
           for (unsigned int a = 0; a < coordinates.size(); ++a)
             coordinates[a] = q[dofs[fe.component_to_system_index(a, v)]];
-          const auto eigen              = eigenvectors(symmetrize(nematic::tensor<3>(coordinates))); // descending
-          order.directors[v]            = eigen[0].second;
-          order.largest_eigenvalues[v] = eigen[0].first;
+          directors[v] = eigenvectors(symmetrize(nematic::tensor<3>(coordinates)))[0].second; // descending
         }
-      return order;
+      return directors;
     }
 
-    // Where the line crosses a pierced face, within the face: its vertices weighted by how much
-    // less ordered they are than the face's best-ordered vertex (the core melts the order), so
-    // that the point moves continuously with the core; the centre if the order is uniform.
+    // The line is where Q's largest eigenvalue is degenerate (the uniaxial core of negative
+    // order), a curve. On a pierced face it crosses where the gap g = lambda_1 - lambda_2 of the
+    // interpolated Q vanishes: near it g^2 is a smooth quadratic form of the position (that of
+    // the two-dimensional block which degenerates), so its minimum is found by sampling the face
+    // on a grid and fitting a quadratic to g^2 around the best sample. Returns the point in real
+    // space (the cell's Q1 geometry).
     Point<3>
-    crossing_point(const DoFHandler<3>::active_cell_iterator &cell, const VertexOrder &order, const unsigned int face)
+    crossing_point(const DoFHandler<3>::active_cell_iterator &cell, const std::vector<types::global_dof_index> &dofs,
+                   const TrilinosWrappers::MPI::Vector &q, const unsigned int face)
     {
-      double largest = -std::numeric_limits<double>::max();
-      for (unsigned int k = 0; k < 4; ++k)
-        largest = std::max(largest, order.largest_eigenvalues[GeometryInfo<3>::face_to_cell_vertices(face, k)]);
-      Point<3> point;
-      double   total = 0;
-      for (unsigned int k = 0; k < 4; ++k)
+      const FiniteElement<3> &fe   = cell->get_fe();
+      const unsigned int      axis = face / 2;
+      std::vector<double>     values(dofs.size());
+      for (unsigned int i = 0; i < dofs.size(); ++i)
+        values[i] = q[dofs[i]];
+      auto unit_point = [&](const double s, const double t) {
+        Point<3>     p;
+        unsigned int k = 0;
+        for (unsigned int d = 0; d < 3; ++d)
+          p[d] = d == axis ? double(face % 2) : (k++ == 0 ? s : t);
+        return p;
+      };
+      auto squared_gap = [&](const Point<3> &p) {
+        std::array<double, nematic::n_components<3>()> coordinates{};
+        for (unsigned int i = 0; i < dofs.size(); ++i)
+          coordinates[fe.system_to_component_index(i).first] += values[i] * fe.shape_value(i, p);
+        const auto lambda = eigenvalues(symmetrize(nematic::tensor<3>(coordinates))); // descending
+        return (lambda[0] - lambda[1]) * (lambda[0] - lambda[1]);
+      };
+      constexpr unsigned int n = 9; // samples per direction
+      const double           h = 1.0 / (n - 1);
+      std::array<std::array<double, n>, n> g2;
+      unsigned int                         best_i = 0, best_j = 0;
+      for (unsigned int i = 0; i < n; ++i)
+        for (unsigned int j = 0; j < n; ++j)
+          {
+            g2[i][j] = squared_gap(unit_point(i * h, j * h));
+            if (g2[i][j] < g2[best_i][best_j])
+              best_i = i, best_j = j;
+          }
+      // Least-squares quadratic c0 + c1 x + c2 y + c3 x^2 + c4 x y + c5 y^2 over the 3 x 3
+      // samples around the best one (x, y in sample spacings from the patch's centre).
+      const unsigned int ci = std::clamp(best_i, 1u, n - 2), cj = std::clamp(best_j, 1u, n - 2);
+      FullMatrix<double> normal(6, 6);
+      dealii::Vector<double> right(6), c(6);
+      for (int di = -1; di <= 1; ++di)
+        for (int dj = -1; dj <= 1; ++dj)
+          {
+            const double basis[6] = {1., double(di), double(dj), double(di * di), double(di * dj), double(dj * dj)};
+            for (unsigned int r = 0; r < 6; ++r)
+              {
+                right(r) += basis[r] * g2[ci + di][cj + dj];
+                for (unsigned int k = 0; k < 6; ++k)
+                  normal(r, k) += basis[r] * basis[k];
+              }
+          }
+      normal.gauss_jordan();
+      normal.vmult(c, right);
+      double       s = best_i * h, t = best_j * h;
+      const double det = 4 * c(3) * c(5) - c(4) * c(4);
+      if (c(3) > 0 && det > 0)
         {
-          const unsigned int v = GeometryInfo<3>::face_to_cell_vertices(face, k);
-          const double       w = largest - order.largest_eigenvalues[v];
-          point += w * cell->vertex(v);
-          total += w;
+          // The stationary point of the quadratic, if it lies within the patch.
+          const double x = (-2 * c(5) * c(1) + c(4) * c(2)) / det, y = (-2 * c(3) * c(2) + c(4) * c(1)) / det;
+          if (std::abs(x) <= 1 && std::abs(y) <= 1)
+            {
+              s = std::clamp((ci + x) * h, 0., 1.);
+              t = std::clamp((cj + y) * h, 0., 1.);
+            }
         }
-      return total > 1e-12 * std::abs(largest) ? Point<3>(point / total) : cell->face(face)->center();
+      return StaticMappingQ1<3>::mapping.transform_unit_to_real_cell(cell, unit_point(s, t));
     }
 
     // True if the director, carried around the face's vertices with the sign that keeps it
@@ -153,6 +199,9 @@ namespace topofem
   {
     std::vector<std::pair<Point<3>, Point<3>>>     local; // pierced faces: centre, crossing point
     std::vector<std::pair<Point<3>, Point<3>>>     links; // centres of pierced faces on one line
+    // Segments of cells with two pierced faces: the cell's centre (their order), the crossing
+    // points, and a face centre (its line).
+    std::vector<std::tuple<Point<3>, Point<3>, Point<3>, Point<3>>> local_segments;
     std::vector<types::global_dof_index>           dofs(dof_handler.get_fe().n_dofs_per_cell());
     double                                         smallest_cell = std::numeric_limits<double>::max();
     for (const auto &cell : dof_handler.active_cell_iterators())
@@ -160,15 +209,16 @@ namespace topofem
         {
           smallest_cell = std::min(smallest_cell, cell->minimum_vertex_distance());
           cell->get_dof_indices(dofs);
-          const VertexOrder     order = vertex_order(cell->get_fe(), dofs, q);
-          std::vector<Point<3>> pierced_faces;
+          const auto            directors = vertex_directors(cell->get_fe(), dofs, q);
+          std::vector<Point<3>> pierced_faces, crossings;
           for (const unsigned int f : cell->face_indices())
-            if (pierced(order.directors, f))
+            if (pierced(directors, f))
               {
                 const Point<3> centre = cell->face(f)->center();
                 pierced_faces.push_back(centre);
+                crossings.push_back(crossing_point(cell, dofs, q, f));
                 if (evaluates_face(cell, f))
-                  local.emplace_back(centre, crossing_point(cell, order, f));
+                  local.emplace_back(centre, crossings.back());
                 if (cell->has_periodic_neighbor(f))
                   {
                     const auto neighbor = cell->periodic_neighbor(f);
@@ -177,6 +227,8 @@ namespace topofem
               }
           for (unsigned int k = 1; k < pierced_faces.size(); ++k)
             links.emplace_back(pierced_faces[0], pierced_faces[k]);
+          if (pierced_faces.size() == 2)
+            local_segments.emplace_back(cell->center(), crossings[0], crossings[1], pierced_faces[0]);
           if (pierced_faces.size() == 1) // a line ends in no cell; keep it as its own set
             links.emplace_back(pierced_faces[0], pierced_faces[0]);
         }
@@ -213,6 +265,22 @@ namespace topofem
         result.piercings[k].distance(result.line_summaries[result.line_of_piercing[k]].centroid);
     for (DisclinationLine &line : result.line_summaries)
       line.radius /= line.piercings;
+    // In the lexicographic order of the cells' centres, which do not depend on the partition.
+    std::vector<std::tuple<Point<3>, Point<3>, Point<3>, Point<3>>> segments;
+    for (const auto &part : Utilities::MPI::all_gather(communicator, local_segments))
+      segments.insert(segments.end(), part.begin(), part.end());
+    std::sort(segments.begin(), segments.end(), [](const auto &a, const auto &b) {
+      const Point<3> &x = std::get<0>(a), &y = std::get<0>(b);
+      return std::tie(x[0], x[1], x[2]) < std::tie(y[0], y[1], y[2]);
+    });
+    for (const auto &[centre, start, end, face] : segments)
+      {
+        DisclinationSegment segment;
+        segment.start = start;
+        segment.end   = end;
+        segment.line  = line_of_set.at(sets.set_of(face));
+        result.segments.push_back(segment);
+      }
     return result;
   }
 
@@ -231,5 +299,52 @@ namespace topofem
         line.velocity    = (line.centroid - nearest->centroid) / dt;
         line.radius_rate = (line.radius - nearest->radius) / dt;
       }
+  }
+} // namespace topofem
+
+
+namespace topofem
+{
+  namespace
+  {
+    // The point of the segment [a, b] nearest to x.
+    Point<3>
+    nearest_on_segment(const Point<3> &x, const Point<3> &a, const Point<3> &b)
+    {
+      const Tensor<1, 3> ab     = b - a;
+      const double       length = ab.norm_square();
+      const double       s      = length > 0 ? std::clamp((x - a) * ab / length, 0., 1.) : 0.;
+      return Point<3>(a + s * ab);
+    }
+  } // namespace
+
+  void
+  match_disclination_segments(Disclinations &current, const std::vector<DisclinationSegment> &previous,
+                              const double dt)
+  {
+    if (previous.empty() || !(dt > 0))
+      return;
+    std::vector<unsigned int> segments_of_line(current.line_summaries.size());
+    for (DisclinationSegment &segment : current.segments)
+      {
+        const Point<3> x       = segment.midpoint();
+        Point<3>       nearest = previous[0].start;
+        for (const DisclinationSegment &old : previous)
+          {
+            const Point<3> candidate = nearest_on_segment(x, old.start, old.end);
+            if (x.distance_square(candidate) < x.distance_square(nearest))
+              nearest = candidate;
+          }
+        Tensor<1, 3>       displacement = x - nearest;
+        const Tensor<1, 3> along        = segment.end - segment.start;
+        if (along.norm() > 0)
+          displacement -= (displacement * along) / along.norm_square() * along;
+        segment.normal_velocity = displacement / dt;
+        current.line_summaries[segment.line].normal_speed += segment.normal_velocity.norm();
+        ++segments_of_line[segment.line];
+      }
+    for (unsigned int k = 0; k < current.line_summaries.size(); ++k)
+      if (segments_of_line[k] > 0)
+        current.line_summaries[k].normal_speed /= segments_of_line[k];
   }
 } // namespace topofem

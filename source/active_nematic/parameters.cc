@@ -139,7 +139,10 @@ namespace topofem
                       "previous step's) in defects.csv. 3D: the cell faces pierced by a disclination "
                       "line (the director, carried around the face, comes back reversed); statistics "
                       "'Disclination piercings' and 'Disclination lines' (the piercings joined into connected lines), "
-                      "the piercing points (face centres) in defects.csv.");
+                      "the piercing points (inside each face, weighted towards its least ordered vertices) with their "
+                      "line in defects.csv, each line's centroid, radius, their rates and its mean normal speed in "
+                      "disclination_lines.csv, and the line's segment in each cell it crosses with its local "
+                      "normal velocity in disclination_segments.csv.");
     prm.declare_entry("Stop at defect count", "-1", Patterns::Integer(-1),
                       "If >= 0 (with 'Count defects'): the run ends at the first step after the start "
                       "whose defect count (3D: disclination piercings) is this number (e.g. 0: when a pair has annihilated). A run resumed "
@@ -409,9 +412,6 @@ namespace topofem
     refinement = parse_field_refinement(prm, section);
     if (refinement.at_defects && dim == 3)
       throw InputError(section + "Mesh refinement/Refine at defects", "is available in 2D only");
-    if (refinement.every > 0 && physics.viscoelastic())
-      throw InputError(section + "Mesh refinement/Refine every",
-                       "adaptive meshes are not supported with a Maxwell stress (Polymer viscosity > 0)");
 
     prm.enter_subsection("Output");
     output_interval = prm.get_double("Interval");

@@ -56,6 +56,21 @@ namespace topofem
   void
   MaxwellStress<dim>::setup(const MPI_Comm comm)
   {
+    setup_space(comm);
+    if (initial)
+      {
+        VectorTools::interpolate(mapping, dof_handler, *initial, state);
+        constraints.distribute(state);
+      }
+    ghosted       = state;
+    explicit_part = ghosted;
+  }
+
+
+  template <int dim>
+  void
+  MaxwellStress<dim>::setup_space(const MPI_Comm comm)
+  {
     communicator = comm;
     dof_handler.distribute_dofs(fe);
     owned    = dof_handler.locally_owned_dofs();
@@ -83,15 +98,43 @@ namespace topofem
     mass.compress(VectorOperation::add);
     mass_preconditioner = std::make_unique<TrilinosWrappers::PreconditionJacobi>();
     mass_preconditioner->initialize(mass);
-    state.reinit(owned, communicator);
-    state_1.reinit(owned, communicator);
+    for (Vector *v : {&state, &state_1, &state_2, &state_3})
+      v->reinit(owned, communicator);
     ghosted.reinit(owned, relevant, communicator);
     explicit_part.reinit(owned, relevant, communicator);
-    if (initial)
+    b = 0;
+  }
+
+
+  template <int dim>
+  void
+  MaxwellStress<dim>::prepare_for_refinement()
+  {
+    refinement_states.clear();
+    std::vector<const Vector *> sources;
+    for (const Vector *v : {&state, &state_1, &state_2})
       {
-        VectorTools::interpolate(mapping, dof_handler, *initial, state);
-        constraints.distribute(state);
+        refinement_states.emplace_back(owned, relevant, communicator);
+        refinement_states.back() = *v;
       }
+    for (const Vector &v : refinement_states)
+      sources.push_back(&v);
+    transfer = std::make_unique<parallel::distributed::SolutionTransfer<dim, Vector>>(dof_handler);
+    transfer->prepare_for_coarsening_and_refinement(sources);
+  }
+
+
+  template <int dim>
+  void
+  MaxwellStress<dim>::interpolate_after_refinement()
+  {
+    setup_space(communicator);
+    std::vector<Vector *> targets{&state, &state_1, &state_2};
+    transfer->interpolate(targets);
+    for (Vector *v : targets)
+      constraints.distribute(*v);
+    transfer.reset();
+    refinement_states.clear();
     ghosted       = state;
     explicit_part = ghosted;
   }
@@ -282,6 +325,8 @@ namespace topofem
         }
     rhs.compress(VectorOperation::add);
     explicit_power = Utilities::MPI::sum(power, communicator);
+    state_3        = state_2;
+    state_2        = state_1;
     state_1        = state;
     state          = solve_mass(rhs);
     ghosted       = state;
@@ -291,11 +336,37 @@ namespace topofem
 
 
   template <int dim>
+  double
+  MaxwellStress<dim>::extrapolation_distance(const std::vector<double> &weights) const
+  {
+    Assert(weights.size() <= 3, ExcInternalError());
+    const Vector *past[] = {&state_1, &state_2, &state_3};
+    Vector        difference(state);
+    for (unsigned int j = 0; j < weights.size(); ++j)
+      difference.add(-weights[j], *past[j]);
+    return difference.linfty_norm() * tau / eta_p;
+  }
+
+
+  template <int dim>
+  void
+  MaxwellStress<dim>::undo_step()
+  {
+    state         = state_1;
+    state_1       = state_2;
+    state_2       = state_3;
+    ghosted       = state;
+    explicit_part = ghosted;
+    b             = 0;
+  }
+
+
+  template <int dim>
   std::unique_ptr<SerializedVectors<dim, typename MaxwellStress<dim>::Vector>>
   MaxwellStress<dim>::prepare_checkpoint() const
   {
     auto vectors = std::make_unique<SerializedVectors<dim, Vector>>(dof_handler);
-    vectors->prepare({&state, &state_1}, [&] { return Vector(owned, relevant, communicator); });
+    vectors->prepare({&state, &state_1, &state_2}, [&] { return Vector(owned, relevant, communicator); });
     return vectors;
   }
 
@@ -304,8 +375,8 @@ namespace topofem
   void
   MaxwellStress<dim>::load_checkpoint(const MPI_Comm comm)
   {
-    setup(comm);
-    SerializedVectors<dim, Vector>(dof_handler).load({&state, &state_1});
+    setup_space(comm);
+    SerializedVectors<dim, Vector>(dof_handler).load({&state, &state_1, &state_2});
     // As after complete_step.
     ghosted       = state;
     explicit_part = ghosted;

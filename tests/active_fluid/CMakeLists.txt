@@ -300,6 +300,15 @@ add_test(NAME active_fluid_gel_restart_mpi2
 set_tests_properties(active_fluid_gel_restart_mpi2 PROPERTIES PROCESSORS 2)
 topofem_add_scene_test(active_fluid_gel_relaxation ${S}/gel_relaxation.prm
   CHECK sh -c "${CHECK_SH} relaxation --tolerance 2e-3 && ${CHECK_SH} elastic-energy --tolerance 4e-3 && ${CHECK_SH} energy-balance --max 1e-3 --skip 0.15")
+# The adaptive step: the gel's conformation joins the error estimate (at rest it alone
+# controls the step), the error falls as tol^(2/3) (by 4 for 8 times the tolerance;
+# asserted 3), and the A1 gel rate holds (0.5%).
+topofem_add_scene_test(active_fluid_gel_relaxation_adaptive ${S}/gel_relaxation_adaptive.prm
+  CHECK ${CHECK} relaxation --tolerance 2e-3)
+topofem_add_scene_test(active_fluid_gel_relaxation_adaptive_fine ${S}/gel_relaxation_adaptive_fine.prm
+  CHECK sh -c "${CHECK_SH} relaxation --tolerance 5e-4 && ${CHECK_SH} relaxation-order ${B}/active_fluid_gel_relaxation_adaptive --min 3")
+set_tests_properties(active_fluid_gel_relaxation_adaptive_fine PROPERTIES DEPENDS active_fluid_gel_relaxation_adaptive)
+topofem_add_scene_test(active_fluid_gel_a1_bend_adaptive ${S}/gel_a1_bend_adaptive.prm CHECK ${GEL_RATE})
 
 # Checkpoint/restart: 16 steps at once and 8 + 8 with a restart give identical
 # statistics and final state; changed parameters and a missing checkpoint refused.

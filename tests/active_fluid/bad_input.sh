@@ -41,10 +41,8 @@ expect bdf3_unstable_split 2 "" "    set Integrator = IMEX BDF3\n    set Backflo
   "'Flow coupling = implicit'"
 expect implicit_coupling_explicit 2 "" "    set Integrator = explicit ABM2\n    set Flow coupling = implicit" \
   "implicit_coupling_explicit.prm:10" "entry 'Active fluid/Time stepping/Flow coupling'" "belongs to the IMEX integrators"
-# A viscoelastic gel (Physics/Polymer viscosity > 0) takes fixed IMEX BDF2 steps on a fixed mesh.
+# A viscoelastic gel (Physics/Polymer viscosity > 0) takes IMEX BDF2 steps on a fixed mesh.
 gel="  end\n  subsection Physics\n    set Polymer viscosity = 1\n  end\n  subsection Initial polarity"
-expect gel_adaptive_step 2 "$gel" "" \
-  "entry 'Active fluid/Time stepping/Fixed time step'" "the adaptive step is not supported with a Maxwell stress"
 expect gel_abm2 2 "$gel" "    set Fixed time step = true\n    set Integrator = explicit ABM2" \
   "gel_abm2.prm:14" "entry 'Active fluid/Time stepping/Integrator'" "'explicit ABM2' is not supported with a Maxwell stress" "use 'IMEX BDF2'"
 expect gel_stress_without_polymer 2 "  end\n  subsection Physics\n    set Initial polymer stress = 1; 0; 0\n  end\n  subsection Initial polarity" "" \

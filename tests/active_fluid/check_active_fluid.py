@@ -18,6 +18,9 @@ so a scene's parameters can change without touching the check.
   elastic-energy --tolerance r
                             the same gel: its stored elastic energy and relaxation dissipation
                             against their closed forms (tests/maxwell_checks.py)
+  relaxation-order OTHER_RUN --min q
+                            the largest relaxation error of OTHER_RUN (a larger step, or a looser
+                            tolerance) over this run's is at least q
   viscous-limit OTHER_RUN --min a --max b [--skip s]
                             tau -> 0 of a gel's growth rate: the distance of the measured rate from
                             the viscous fluid's (eta + eta_p) of OTHER_RUN (larger tau) over this
@@ -302,12 +305,20 @@ def main():
         print(f"largest energy-balance residual over {len(kept)} steps (t >= {a.skip * s['Time'][-1]:g}): "
               f"{worst:.3g} (allowed {a.max})")
         ok = worst <= a.max
-    elif a.check in ("relaxation", "elastic-energy"):
+    elif a.check in ("relaxation", "relaxation-order", "elastic-energy"):
         s = read_statistics(os.path.join(a.run, "statistics"))
         if a.check == "relaxation":
             error = relaxation_error(s, P["eta_p"], P["tau"], P["initial polymer stress"])
             print(f"largest relative deviation from Sigma(0) exp(-t/tau): {error:.3e} (allowed {a.tolerance})")
             ok = error <= a.tolerance
+        elif a.check == "relaxation-order":
+            Q = parameters(a.other)
+            error = relaxation_error(s, P["eta_p"], P["tau"], P["initial polymer stress"])
+            coarse = relaxation_error(read_statistics(os.path.join(a.other, "statistics")), Q["eta_p"], Q["tau"],
+                                      Q["initial polymer stress"])
+            print(f"relaxation error {coarse:.3e} ({a.other}) -> {error:.3e}: falls by {coarse / error:.3f} "
+                  f"(allowed >= {a.min})")
+            ok = coarse / error >= a.min
         else:
             raw = json.load(open(os.path.join(a.run, "parameters.json")))["Mesh"]["Box"]
             volume = float(np.prod([float(u) - float(l) for u, l in zip(raw["Upper corner"]["value"].split(","),

@@ -70,6 +70,14 @@ topofem_add_scene_test(active_nematic_maxwell_relaxation ${S}/maxwell_relaxation
 topofem_add_scene_test(active_nematic_maxwell_relaxation_fine ${S}/maxwell_relaxation_fine.prm
   CHECK sh -c "${CHECK_SH} relaxation-order ${B}/active_nematic_maxwell_relaxation --min 3.5 && ${CHECK_SH} second-order ${B}/active_nematic_maxwell_relaxation --min 3.5 --skip 0.3")
 set_tests_properties(active_nematic_maxwell_relaxation_fine PROPERTIES DEPENDS active_nematic_maxwell_relaxation)
+# The adaptive step: the gel's conformation joins the error estimate (at rest it alone
+# controls the step), and the error falls as tol^(2/3) (by 4 for 8 times the tolerance;
+# asserted 3).
+topofem_add_scene_test(active_nematic_maxwell_relaxation_adaptive ${S}/maxwell_relaxation_adaptive.prm
+  CHECK ${CHECK} relaxation --tolerance 2e-3)
+topofem_add_scene_test(active_nematic_maxwell_relaxation_adaptive_fine ${S}/maxwell_relaxation_adaptive_fine.prm
+  CHECK sh -c "${CHECK_SH} relaxation --tolerance 5e-4 && ${CHECK_SH} relaxation-order ${B}/active_nematic_maxwell_relaxation_adaptive --min 3")
+set_tests_properties(active_nematic_maxwell_relaxation_adaptive_fine PROPERTIES DEPENDS active_nematic_maxwell_relaxation_adaptive)
 foreach(case w0.5 w1 w2)
   topofem_add_scene_test(active_nematic_maxwell_shear_${case} ${S}/maxwell_shear_${case}.prm
     CHECK ${CHECK} moduli --tolerance 0.005)
@@ -92,6 +100,9 @@ topofem_add_scene_test(active_nematic_viscoelastic_channel_growth ${S}/viscoelas
 topofem_add_scene_test(active_nematic_viscoelastic_channel_growth_dt0.01 ${S}/viscoelastic_channel_growth_dt0.01.prm
   CHECK ${CHECK} second-order ${B}/active_nematic_viscoelastic_channel_growth --min 3.5 --skip 0.5)
 set_tests_properties(active_nematic_viscoelastic_channel_growth_dt0.01 PROPERTIES DEPENDS active_nematic_viscoelastic_channel_growth)
+# The same with the adaptive step (Q and the conformation in the error estimate): the rate holds (0.5%).
+topofem_add_scene_test(active_nematic_viscoelastic_channel_growth_adaptive ${S}/viscoelastic_channel_growth_adaptive.prm
+  CHECK ${CHECK} growth-rate --tolerance 0.005 --skip 0.5)
 # Adaptive mesh: the cores reach the finest level (that of pair_dry_d4) and the
 # pair annihilates within 5% of the uniform mesh's time.
 topofem_add_scene_test(active_nematic_pair_dry_d4_adaptive ${S}/pair_dry_d4_adaptive.prm
@@ -103,6 +114,17 @@ set_tests_properties(active_nematic_pair_flow_d4_adaptive PROPERTIES DEPENDS act
 topofem_add_scene_test(active_nematic_pair_flow_d4_adaptive_mpi2 ${S}/pair_flow_d4_adaptive.prm NPROC 2
   CHECK ${CHECK} same-as ${B}/active_nematic_pair_flow_d4_adaptive --max 1e-8)
 set_tests_properties(active_nematic_pair_flow_d4_adaptive_mpi2 PROPERTIES DEPENDS active_nematic_pair_flow_d4_adaptive)
+# The same in a viscoelastic gel (passive: F + F_p never increases): its stresses and flows
+# move with Q to each new mesh; the pair annihilates within 5% of the uniform gel's time, the
+# power identity holds, and 2 processes give the same run.
+topofem_add_scene_test(active_nematic_pair_gel_d4 ${S}/pair_gel_d4.prm
+  CHECK sh -c "${CHECK_SH} power-identity --max 1e-7 && ${CHECK_SH} monotone-energy")
+topofem_add_scene_test(active_nematic_pair_gel_d4_adaptive ${S}/pair_gel_d4_adaptive.prm
+  CHECK sh -c "${CHECK_SH} adaptive-annihilation ${B}/active_nematic_pair_gel_d4 --tolerance 0.05 --level 5 && ${CHECK_SH} power-identity --max 1e-7")
+set_tests_properties(active_nematic_pair_gel_d4_adaptive PROPERTIES DEPENDS active_nematic_pair_gel_d4)
+topofem_add_scene_test(active_nematic_pair_gel_d4_adaptive_mpi2 ${S}/pair_gel_d4_adaptive.prm NPROC 2
+  CHECK ${CHECK} same-as ${B}/active_nematic_pair_gel_d4_adaptive --max 1e-8)
+set_tests_properties(active_nematic_pair_gel_d4_adaptive_mpi2 PROPERTIES PROCESSORS 2 DEPENDS active_nematic_pair_gel_d4_adaptive)
 # The second elastic constant: the channel threshold with L = L1 + L2/2.
 topofem_add_scene_test(active_nematic_channel_l2_below ${S}/channel_l2_below.prm CHECK ${CHECK} decays)
 topofem_add_scene_test(active_nematic_channel_l2_above ${S}/channel_l2_above.prm
@@ -121,18 +143,24 @@ set_tests_properties(active_nematic_restart_mpi2 PROPERTIES PROCESSORS 2)
 # Checkpoint/restart of a viscoelastic gel (a pair with a Maxwell stress): 16
 # steps at once and 8 + 8 bit for bit (statistics, defects.csv, frames with
 # Sigma), also on 2 processes; changed tau, eta_p or degree refused; a run
-# stopped by 'Stop at defect count' and resumed takes no step. Killed by SIGKILL
+# stopped by 'Stop at defect count' and resumed takes no step; with the adaptive
+# step (which reads Sigma^(n-2)) and on an adaptive mesh (the checkpoint owes an
+# adaptation) also bit for bit. Killed by SIGKILL
 # repeatedly and resumed (Resume = auto): the same statistics as text.
 add_test(NAME active_nematic_gel_restart COMMAND ${S}/gel_restart.sh $<TARGET_FILE:topofem> ${B}/gel_restart ${S})
 add_test(NAME active_nematic_gel_restart_mpi2
          COMMAND ${S}/gel_restart.sh $<TARGET_FILE:topofem> ${B}/gel_restart_mpi2 ${S} mpirun --allow-run-as-root --oversubscribe -np 2)
 set_tests_properties(active_nematic_gel_restart_mpi2 PROPERTIES PROCESSORS 2)
+add_test(NAME active_nematic_gel_restart_adaptive
+         COMMAND env GEL_RESTART_SCENE=gel_restart_adaptive.prm ${S}/gel_restart.sh $<TARGET_FILE:topofem> ${B}/gel_restart_adaptive ${S})
+add_test(NAME active_nematic_gel_restart_adaptive_mesh
+         COMMAND env GEL_RESTART_SCENE=gel_restart_adaptive_mesh.prm ${S}/gel_restart.sh $<TARGET_FILE:topofem> ${B}/gel_restart_adaptive_mesh ${S})
 add_test(NAME active_nematic_gel_sigkill_resume COMMAND ${S}/gel_sigkill_resume.sh $<TARGET_FILE:topofem> ${B}/gel_sigkill_resume ${S})
 
 # 3D disclination lines (Z2 holonomy of the director around each cell face): two straight
 # lines of opposite charge, a tilted line (9 z levels and the 3 planes x = 3/8, 1/2, 5/8 it
 # crosses between x = 0.3 and 0.65: 12 piercings), and a twisted field without lines.
-set(DISCLINATIONS ${TOPOFEM_PYTHON} ${S}/check_disclinations.py .)
+set(DISCLINATIONS ${TOPOFEM_PYTHON} ${S}/check_disclinations.py . --within 0.15)
 topofem_add_scene_test(active_nematic_disclinations_3d ${S}/disclinations_3d.prm
   CHECK ${DISCLINATIONS} --cells 8 --line 0.3 0.53 0 --line 0.7 0.53 0 --exact-count 18 --lines 2)
 topofem_add_scene_test(active_nematic_disclinations_3d_tilted ${S}/disclinations_3d_tilted.prm
@@ -145,7 +173,9 @@ topofem_add_scene_test(active_nematic_disclinations_3d_periodic_mpi2 ${S}/discli
   CHECK ${DISCLINATIONS} --cells 8 --line 0.3 0.53 0 --line 0.7 0.53 0 --exact-count 16 --lines 2 --periodic-z)
 set_tests_properties(active_nematic_disclinations_3d_periodic_mpi2 PROPERTIES PROCESSORS 2)
 # A disclination loop shrinking under its line tension (R^2 linear in t at 2 L1 Gamma c, c in
-# [1, 2]; 44 piercings at first from the geometry), also on 2 processes (the same lines).
+# [1, 2]; 44 piercings at first from the geometry), its local normal velocities radial, uniform
+# around the loop and integrating to the change of R, also on 2 processes (the same lines and
+# segments).
 set(RING ${TOPOFEM_PYTHON} ${S}/check_disclination_ring.py . --piercings 44 --r0 3 --c-min 1 --c-max 2)
 topofem_add_scene_test(active_nematic_disclination_ring ${S}/disclination_ring.prm CHECK ${RING})
 topofem_add_scene_test(active_nematic_disclination_ring_mpi2 ${S}/disclination_ring.prm NPROC 2

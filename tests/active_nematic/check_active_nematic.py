@@ -15,7 +15,8 @@ Every theoretical number is computed here from the run's own parameters.json.
                               against zeta_c = L q^2 (2 eta Gamma + a^2)/a, 1%
   energy-balance --max r [--skip t]
                               the per-step energy residual (from time t on)
-  monotone-energy             F never increases (passive runs)
+  monotone-energy             F (a gel: F + F_p, its stored Maxwell energy) never increases
+                              (passive runs)
   power-identity --max r      int H : (-(v.grad)Q + S(grad v, Q)) = viscous dissipation - active power
                               at every state (the momentum equation tested with v_h), relative
   second-order OTHER_RUN --min q [--skip t]
@@ -45,8 +46,8 @@ Every theoretical number is computed here from the run's own parameters.json.
                               G = eta_p/tau, and its relaxation dissipation against
                               G/(2 tau) tr(C + C^-1 - 2I) x volume, relative to the initial values
   relaxation-order OTHER_RUN --min q
-                              the largest relaxation error of OTHER_RUN (twice the step) over this
-                              run's is at least q
+                              the largest relaxation error of OTHER_RUN (a larger step, or a looser
+                              tolerance) over this run's is at least q
   moduli --tolerance r        oscillatory shear (top plate velocity sin(w t)): G' and G'' from the
                               mean shear stress fitted over the last two periods (a sin + b cos,
                               against the fitted mean shear rate) against the Maxwell moduli with
@@ -236,9 +237,12 @@ def main():
         worst = float(np.max(s["Power identity residual"]))
         report(f"largest power-identity residual {worst:.3e} <= {a.max}", worst <= a.max)
     elif a.check == "monotone-energy":
-        F = s["Free energy"]
+        gel = "Polymer elastic energy" in s
+        F = s["Free energy"] + (s["Polymer elastic energy"] if gel else 0)
         rise = float(np.max(np.diff(F))) if len(F) > 1 else 0
-        report(f"largest rise of F between steps {rise:.3e} <= 1e-12 |F|", rise <= 1e-12 * max(abs(F).max(), 1))
+        name = "F + F_p" if gel else "F"
+        report(f"largest rise of {name} between steps {rise:.3e} <= 1e-12 |{name}|",
+               rise <= 1e-12 * max(abs(F).max(), 1))
     elif a.check == "second-order":
         coarse = read_statistics(os.path.join(a.others[0], "statistics"))
         worst = [float(np.max(x["Energy balance residual"][x["Time"] >= a.skip])) for x in (coarse, s)]
@@ -305,7 +309,7 @@ def main():
                    error <= a.tolerance)
         else:
             coarse = run_error(a.others[0], parameters(a.others[0]))
-            report(f"relaxation error {coarse:.3e} -> {error:.3e} when dt halves: falls by {coarse / error:.3f} "
+            report(f"relaxation error {coarse:.3e} ({a.others[0]}) -> {error:.3e}: falls by {coarse / error:.3f} "
                    f"(>= {a.min})", coarse / error >= a.min)
     elif a.check == "elastic-energy":
         deviations = elastic_energy_deviations(s, P["eta_p"], P["tau"], P["initial polymer stress"],

@@ -11,7 +11,13 @@ line-tension estimate.
 - R^2 falls linearly: fitted over R in [0.45 R0, 0.95 R0], the slope is -2 L1 Gamma c with c in
   [A, B] (R dR/dt = -L1 Gamma (1 + 1/ln(R/a))), and the fit's residuals are below 5% of R0^2;
 - the reported radius rate is the difference quotient of the radii (matched lines);
-- with --same-as OTHER_RUN: every row of disclination_lines.csv equals OTHER_RUN's to 1e-8.
+- the local normal velocities of the segments (disclination_segments.csv) over the same window:
+  their radial parts integrate to the change of R (5%: a shrinking loop moves inward
+  everywhere at dR/dt), they are uniform around the loop (the spread of the radial part below
+  15% of its mean at the median detection), and their z parts equal the centroid's velocity
+  (to 1% of the largest speed);
+- with --same-as OTHER_RUN: every row of disclination_lines.csv and disclination_segments.csv
+  equals OTHER_RUN's to 1e-8.
 """
 import argparse
 import csv
@@ -67,6 +73,39 @@ if not a.c_min <= c <= a.c_max:
     failures.append(f"c = {c:.4f} outside [{a.c_min}, {a.c_max}]")
 if misfit > 0.05 * a.r0 ** 2:
     failures.append(f"R^2 is not linear in t: misfit {misfit:.3g} > {0.05 * a.r0 ** 2:.3g}")
+# Local normal velocities, per detection in the window.
+segments = list(csv.DictReader(open(f"{a.run}/disclination_segments.csv")))
+by_step = {}
+for r in segments:
+    by_step.setdefault(r["step"], []).append(r)
+radial_means, spreads, z_misfit, speeds = [], [], 0.0, 0.0
+steps = [r["step"] for r in rows]
+for k in np.nonzero(window)[0]:
+    if k == 0:
+        continue
+    S = by_step.get(steps[k], [])
+    x = np.array([[float(r[c]) for c in "xyz"] for r in S])
+    v = np.array([[float(r["v" + c]) for c in "xyz"] for r in S])
+    centre = np.array([float(rows[k][c]) for c in "xyz"])
+    rho = x[:, :2] - centre[:2]
+    radial = np.sum(v[:, :2] * rho, axis=1) / np.linalg.norm(rho, axis=1)
+    radial_means.append(radial.mean())
+    spreads.append(radial.std() / abs(radial.mean()))
+    z_misfit = max(z_misfit, float(np.max(np.abs(v[:, 2] - float(rows[k]["vz"])))))
+    speeds = max(speeds, float(np.max(np.linalg.norm(v, axis=1))))
+kept = [k for k in np.nonzero(window)[0] if k > 0]
+integrated = float(np.sum(np.array(radial_means) * (t[kept] - t[np.array(kept) - 1])))
+change = float(R[kept[-1]] - R[kept[0] - 1])
+spread = float(np.median(spreads))
+print(f"local normal velocities over {len(kept)} detections: radial parts integrate to {integrated:.4g} against "
+      f"the change of R {change:.4g}; median spread {spread:.3f} of the mean; z parts within {z_misfit:.3g} of "
+      f"the centroid's (largest speed {speeds:.3g})")
+if abs(integrated - change) > 0.05 * abs(change):
+    failures.append(f"the radial velocities integrate to {integrated:.4g}, R changed by {change:.4g}")
+if spread > 0.15:
+    failures.append(f"the radial velocity varies around the loop by {spread:.3f} of its mean")
+if z_misfit > 0.01 * speeds:
+    failures.append(f"the z velocities differ from the centroid's by {z_misfit:.3g}")
 if a.same_as:
     other = list(csv.DictReader(open(f"{a.same_as}/disclination_lines.csv")))
     if len(other) != len(rows) or any(x["step"] != y["step"] or x["piercings"] != y["piercings"]
@@ -78,6 +117,16 @@ if a.same_as:
         print(f"largest difference from {a.same_as}: {worst:.3g}")
         if worst > 1e-8:
             failures.append(f"differs from {a.same_as} by {worst:.3g} > 1e-8")
+    other = list(csv.DictReader(open(f"{a.same_as}/disclination_segments.csv")))
+    if len(other) != len(segments) or any(x["step"] != y["step"] or x["line"] != y["line"]
+                                          for x, y in zip(segments, other)):
+        failures.append(f"{len(segments)} segment rows against {len(other)} of {a.same_as}")
+    else:
+        worst = max(abs(float(x[k]) - float(y[k])) for x, y in zip(segments, other)
+                    for k in ["x", "y", "z", "vx", "vy", "vz"])
+        print(f"segments: largest difference from {a.same_as}: {worst:.3g}")
+        if worst > 1e-8:
+            failures.append(f"the segments differ from {a.same_as} by {worst:.3g} > 1e-8")
 for f in failures:
     print("FAIL", f)
 sys.exit(1 if failures else 0)

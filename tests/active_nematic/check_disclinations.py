@@ -3,9 +3,12 @@
 first recorded step against known straight lines.
 
   check_disclinations.py RUN --cells N [--line X0 Y0 AX] ... [--exact-count M] --lines L [--periodic-z]
+                         [--within F]
 
 Each line runs through (X0 + AX z, Y0, z). On a box of N^3 cells of the unit cube:
-- every piercing (a face centre) lies within h/sqrt(2) of one of the lines (h = 1/N);
+- every piercing lies within F h of one of the lines (h = 1/N; default F = 1/sqrt(2), the
+  farthest a point of a pierced face can be; the piercing point, the degeneracy of Q's largest
+  eigenvalue on the face, comes much closer);
 - each line pierces exactly one z-normal face at every level z = k/N, k = 0..N (with
   --periodic-z, k = 0..N-1: the faces z = 0 and z = 1 are one face, counted on either side);
 - with --exact-count, the number of piercings is M (0 for a field without lines);
@@ -23,6 +26,7 @@ p.add_argument("--line", type=float, nargs=3, action="append", default=[], metav
 p.add_argument("--exact-count", type=int)
 p.add_argument("--lines", type=int, required=True)
 p.add_argument("--periodic-z", action="store_true")
+p.add_argument("--within", type=float, default=1 / math.sqrt(2))
 a = p.parse_args()
 
 rows = list(csv.DictReader(open(f"{a.run}/defects.csv")))
@@ -47,10 +51,12 @@ def distance(point, line):
     return math.sqrt(max(sum(ri * ri for ri in r) - along * along, 0.0))
 
 
+largest = 0.0
 for pt in points:
     nearest = min((distance(pt, line) for line in a.line), default=math.inf)
-    if nearest > h / math.sqrt(2) * (1 + 1e-9):
-        failures.append(f"piercing at {pt} is {nearest:.4g} from every line (allowed {h / math.sqrt(2):.4g})")
+    largest = max(largest, nearest)
+    if nearest > a.within * h * (1 + 1e-9):
+        failures.append(f"piercing at {pt} is {nearest:.4g} from every line (allowed {a.within * h:.4g})")
 for line in a.line:
     for k in range(a.cells if a.periodic_z else a.cells + 1):
         z = k * h
@@ -62,7 +68,8 @@ if int(float(stats[0]["Disclination lines"])) != a.lines:
 if a.exact_count is not None and len(points) != a.exact_count:
     failures.append(f"{len(points)} piercings, {a.exact_count} expected")
 print(f"{len(points)} piercings in {stats[0]['Disclination lines']} connected lines at step {first}; "
-      f"lines {a.line}; h = {h:g}")
+      f"lines {a.line}; h = {h:g}; largest distance of a piercing from its line "
+      f"{largest if points else 0:.3g} = {(largest if points else 0) / h:.3g} h")
 for f in failures:
     print("FAIL", f)
 sys.exit(1 if failures else 0)

@@ -13,12 +13,15 @@
 # restart with a changed Maxwell parameter or element degree is refused naming
 # the entry; and a run stopped by 'Stop at defect count' (here: the
 # annihilation) resumed with a later end takes no further step.
+# GEL_RESTART_SCENE=FILE (in this directory) runs the bit-for-bit comparison alone on that
+# scene (gel_restart_adaptive.prm: the adaptive step, whose error estimate reads Sigma^(n-2)).
 # Usage: gel_restart.sh TOPOFEM WORK_DIRECTORY SOURCE_DIRECTORY [MPIRUN...]
 source "$(dirname "$0")/../restart_runs.sh"
 restart_setup "$@"
 shift 3
+scene_file="${GEL_RESTART_SCENE:-gel_restart.prm}"
 scene() { # NAME OUTPUT STEPS [extra lines]
-  printf 'include %s/gel_restart.prm\nset Output directory = %s\nsubsection Active nematic\n  subsection Time stepping\n    set Maximum steps = %s\n  end\n%b\nend\n' \
+  printf 'include %s/'"$scene_file"'\nset Output directory = %s\nsubsection Active nematic\n  subsection Time stepping\n    set Maximum steps = %s\n  end\n%b\nend\n' \
     "$here" "$2" "$3" "${4:-}" > "$1.prm"
 }
 resume='  subsection Checkpoint\n    set Resume = true\n  end'
@@ -45,6 +48,7 @@ frames_equal() { # A B: the .pvd and every file under solution/ and defects/
 frames_equal out_full out_restart
 grep -q "polymer_stress_xy" out_full/solution/solution_00000.0.vtu || grep -q "polymer_stress_xy" out_full/solution/solution_00000.pvtu \
   || { echo "FAIL: the frames lack the polymer stress"; failures=$((failures + 1)); }
+[ -n "${GEL_RESTART_SCENE:-}" ] && restart_finish
 
 if [ $# -gt 0 ]; then
   # On processes: the same run as on one (F, energies, stresses to 1e-8; Stokes iterations differ by one;

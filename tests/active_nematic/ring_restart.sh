@@ -1,9 +1,10 @@
 #!/bin/bash
 # Checkpoint/restart of the 3D disclination tracking (disclination_ring.prm, the shrinking loop):
 # 40 steps at once against 20 steps and a restart from the final checkpoint (Resume = true) for
-# 20 more. The checkpoint keeps defects.csv, disclination_lines.csv and the last lines (from
-# which the next detection's velocities and radius rates come): the statistics, both tables
-# and the final checkpoint's scalars must repeat the uninterrupted run.
+# 20 more. The checkpoint keeps defects.csv, disclination_lines.csv, disclination_segments.csv
+# and the last lines and segments (from which the next detection's velocities, radius rates and
+# local normal velocities come): the statistics, the three tables and the final checkpoint's
+# scalars must repeat the uninterrupted run.
 # Usage: ring_restart.sh TOPOFEM WORK_DIRECTORY SOURCE_DIRECTORY
 source "$(dirname "$0")/../restart_runs.sh"
 restart_setup "$@"

@@ -5,8 +5,8 @@
 
 statistics.csv of both: ROWS rows each, every column but the wall time equal as text (10 digits);
 each --varies column takes more than one value (else the test would not test what it is for);
-defects.csv equal as text (12 digits), and disclination_lines.csv (3D) likewise. Exits non-zero on a
-difference.
+defects.csv equal as text (12 digits), and disclination_lines.csv, disclination_segments.csv (3D)
+likewise. Exits non-zero on a difference.
 """
 import argparse
 import csv
@@ -35,10 +35,11 @@ def main():
     assert d[0] == d[1], "defects.csv differs"
     assert len(d[0]) > args.rows, f"defects.csv has {len(d[0])} lines"
     print(f"ok   defects.csv: {len(d[0])} lines identical")
-    if os.path.exists(f"{args.full}/disclination_lines.csv"):
-        lines = [open(f"{x}/disclination_lines.csv").read().splitlines() for x in (args.full, args.restarted)]
-        assert lines[0] == lines[1], "disclination_lines.csv differs"
-        print(f"ok   disclination_lines.csv: {len(lines[0])} lines identical")
+    for table in ("disclination_lines.csv", "disclination_segments.csv"):
+        if os.path.exists(f"{args.full}/{table}"):
+            lines = [open(f"{x}/{table}").read().splitlines() for x in (args.full, args.restarted)]
+            assert lines[0] == lines[1], f"{table} differs"
+            print(f"ok   {table}: {len(lines[0])} lines identical")
 
 
 if __name__ == "__main__":

@@ -12,6 +12,7 @@
 // as tau -> 0 (b -> 1, A -> 0) it is exactly the viscous fluid of viscosity
 // eta + eta_p. At t = 0 (b = 0, A = Sigma(0)) the gel answers with its solvent.
 #include <deal.II/base/function_parser.h>
+#include <deal.II/distributed/solution_transfer.h>
 #include <deal.II/distributed/tria.h>
 #include <deal.II/dofs/dof_handler.h>
 #include <deal.II/fe/fe_system.h>
@@ -72,6 +73,17 @@ namespace topofem
     void
     complete_step(const dealii::DoFHandler<dim> &flow_dofs, const BlockVector &flow);
 
+    // An adaptive step evaluates its new state before accepting it. After
+    // complete_step: the largest nodal distance of Sigma^(n+1) from the
+    // extrapolation sum_j weights[j] Sigma^(n-j) of the past states (at most
+    // three), in units of the modulus G = eta_p/tau, i.e. of the conformation
+    // C - I = Sigma/G, dimensionless like the fields whose error it joins.
+    double
+    extrapolation_distance(const std::vector<double> &weights) const;
+    // A rejected step: back to Sigma^n and its history, as before prepare_step.
+    void
+    undo_step();
+
     struct Moments
     {
       double mean_xy = 0, mean_normal_difference = 0; // <Sigma_xy>, <Sigma_xx - Sigma_yy>
@@ -95,8 +107,15 @@ namespace topofem
     assemble_load(const dealii::DoFHandler<dim> &flow_dofs, const BlockVector &flow, Vector &load,
                   bool previous = false) const;
 
-    // Checkpoints. Between steps the state is Sigma^n and Sigma^(n-1) alone
-    // (A and b are set up again by prepare_step): both are attached to the
+    // Mesh adaptation between steps: Sigma^n, Sigma^(n-1), Sigma^(n-2) are attached to the
+    // triangulation's next refinement, then interpolated onto the new mesh.
+    void
+    prepare_for_refinement();
+    void
+    interpolate_after_refinement();
+
+    // Checkpoints. Between steps the state is Sigma^n, Sigma^(n-1) and Sigma^(n-2)
+    // alone (A and b are set up again by prepare_step): all are attached to the
     // triangulation's next save(); the result must live until then.
     std::unique_ptr<SerializedVectors<dim, Vector>>
     prepare_checkpoint() const;
@@ -114,6 +133,10 @@ namespace topofem
     }
 
   private:
+    // The space, its constraints and mass matrix on the present mesh; the states zero.
+    void
+    setup_space(MPI_Comm communicator);
+
     // M^-1 rhs (rhs is zeroed at constrained rows first).
     Vector
     solve_mass(Vector &rhs) const;
@@ -130,9 +153,13 @@ namespace topofem
     dealii::AffineConstraints<double> constraints, unused;
     dealii::TrilinosWrappers::SparseMatrix                mass;
     std::unique_ptr<dealii::TrilinosWrappers::PreconditionJacobi> mass_preconditioner;
-    Vector state, state_1, ghosted;
+    // Sigma^n, ..., Sigma^(n-3): state_3 only to undo a rejected step.
+    Vector state, state_1, state_2, state_3, ghosted;
     Vector explicit_part; // A (ghosted)
     double b = 0;
     double explicit_power = 0; // int A : grad v of the last complete_step
+    // Between prepare_for_refinement and interpolate_after_refinement.
+    std::unique_ptr<dealii::parallel::distributed::SolutionTransfer<dim, Vector>> transfer;
+    std::vector<Vector>                                                          refinement_states;
   };
 } // namespace topofem
