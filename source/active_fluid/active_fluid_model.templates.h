@@ -282,6 +282,9 @@ namespace topofem
     // IMEX BDF2 or BDF3 (as the history allows).
     double
     attempt_bdf(double dt, Vector &p_new);
+    // The AMG hierarchy of M + factor B (formed afresh) for the implicit solves.
+    void
+    build_implicit_preconditioner(double factor);
     // The first fixed step of IMEX BDF3: 2 BDF1(dt/2, dt/2) - BDF1(dt), whose
     // local error O(dt^3) keeps the scheme third order (BDF1's O(dt^2) on
     // one step would cap it at second order).
@@ -1313,6 +1316,22 @@ namespace topofem
 
 
   template <int dim>
+  void
+  ActiveFluidModel<dim>::build_implicit_preconditioner(const double factor)
+  {
+    implicit_preconditioner_matrix.copy_from(mass);
+    implicit_preconditioner_matrix.add(factor, elastic_operator);
+    implicit_preconditioner = std::make_unique<TrilinosWrappers::PreconditionAMG>();
+    TrilinosWrappers::PreconditionAMG::AdditionalData amg;
+    amg.elliptic              = true;
+    amg.higher_order_elements = prm.polarity_degree > 1;
+    amg.n_cycles              = 1;
+    implicit_preconditioner->initialize(implicit_preconditioner_matrix, amg);
+    preconditioner_factor = factor;
+  }
+
+
+  template <int dim>
   double
   ActiveFluidModel<dim>::attempt_bdf(const double dt, Vector &p_new)
   {
@@ -1350,33 +1369,22 @@ namespace topofem
         mass.vmult(carried, differences);
       }
     const double factor = dt * implicit_scale / a0;
-    // The matrix M + factor B follows every change of dt (in place); its AMG
-    // hierarchy, built on a copy (its Chebyshev smoother holds eigenvalue
-    // bounds of the matrix it was built for), is rebuilt only when factor has
-    // moved by more than 2x: an adaptive dt changes every step, and a slightly
-    // stale preconditioner costs an iteration or so, far less than a new setup.
-    if (implicit_matrix_factor < 0)
+    // The matrix M + factor B follows every change of dt, formed afresh (an
+    // update in place would carry the rounding of every earlier factor, which a
+    // resumed run could not repeat). Its AMG hierarchy, built on a copy (its
+    // Chebyshev smoother holds eigenvalue bounds of the matrix it was built
+    // for), is rebuilt only when factor has moved by more than 2x: an adaptive
+    // dt changes every step, and a slightly stale preconditioner costs an
+    // iteration or so, far less than a new setup. Checkpoints keep the factor
+    // it was built for, so a resumed run iterates with the same one.
+    if (factor != implicit_matrix_factor)
       {
         implicit_matrix.copy_from(mass);
         implicit_matrix.add(factor, elastic_operator);
         implicit_matrix_factor = factor;
       }
-    else if (factor != implicit_matrix_factor)
-      {
-        implicit_matrix.add(factor - implicit_matrix_factor, elastic_operator);
-        implicit_matrix_factor = factor;
-      }
     if (!implicit_preconditioner || factor > 2 * preconditioner_factor || factor < 0.5 * preconditioner_factor)
-      {
-        implicit_preconditioner_matrix.copy_from(implicit_matrix);
-        implicit_preconditioner = std::make_unique<TrilinosWrappers::PreconditionAMG>();
-        TrilinosWrappers::PreconditionAMG::AdditionalData amg;
-        amg.elliptic              = true;
-        amg.higher_order_elements = prm.polarity_degree > 1;
-        amg.n_cycles              = 1;
-        implicit_preconditioner->initialize(implicit_preconditioner_matrix, amg);
-        preconditioner_factor = factor;
-      }
+      build_implicit_preconditioner(factor);
     Vector rhs(carried);
     rhs.add(dt / a0, current.assembled);
     rhs.add(dt * (b[0] - 1) / a0, *remainders[1]);
@@ -1798,6 +1806,7 @@ namespace topofem
               << d.source_power << ' ' << d.stokes_iterations << ' ' << d.wall_friction_dissipation;
           if (prm.time.order() == 3)
             out << ' ' << dt_3;
+          out << ' ' << (implicit_preconditioner ? preconditioner_factor : -1.);
           out << '\n';
         });
         write_file_atomically(directory / "statistics.txt", [&](std::ostream &out) { context.statistics().save(out); });
@@ -1821,6 +1830,8 @@ namespace topofem
       d.wall_friction_dissipation;
     if (prm.time.order() == 3)
       in >> dt_3;
+    double saved_preconditioner_factor = -1;
+    in >> saved_preconditioner_factor;
     if (!in)
       throw std::runtime_error("the checkpoint " + directory.string() + " is unreadable (state.txt)");
 
@@ -1878,6 +1889,8 @@ namespace topofem
         increment_constraints.condense(ghosted, *x);
       }
     stokes_matrix_current = false;
+    if (saved_preconditioner_factor > 0) // the hierarchy the uninterrupted run iterates with
+      build_implicit_preconditioner(saved_preconditioner_factor);
 
     std::ifstream statistics(directory / "statistics.txt"), output(directory / "output.txt");
     context.statistics().restore(statistics);

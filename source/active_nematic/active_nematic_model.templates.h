@@ -253,6 +253,15 @@ namespace topofem
     // Triangulation with q^n, q^(n-1), q^(n-2) and the flows (v^n; gels: v^n,
     // v^(n-1), Sigma^n, Sigma^(n-1)), the scalars (17 digits), the defect
     // tracker, the statistics table and the output index, into
+    // Flags (by active cell index) of the owned cells holding a defect core (3D: a line); q ghosted.
+    std::vector<bool>
+    defect_core_cells(const Vector &q) const
+    {
+      if constexpr (dim == 2)
+        return nematic_defect_cells(*dof_handler, q);
+      else
+        return disclination_cells(*dof_handler, q);
+    }
     // 3D: disclination_lines.csv and disclination_segments.csv so far, into `directory`.
     static void
     write_line_tables(const std::filesystem::path &directory, const RunState &run);
@@ -916,9 +925,8 @@ namespace topofem
                                        indicators);
     parallel::distributed::GridRefinement::refine_and_coarsen_fixed_number(
       *triangulation, indicators, refinement.refine_fraction, refinement.coarsen_fraction);
-    if constexpr (dim == 2)
-      if (refinement.at_defects) // defect cores and their face neighbours: refined, never coarsened
-        refine_marked_cells_and_neighbours(*triangulation, nematic_defect_cells(*dof_handler, ghosted[0]));
+    if (refinement.at_defects) // defect cores (3D: lines) and their face neighbours: refined, never coarsened
+      refine_marked_cells_and_neighbours(*triangulation, defect_core_cells(ghosted[0]));
     clamp_refinement_flags(*triangulation, refinement.minimum_level, refinement.maximum_level);
     parallel::distributed::SolutionTransfer<dim, Vector> transfer(*dof_handler);
     std::vector<const Vector *>                          old_states;
@@ -1442,10 +1450,9 @@ namespace topofem
       if (prm.refinement.every > 0)
         {
           stats.add("Cells", double(triangulation->n_global_active_cells()));
-          if constexpr (dim == 2)
-            if (prm.refinement.at_defects)
+          if (prm.refinement.at_defects)
               {
-                const std::vector<bool> cores = nematic_defect_cells(*dof_handler, order_ghosted);
+                const std::vector<bool> cores = defect_core_cells(order_ghosted);
                 int                     level = std::numeric_limits<int>::max();
                 for (const auto &cell : triangulation->active_cell_iterators())
                   if (cell->is_locally_owned() && cores[cell->active_cell_index()])

@@ -193,6 +193,24 @@ namespace topofem
     };
   } // namespace
 
+  std::vector<bool>
+  disclination_cells(const DoFHandler<3> &dof_handler, const TrilinosWrappers::MPI::Vector &q)
+  {
+    std::vector<bool>                    marked(dof_handler.get_triangulation().n_active_cells(), false);
+    std::vector<types::global_dof_index> dofs(dof_handler.get_fe().n_dofs_per_cell());
+    for (const auto &cell : dof_handler.active_cell_iterators())
+      if (cell->is_locally_owned())
+        {
+          cell->get_dof_indices(dofs);
+          const auto directors = vertex_directors(cell->get_fe(), dofs, q);
+          for (const unsigned int f : cell->face_indices())
+            if (pierced(directors, f))
+              marked[cell->active_cell_index()] = true;
+        }
+    return marked;
+  }
+
+
   Disclinations
   find_disclinations(const DoFHandler<3> &dof_handler, const TrilinosWrappers::MPI::Vector &q,
                      const MPI_Comm communicator)

@@ -121,7 +121,7 @@ namespace topofem
                       "and the initial and anchored orders; or a number >= 0.");
     prm.leave_subsection();
 
-    declare_field_refinement(prm, "Q", "the director turns by +-pi or +-2 pi; 2D only");
+    declare_field_refinement(prm, "Q", "the director turns by +-pi or +-2 pi; 3D: a cell with a face that a disclination line pierces");
     CheckpointParameters::declare_parameters(prm, active_nematic_restart_may_change);
     StokesSolverParameters::declare_parameters(prm);
     FieldOutput<2>::declare_parameters(prm, active_nematic_fields, "Q, order, director");
@@ -410,8 +410,6 @@ namespace topofem
     prm.leave_subsection();
 
     refinement = parse_field_refinement(prm, section);
-    if (refinement.at_defects && dim == 3)
-      throw InputError(section + "Mesh refinement/Refine at defects", "is available in 2D only");
 
     prm.enter_subsection("Output");
     output_interval = prm.get_double("Interval");

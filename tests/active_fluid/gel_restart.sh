@@ -1,16 +1,13 @@
 #!/bin/bash
 # Checkpoint/restart of the viscoelastic polar gel (gel_restart.prm): 40 steps at once against
 # 20 steps and a restart from the final checkpoint (Resume = true) for 20 more. The checkpoint
-# holds p and the integrator's history, Sigma^n, Sigma^(n-1) and the flows v^n, v^(n-1), from
-# which the resumed run rebuilds the Maxwell loads of both states (exactly: their norms agree to
-# 17 digits). The resumed run repeats the uninterrupted one to round-off, not bit for bit: this
-# periodic A1 scene differs from the first step after a resume by about 1e-16 of the state also
-# without the gel (the energy-balance residual in its 7th digit; cause not found; TopoSPAM's
-# periodic scene in restart.sh is bit for bit). So: the same steps, step sizes and Stokes
-# iterations, every other column within 1e-9 relative but the three that are differences of
-# nearly equal terms or round-off noise (the energy residual, the tangent projection power, the
-# mean polymer shear stress, zero by symmetry). A restart with a changed relaxation time is
-# refused naming the entry.
+# holds p and the integrator's history, Sigma^n, Sigma^(n-1), Sigma^(n-2), the flows v^n,
+# v^(n-1) (from which the resumed run rebuilds the Maxwell loads of both states) and the factor
+# the implicit solves' AMG hierarchy was built for (it is rebuilt only when dt moves by 2x, so
+# the uninterrupted run still iterates with the first step's: a resumed run built for its own
+# step had differed by 1e-16 of the state). So the resumed run repeats the uninterrupted one bit
+# for bit: every column but the wall time equal as text, and the final checkpoint's scalars. A
+# restart with a changed relaxation time is refused naming the entry.
 # Usage: gel_restart.sh TOPOFEM WORK_DIRECTORY SOURCE_DIRECTORY [MPIRUN...]
 source "$(dirname "$0")/../restart_runs.sh"
 restart_setup "$@"
@@ -24,9 +21,9 @@ scene full out_full 40
 scene half out_restart 20
 scene resume out_restart 40 "$resume"
 run_full_half_resume
-/usr/bin/python3 "$here/../resume_check.py" out_full out_restart --rows 41 --pvd '' --exact "Step,dt,Stokes iterations" \
-  --ignore "Wall time,Energy balance residual,Tangent projection power,Mean polymer stress xy" --rtol 1e-9 \
+/usr/bin/python3 "$here/../resume_check.py" out_full out_restart --rows 41 --pvd '' --ignore "Wall time" --rtol 0 \
   || failures=$((failures + 1))
+restart_same_scalars out_full out_restart 11
 grep -q "Polymer elastic energy" out_restart/statistics.csv || { echo "FAIL: no polymer energy"; failures=$((failures + 1)); }
 if [ $# -eq 0 ]; then
   scene changed out_restart 60 '  subsection Physics\n    set Relaxation time = 0.3\n  end\n  subsection Checkpoint\n    set Resume = true\n  end'

@@ -181,5 +181,13 @@ topofem_add_scene_test(active_nematic_disclination_ring ${S}/disclination_ring.p
 topofem_add_scene_test(active_nematic_disclination_ring_mpi2 ${S}/disclination_ring.prm NPROC 2
   CHECK ${RING} --same-as ${B}/active_nematic_disclination_ring)
 set_tests_properties(active_nematic_disclination_ring_mpi2 PROPERTIES PROCESSORS 2 DEPENDS active_nematic_disclination_ring)
+# On an adaptive mesh (cells of side 1, the line's cells and their neighbours refined to 1/2):
+# 20 piercings on the first mesh, the line's cells at the finest level after the first
+# adaptation, the same line-tension law, and the collapse within 10% of the uniform mesh's time
+# (the coarse far field stores less elastic energy).
+topofem_add_scene_test(active_nematic_disclination_ring_adaptive ${S}/disclination_ring_adaptive.prm
+  CHECK ${TOPOFEM_PYTHON} ${S}/check_disclination_ring.py . --piercings 20 --r0 3 --c-min 1 --c-max 2 --finest-level 1
+        --collapse-like ${B}/active_nematic_disclination_ring --tolerance 0.1 --z-tolerance 0.1)
+set_tests_properties(active_nematic_disclination_ring_adaptive PROPERTIES DEPENDS active_nematic_disclination_ring)
 add_test(NAME active_nematic_disclination_ring_restart
          COMMAND ${S}/ring_restart.sh $<TARGET_FILE:topofem> ${B}/ring_restart ${S})

@@ -15,9 +15,14 @@ line-tension estimate.
   their radial parts integrate to the change of R (5%: a shrinking loop moves inward
   everywhere at dR/dt), they are uniform around the loop (the spread of the radial part below
   15% of its mean at the median detection), and their z parts equal the centroid's velocity
-  (to 1% of the largest speed);
+  (to --z-tolerance, default 1%, of the largest speed: the drift along z is the discretisation's,
+  as the loop's field is not symmetric in z - 1/4, and varies around the loop on a non-uniform mesh);
 - with --same-as OTHER_RUN: every row of disclination_lines.csv and disclination_segments.csv
-  equals OTHER_RUN's to 1e-8.
+  equals OTHER_RUN's to 1e-8;
+- on an adaptive mesh: with --finest-level L, the line's cells are at level L at every detection
+  after the first adaptation ('Min level at defects'); with --collapse-like OTHER_RUN --tolerance r,
+  the loop collapses within r (relative) of OTHER_RUN's time. Local velocities right after a mesh
+  change compare piercings of two meshes and are left out.
 """
 import argparse
 import csv
@@ -33,6 +38,10 @@ p.add_argument("--r0", type=float, required=True)
 p.add_argument("--c-min", type=float, required=True)
 p.add_argument("--c-max", type=float, required=True)
 p.add_argument("--same-as")
+p.add_argument("--finest-level", type=int)
+p.add_argument("--collapse-like")
+p.add_argument("--tolerance", type=float, default=0.05)
+p.add_argument("--z-tolerance", type=float, default=0.01)
 a = p.parse_args()
 
 raw = json.load(open(f"{a.run}/parameters.json"))
@@ -80,9 +89,13 @@ for r in segments:
     by_step.setdefault(r["step"], []).append(r)
 radial_means, spreads, z_misfit, speeds = [], [], 0.0, 0.0
 steps = [r["step"] for r in rows]
-for k in np.nonzero(window)[0]:
-    if k == 0:
-        continue
+cells = {s["Step"]: s.get("Cells") for s in stats}
+step_list = [s["Step"] for s in stats]
+def mesh_changed(step):  # noqa: E306
+    i = step_list.index(step)
+    return i > 0 and cells[step_list[i]] != cells[step_list[i - 1]]
+kept = [k for k in np.nonzero(window)[0] if k > 0 and not mesh_changed(steps[k])]
+for k in kept:
     S = by_step.get(steps[k], [])
     x = np.array([[float(r[c]) for c in "xyz"] for r in S])
     v = np.array([[float(r["v" + c]) for c in "xyz"] for r in S])
@@ -93,9 +106,8 @@ for k in np.nonzero(window)[0]:
     spreads.append(radial.std() / abs(radial.mean()))
     z_misfit = max(z_misfit, float(np.max(np.abs(v[:, 2] - float(rows[k]["vz"])))))
     speeds = max(speeds, float(np.max(np.linalg.norm(v, axis=1))))
-kept = [k for k in np.nonzero(window)[0] if k > 0]
 integrated = float(np.sum(np.array(radial_means) * (t[kept] - t[np.array(kept) - 1])))
-change = float(R[kept[-1]] - R[kept[0] - 1])
+change = float(np.sum(R[kept] - R[np.array(kept) - 1]))
 spread = float(np.median(spreads))
 print(f"local normal velocities over {len(kept)} detections: radial parts integrate to {integrated:.4g} against "
       f"the change of R {change:.4g}; median spread {spread:.3f} of the mean; z parts within {z_misfit:.3g} of "
@@ -104,8 +116,23 @@ if abs(integrated - change) > 0.05 * abs(change):
     failures.append(f"the radial velocities integrate to {integrated:.4g}, R changed by {change:.4g}")
 if spread > 0.15:
     failures.append(f"the radial velocity varies around the loop by {spread:.3f} of its mean")
-if z_misfit > 0.01 * speeds:
+if z_misfit > a.z_tolerance * speeds:
     failures.append(f"the z velocities differ from the centroid's by {z_misfit:.3g}")
+if a.finest_level is not None:
+    adapted = [i for i in range(1, len(stats)) if stats[i]["Cells"] != stats[i - 1]["Cells"]]
+    levels = [int(float(s["Min level at defects"])) for s in stats[adapted[0]:] if int(float(s["Disclination lines"])) > 0] \
+        if adapted else []
+    print(f"line cells at levels {sorted(set(levels))} after the first adaptation (step {stats[adapted[0]]['Step'] if adapted else '-'}); "
+          f"cells {stats[0]['Cells']} -> {max(int(float(s['Cells'])) for s in stats)} (largest)")
+    if not levels or any(level != a.finest_level for level in levels):
+        failures.append(f"the line's cells are not all at level {a.finest_level}: {sorted(set(levels))}")
+if a.collapse_like:
+    other = list(csv.DictReader(open(f"{a.collapse_like}/statistics.csv")))
+    t_other = next(float(s["Time"]) for s in other if int(float(s["Disclination lines"])) == 0)
+    print(f"collapse at t = {t_collapse:g} against {t_other:g} in {a.collapse_like}: relative "
+          f"{abs(t_collapse - t_other) / t_other:.3f} (allowed {a.tolerance})")
+    if not abs(t_collapse - t_other) <= a.tolerance * t_other:
+        failures.append(f"collapse at {t_collapse:g}, {t_other:g} in {a.collapse_like}")
 if a.same_as:
     other = list(csv.DictReader(open(f"{a.same_as}/disclination_lines.csv")))
     if len(other) != len(rows) or any(x["step"] != y["step"] or x["piercings"] != y["piercings"]

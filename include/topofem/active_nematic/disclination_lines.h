@@ -61,6 +61,11 @@ namespace topofem
     std::vector<DisclinationSegment> segments;
   };
 
+  // Flags (by active cell index) of the locally owned cells with a pierced face (a line runs
+  // through them); q ghosted.
+  std::vector<bool>
+  disclination_cells(const dealii::DoFHandler<3> &dof_handler, const dealii::TrilinosWrappers::MPI::Vector &q);
+
   // On every process; q ghosted.
   Disclinations
   find_disclinations(const dealii::DoFHandler<3> &dof_handler, const dealii::TrilinosWrappers::MPI::Vector &q,
