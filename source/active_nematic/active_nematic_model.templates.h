@@ -250,9 +250,6 @@ namespace topofem
       std::ostringstream              line_table;   // 3D: disclination_lines.csv so far
       std::ostringstream              segment_table; // 3D: disclination_segments.csv so far
     };
-    // Triangulation with q^n, q^(n-1), q^(n-2) and the flows (v^n; gels: v^n,
-    // v^(n-1), Sigma^n, Sigma^(n-1)), the scalars (17 digits), the defect
-    // tracker, the statistics table and the output index, into
     // Flags (by active cell index) of the owned cells holding a defect core (3D: a line); q ghosted.
     std::vector<bool>
     defect_core_cells(const Vector &q) const
@@ -265,6 +262,9 @@ namespace topofem
     // 3D: disclination_lines.csv and disclination_segments.csv so far, into `directory`.
     static void
     write_line_tables(const std::filesystem::path &directory, const RunState &run);
+    // Triangulation with q^n, q^(n-1), q^(n-2) and the flows (v^n; gels: v^n,
+    // v^(n-1), Sigma^n, Sigma^(n-1), Sigma^(n-2)), the scalars (17 digits), the
+    // defect tracker, the statistics table and the output index, into
     // <output>/checkpoint-<step>/, published atomically as <output>/checkpoint.
     void
     write_checkpoint(RunContext &context, const RunState &run, const std::vector<const Vector *> &states,
