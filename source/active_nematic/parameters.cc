@@ -139,7 +139,7 @@ namespace topofem
                       "previous step's) in defects.csv. 3D: the cell faces pierced by a disclination "
                       "line (the director, carried around the face, comes back reversed); statistics "
                       "'Disclination piercings' and 'Disclination lines' (the piercings joined into connected lines), "
-                      "the piercing points (inside each face, weighted towards its least ordered vertices) with their "
+                      "the piercing points (where the largest eigenvalue of the interpolated Q is degenerate on the face) with their "
                       "line in defects.csv, each line's centroid, radius, their rates and its mean normal speed in "
                       "disclination_lines.csv, and the line's segment in each cell it crosses with its local "
                       "normal velocity in disclination_segments.csv.");
