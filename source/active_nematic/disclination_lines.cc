@@ -140,6 +140,20 @@ namespace topofem
       const auto neighbor = periodic ? cell->periodic_neighbor(f) : cell->neighbor(f);
       return cell->id() < neighbor->id();
     }
+
+    // The faces of the cell that a line pierces (dofs: the cell's, filled here).
+    std::vector<unsigned int>
+    pierced_faces_of(const DoFHandler<3>::active_cell_iterator &cell, std::vector<types::global_dof_index> &dofs,
+                     const TrilinosWrappers::MPI::Vector &q)
+    {
+      cell->get_dof_indices(dofs);
+      const auto                directors = vertex_directors(cell->get_fe(), dofs, q);
+      std::vector<unsigned int> faces;
+      for (const unsigned int f : cell->face_indices())
+        if (pierced(directors, f))
+          faces.push_back(f);
+      return faces;
+    }
   } // namespace
 
   namespace
@@ -200,13 +214,7 @@ namespace topofem
     std::vector<types::global_dof_index> dofs(dof_handler.get_fe().n_dofs_per_cell());
     for (const auto &cell : dof_handler.active_cell_iterators())
       if (cell->is_locally_owned())
-        {
-          cell->get_dof_indices(dofs);
-          const auto directors = vertex_directors(cell->get_fe(), dofs, q);
-          for (const unsigned int f : cell->face_indices())
-            if (pierced(directors, f))
-              marked[cell->active_cell_index()] = true;
-        }
+        marked[cell->active_cell_index()] = !pierced_faces_of(cell, dofs, q).empty();
     return marked;
   }
 
@@ -226,23 +234,20 @@ namespace topofem
       if (cell->is_locally_owned())
         {
           smallest_cell = std::min(smallest_cell, cell->minimum_vertex_distance());
-          cell->get_dof_indices(dofs);
-          const auto            directors = vertex_directors(cell->get_fe(), dofs, q);
           std::vector<Point<3>> pierced_faces, crossings;
-          for (const unsigned int f : cell->face_indices())
-            if (pierced(directors, f))
-              {
-                const Point<3> centre = cell->face(f)->center();
-                pierced_faces.push_back(centre);
-                crossings.push_back(crossing_point(cell, dofs, q, f));
-                if (evaluates_face(cell, f))
-                  local.emplace_back(centre, crossings.back());
-                if (cell->has_periodic_neighbor(f))
-                  {
-                    const auto neighbor = cell->periodic_neighbor(f);
-                    links.emplace_back(centre, neighbor->face(cell->periodic_neighbor_face_no(f))->center());
-                  }
-              }
+          for (const unsigned int f : pierced_faces_of(cell, dofs, q))
+            {
+              const Point<3> centre = cell->face(f)->center();
+              pierced_faces.push_back(centre);
+              crossings.push_back(crossing_point(cell, dofs, q, f));
+              if (evaluates_face(cell, f))
+                local.emplace_back(centre, crossings.back());
+              if (cell->has_periodic_neighbor(f))
+                {
+                  const auto neighbor = cell->periodic_neighbor(f);
+                  links.emplace_back(centre, neighbor->face(cell->periodic_neighbor_face_no(f))->center());
+                }
+            }
           for (unsigned int k = 1; k < pierced_faces.size(); ++k)
             links.emplace_back(pierced_faces[0], pierced_faces[k]);
           if (pierced_faces.size() == 2)
