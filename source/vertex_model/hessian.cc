@@ -26,18 +26,18 @@ namespace topofem::vertex_model
 
   namespace
   {
-    // Appends scale * (B_m^T a)(B_n^T b)^T at block (m, n).
-    void
-    add_outer(std::vector<HessianEntry> &entries, const std::vector<JunctionBasis> &B, unsigned int m,
-              unsigned int n, const Vec3 &a, const Vec3 &b, double scale)
+    // The components of v in the junction's basis (the first `dimension`).
+    struct Projected
     {
-      const unsigned int d = B[m].dimension;
-      for (unsigned int i = 0; i < d; ++i)
-        {
-          const double ai = scale * dot(B[m].axis[i], a);
-          for (unsigned int j = 0; j < d; ++j)
-            entries.push_back({d * m + i, d * n + j, ai * dot(B[n].axis[j], b)});
-        }
+      double c[3] = {0, 0, 0};
+    };
+    Projected
+    project(const JunctionBasis &B, const Vec3 &v)
+    {
+      Projected p;
+      for (unsigned int a = 0; a < B.dimension; ++a)
+        p.c[a] = dot(B.axis[a], v);
+      return p;
     }
   } // namespace
 
@@ -51,7 +51,8 @@ namespace topofem::vertex_model
   {
     const double K = parameters.area_stiffness, Gamma = parameters.perimeter_stiffness,
                  Lambda = parameters.bond_tension;
-    std::vector<Vec3>   gA, gL, e;
+    std::vector<Vec3>      gA, gL, e;
+    std::vector<Projected> pA, pL;
     std::vector<double> l;
     for (unsigned int a = 0; a < network.n_cells; ++a)
       {
@@ -89,13 +90,26 @@ namespace topofem::vertex_model
         d_centre *= 1.0 / M;
         for (unsigned int i = 0; i < M; ++i)
           gA[i] += d_centre;
+        // K gA gA^T + Gamma gL gL^T, with the gradients written in the bases once.
+        pA.resize(M);
+        pL.resize(M);
+        for (unsigned int i = 0; i < M; ++i)
+          {
+            pA[i] = project(B[corner[i]], gA[i]);
+            pL[i] = project(B[corner[i]], gL[i]);
+          }
+        const double cA = scale * K, cL = scale * Gamma;
         for (unsigned int i = 0; i < M; ++i)
           for (unsigned int j = 0; j < M; ++j)
             {
-              if (K != 0)
-                add_outer(entries, B, corner[i], corner[j], gA[i], gA[j], scale * K);
-              if (Gamma != 0)
-                add_outer(entries, B, corner[i], corner[j], gL[i], gL[j], scale * Gamma);
+              const unsigned int m = corner[i], n = corner[j], d = B[m].dimension;
+              if (m < n)
+                continue; // lower triangle only
+              for (unsigned int p = 0; p < d; ++p)
+                for (unsigned int q = 0; q < d; ++q)
+                  if (m > n || p >= q)
+                    entries.push_back({d * m + p, d * n + q,
+                                       cA * pA[i].c[p] * pA[j].c[q] + cL * pL[i].c[p] * pL[j].c[q]});
             }
         // Bond curvature t/l (I - e e^T): + on (i, i), (j, j), - on (i, j), (j, i);
         // in the bases, B_r^T B_s - (B_r^T e)(B_s^T e)^T.
@@ -111,9 +125,12 @@ namespace topofem::vertex_model
                 {
                   const JunctionBasis &Br = B[ends[r]], &Bs = B[ends[s]];
                   const double         f  = scale * (r == s ? 1.0 : -1.0) * t / l[i];
+                  if (ends[r] < ends[s])
+                    continue; // lower triangle only
                   for (unsigned int p = 0; p < Br.dimension; ++p)
                     for (unsigned int q = 0; q < Bs.dimension; ++q)
-                      entries.push_back({Br.dimension * ends[r] + p, Bs.dimension * ends[s] + q,
+                      if (ends[r] > ends[s] || p >= q)
+                        entries.push_back({Br.dimension * ends[r] + p, Bs.dimension * ends[s] + q,
                                          f * (dot(Br.axis[p], Bs.axis[q]) -
                                               dot(Br.axis[p], e[i]) * dot(Bs.axis[q], e[i]))});
                 }

@@ -2,6 +2,8 @@
 #include <topofem/vertex_model/integrators.h>
 
 // Eigen is header-only; included by path so that no target needs its directory.
+#include <eigen3/Eigen/Geometry>
+#include <eigen3/Eigen/Geometry>
 #include <eigen3/Eigen/LU>
 #include <eigen3/Eigen/SVD>
 #include <eigen3/Eigen/SparseCholesky>
@@ -45,11 +47,72 @@ namespace topofem::vertex_model
         sum += dot(v, v) * sp * sp;
       return std::sqrt(sum / std::max<std::size_t>(1, e.x.size() + e.p.size()));
     }
+    // The rotation by the angle |omega| t about the axis omega.
+    Eigen::Matrix3d
+    rotation(const Vec3 &omega, const double t)
+    {
+      const double w = norm(omega);
+      if (w * t == 0)
+        return Eigen::Matrix3d::Identity();
+      return Eigen::AngleAxisd(w * t, Eigen::Vector3d(omega.x, omega.y, omega.z) / w).toRotationMatrix();
+    }
+
+    Vec3
+    apply(const Eigen::Matrix3d &R, const Vec3 &v)
+    {
+      const Eigen::Vector3d r = R * Eigen::Vector3d(v.x, v.y, v.z);
+      return {r[0], r[1], r[2]};
+    }
+
+    // Turns a state by R: the junctions about `centre`, the polarity.
+    void
+    turn(const Eigen::Matrix3d &R, const Vec3 &centre, State &s)
+    {
+      for (Vec3 &x : s.x)
+        x = centre + apply(R, x - centre);
+      for (Vec3 &p : s.p)
+        p = apply(R, p);
+    }
+
+    // The least-squares angular velocity of the junction velocities v about c,
+    // (sum |r|^2 I - r r^T) Omega = sum r x v with r = x - c; zero if singular.
+    Vec3
+    least_squares_angular_velocity(const std::vector<Vec3> &x, const std::vector<Vec3> &v, const Vec3 &c)
+    {
+      Eigen::Matrix3d I = Eigen::Matrix3d::Zero();
+      Eigen::Vector3d b = Eigen::Vector3d::Zero();
+      for (std::size_t m = 0; m < x.size(); ++m)
+        {
+          const Vec3            r = x[m] - c, t = cross(r, v[m]);
+          const Eigen::Vector3d e(r.x, r.y, r.z);
+          I += e.squaredNorm() * Eigen::Matrix3d::Identity() - e * e.transpose();
+          b += Eigen::Vector3d(t.x, t.y, t.z);
+        }
+      const Eigen::FullPivLU<Eigen::Matrix3d> lu(I);
+      if (!lu.isInvertible())
+        return {};
+      const Eigen::Vector3d w = lu.solve(b);
+      return {w[0], w[1], w[2]};
+    }
+
+    // The rate seen in the frame turning at Omega about c: minus Omega x (x - c)
+    // for the junctions, minus Omega x p for the polarity.
+    void
+    subtract_rotation(const State &state, const Vec3 &omega, const Vec3 &c, State &rate)
+    {
+      for (std::size_t m = 0; m < rate.x.size(); ++m)
+        rate.x[m] -= cross(omega, state.x[m] - c);
+      for (std::size_t a = 0; a < rate.p.size(); ++a)
+        rate.p[a] -= cross(omega, state.p[a]);
+    }
   } // namespace
 
   void
-  Integrator::keep_dense_output(const State &start, const State &start_rate, const State &end, const double h)
+  Integrator::keep_dense_output(const State &start, const State &start_rate, const State &end, const double h,
+                                const Vec3 &omega, const Vec3 &centre)
   {
+    dense_omega      = omega;
+    dense_centre     = centre;
     dense_start      = start;
     dense_rate.x     = start_rate.x;
     dense_rate.p     = start_rate.p;
@@ -73,6 +136,8 @@ namespace topofem::vertex_model
     blend(dense_start.x, dense_rate.x, dense_end.x, out.x);
     blend(dense_start.p, dense_rate.p, dense_end.p, out.p);
     dynamics.project(out);
+    if (norm(dense_omega) > 0)
+      turn(rotation(dense_omega, a), dense_centre, out);
     return true;
   }
 
@@ -161,6 +226,7 @@ namespace topofem::vertex_model
     Eigen::SimplicialLDLT<Matrix>            ldlt;
     std::vector<HessianEntry>                entries;
     std::vector<Eigen::Triplet<double>>      triplets;
+    std::vector<int>                         entry_place, diagonal_place; // in matrix.valuePtr()
     std::vector<unsigned int>                corner_vertex; // the network factorised (pattern)
     std::vector<Vec3>                        x;             // positions at the factorisation
     double                                   h     = 0;     // step at the factorisation
@@ -239,14 +305,16 @@ namespace topofem::vertex_model
   namespace
   {
     constexpr double ros2_gamma = 1.0 + 0.70710678118654752440;
+    constexpr double refactor_growth_factor = 5; // the step controller's largest growth
   }
 
   Rosenbrock::Rosenbrock(const double tolerance, const double length_scale, const double dt_min,
-                         const double dt_max)
+                         const double dt_max, const bool rotating_frame)
     : tolerance(tolerance)
     , length_scale(length_scale)
     , dt_min(dt_min)
     , dt_max(dt_max)
+    , rotating_frame(rotating_frame)
     , factor(std::make_unique<Factorisation>())
   {}
 
@@ -262,18 +330,44 @@ namespace topofem::vertex_model
     gauss_newton_hessian(net, state.x, dynamics.mechanics(), F.bases,
                          ros2_gamma * h / dynamics.active().friction, F.entries);
     const unsigned int n = (dynamics.active().sphere_constraint ? 2 : 3) * net.n_vertices;
-    F.triplets.clear();
-    F.triplets.reserve(F.entries.size() + n);
-    for (unsigned int i = 0; i < n; ++i)
-      F.triplets.emplace_back(i, i, 1.0);
-    for (const HessianEntry &e : F.entries)
-      if (e.row >= e.column) // SimplicialLDLT reads the lower triangle
-        F.triplets.emplace_back(e.row, e.column, e.value);
-    F.matrix.resize(n, n);
-    F.matrix.setFromTriplets(F.triplets.begin(), F.triplets.end());
-    const bool same_pattern = F.valid && F.corner_vertex == net.corner_vertex;
-    if (!same_pattern)
-      F.ldlt.analyzePattern(F.matrix);
+    // I + the lower triangle of H~ (SimplicialLDLT reads it). For the network
+    // of the last factorisation the entries come in the same order, so their
+    // places in the matrix are kept and the values summed in directly.
+    const bool same_pattern = F.valid && F.corner_vertex == net.corner_vertex &&
+                              F.entry_place.size() == F.entries.size() && F.matrix.rows() == n;
+    if (same_pattern)
+      {
+        double *values = F.matrix.valuePtr();
+        std::fill(values, values + F.matrix.nonZeros(), 0.0);
+        for (const int d : F.diagonal_place)
+          values[d] = 1.0;
+        for (std::size_t k = 0; k < F.entries.size(); ++k)
+          values[F.entry_place[k]] += F.entries[k].value;
+      }
+    else
+      {
+        F.triplets.clear();
+        F.triplets.reserve(F.entries.size() + n);
+        for (unsigned int i = 0; i < n; ++i)
+          F.triplets.emplace_back(i, i, 1.0);
+        for (const HessianEntry &e : F.entries)
+          F.triplets.emplace_back(e.row, e.column, e.value);
+        F.matrix.resize(n, n);
+        F.matrix.setFromTriplets(F.triplets.begin(), F.triplets.end());
+        F.matrix.makeCompressed();
+        auto place = [&](const unsigned int row, const unsigned int column) {
+          const int *begin = F.matrix.innerIndexPtr() + F.matrix.outerIndexPtr()[column],
+                    *end   = F.matrix.innerIndexPtr() + F.matrix.outerIndexPtr()[column + 1];
+          return static_cast<int>(std::lower_bound(begin, end, static_cast<int>(row)) - F.matrix.innerIndexPtr());
+        };
+        F.diagonal_place.resize(n);
+        for (unsigned int i = 0; i < n; ++i)
+          F.diagonal_place[i] = place(i, i);
+        F.entry_place.resize(F.entries.size());
+        for (std::size_t k = 0; k < F.entries.size(); ++k)
+          F.entry_place[k] = place(F.entries[k].row, F.entries[k].column);
+        F.ldlt.analyzePattern(F.matrix);
+      }
     F.ldlt.factorize(F.matrix);
     if (F.ldlt.info() != Eigen::Success)
       throw std::runtime_error("Rosenbrock: the factorisation of I + gamma h H/xi failed");
@@ -316,16 +410,42 @@ namespace topofem::vertex_model
     dt               = std::clamp(dt, dt_min, dt_max);
     StepResult result;
     dynamics.evaluate(state, f0);
+    Vec3 omega, centre;
+    if (rotating_frame)
+      {
+        if (!dynamics.active().sphere_constraint)
+          {
+            for (const Vec3 &x : state.x)
+              centre += x;
+            centre *= 1.0 / std::max<std::size_t>(1, state.x.size());
+          }
+        omega = least_squares_angular_velocity(state.x, f0.x, centre);
+        subtract_rotation(state, omega, centre, f0);
+      }
     bool stale = false;
     while (true)
       {
-        bool refactor = stale || !F.valid || dt > F.h * (1 + 1e-9) || dt < 0.25 * F.h ||
-                        F.corner_vertex != dynamics.network().corner_vertex ||
-                        F.x.size() != state.x.size();
+        // The factorisation is usable if it is of this network; it is kept for
+        // steps in [h_f/5, h_f], else redone (and after a rejection, or when
+        // the tissue has deformed, not just turned, by 0.1 sqrt(A0) since).
+        const bool usable = F.valid && F.corner_vertex == dynamics.network().corner_vertex &&
+                            F.x.size() == state.x.size();
+        const bool grown  = usable && dt > F.h * (1 + 1e-9);
+        bool       refactor = stale || !usable || grown || dt < F.h / refactor_growth_factor * (1 - 1e-9);
         if (!refactor)
           refactor = F.fit_rotation(state.x, dynamics.active().sphere_constraint) > 0.1 * length_scale;
         if (refactor)
-          factorise(dynamics, state, dt);
+          {
+            // A step that has grown by the controller's largest factor (5) since
+            // the factorisation grows freely: it is factorised at 5x the step
+            // (J_eff = (h_f/h) J <= 5 J, still second order), so that growing
+            // costs one factorisation per two steps, not one per step. This
+            // depends only on the step and the factorisation, which a
+            // checkpoint keeps, so a resumed run refactorises alike.
+            const bool growing_freely =
+              !stale && (!usable || (grown && dt >= refactor_growth_factor * F.h * (1 - 1e-9)));
+            factorise(dynamics, state, growing_freely ? std::min(refactor_growth_factor * dt, dt_max) : dt);
+          }
         stale = false;
 
         F.solve(f0.x, k1.x);
@@ -338,6 +458,8 @@ namespace topofem::vertex_model
           stage.p[a] = state.p[a] + dt * k1.p[a];
         dynamics.project(stage);
         dynamics.evaluate(stage, f1);
+        if (rotating_frame)
+          subtract_rotation(stage, omega, centre, f1);
         for (std::size_t m = 0; m < f1.x.size(); ++m)
           f1.x[m] -= 2.0 * k1.x[m];
         F.solve(f1.x, k2.x);
@@ -361,10 +483,12 @@ namespace topofem::vertex_model
         const bool   upright = std::isfinite(err) && dynamics.cells_upright(stage.x);
         if ((err <= 1.0 && upright) || dt <= dt_min)
           {
+            dynamics.project(stage);
+            keep_dense_output(state, k1, stage, dt, omega, centre);
             state.x.swap(stage.x);
             state.p.swap(stage.p);
-            dynamics.project(state);
-            keep_dense_output(stage, k1, state, dt); // stage holds y_n now
+            if (rotating_frame)
+              turn(rotation(omega, dt), centre, state);
             result.dt_taken = dt;
             // Small increases are not taken: they would cost a factorisation.
             result.dt_next = std::clamp(factor < 1.25 && factor >= 1 ? dt : dt * factor, dt_min, dt_max);

@@ -106,7 +106,8 @@ namespace topofem::vertex_model
     if (params.integrator == IntegratorKind::dormand_prince)
       integrator = std::make_unique<DormandPrince>(params.tolerance, l0, params.dt_min, params.dt_max);
     else if (params.integrator == IntegratorKind::rosenbrock)
-      integrator = std::make_unique<Rosenbrock>(params.tolerance, l0, params.dt_min, params.dt_max);
+      integrator = std::make_unique<Rosenbrock>(params.tolerance, l0, params.dt_min, params.dt_max,
+                                                params.rotating_frame);
     else
       integrator = std::make_unique<ExplicitEuler>();
 
@@ -251,6 +252,8 @@ namespace topofem::vertex_model
       st.add("max torque residual", loop.max_torque_residual);
       st.add("rejected steps", loop.rejected);
       st.add("force evaluations", static_cast<double>(dynamics.n_evaluations()));
+      if (const auto *ros = dynamic_cast<const Rosenbrock *>(integrator.get()))
+        st.add("factorisations", static_cast<double>(ros->n_factorisations()));
       st.add("wall seconds", loop.wall_seconds + wall_seconds(wall_start));
       st.add("integration seconds", loop.integration_seconds);
       st.add("integration CPU seconds", loop.integration_cpu_seconds);

@@ -176,6 +176,11 @@ namespace topofem::vertex_model
                       "inside a step is the integrator's dense output there (quadratic in the "
                       "step, second order, projected on the constraints). Without it the frame "
                       "interval caps the step. Noise, T1 and T2 act at the steps only.");
+    prm.declare_entry("Rotating frame", "true", Bool(),
+                      "Rosenbrock: take each step in the frame turning at the tissue's "
+                      "least-squares angular velocity at the step's start, and turn the result "
+                      "back exactly. A rigid rotation then costs neither accuracy nor step size; "
+                      "the step follows the deformation and the polarity only. Still second order.");
     prm.leave_subsection();
 
     prm.enter_subsection("Relaxation");
@@ -302,6 +307,7 @@ namespace topofem::vertex_model
     p.dt_max     = prm.get_double("Maximum time step");
     p.dt_min     = prm.get_double("Minimum time step");
     p.interpolate_frames = prm.get_bool("Interpolate frames");
+    p.rotating_frame     = prm.get_bool("Rotating frame");
     const std::string ts = section + "/Time stepping/";
     if (p.time_step <= 0)
       throw InputError(ts + "Time step", "must be > 0");

@@ -8,7 +8,11 @@
 //    explicit Euler at the TopoSPAM step 0.2 would take;
 // 3. the same with the frames interpolated (dense output, steps not cut at
 //    the frames): the same frame times, Omega_z within 1 %, fewer steps than
-//    the 20 frame intervals would allow.
+//    the 20 frame intervals would allow;
+// 4. the rotating frame (the default) at tolerance 1: the organoid turns by
+//    0.6 rad in 200 time units, which the frame takes exactly, so at most 6
+//    steps reach Omega_z within 1 %; the same steps in the fixed frame
+//    miss 1 % (the rotation's own error), which shows the check can fail.
 
 #include "check.h"
 #include "organoid_run.h"
@@ -79,5 +83,25 @@ main(int argc, char **argv)
   check_close("max |Omega_z / Omega_z,ref - 1| (dense output)", omega_deviation(dense, ref), 0, 0.01);
   check("fewer steps than frame intervals (20): steps not cut at the frames", dense.steps < 20,
         std::to_string(static_cast<int>(dense.steps)) + " steps");
+
+  std::cout << "Rotating against fixed frame, frames interpolated, tolerance 1:\n";
+  auto loose = [&](const bool rotating, const std::string &directory) {
+    return run_organoid("  set Integrator = Rosenbrock\n  set Tolerance = 1\n  set Time step = 1\n"
+                        "  set Maximum time step = 1000\n  set Interpolate frames = true\n"
+                        "  set Rotating frame = " +
+                          std::string(rotating ? "true" : "false") + "\n",
+                        200, 10, directory);
+  };
+  const OrganoidRun rotating = loose(true, "topofem_vm_rosenbrock_rotating"),
+                    fixed    = loose(false, "topofem_vm_rosenbrock_fixed");
+  std::cout << "    rotating frame: " << rotating.steps << " steps, " << rotating.factorisations
+            << " factorisations; fixed frame: " << fixed.steps << " steps\n";
+  check("at most 6 steps in the rotating frame", rotating.steps <= 6,
+        std::to_string(static_cast<int>(rotating.steps)) + " steps");
+  check_close("max |Omega_z / Omega_z,ref - 1| (rotating frame)", omega_deviation(rotating, ref), 0, 0.01);
+  check_close("largest torque-identity residual (rotating frame)",
+              *std::max_element(rotating.torque_residual.begin(), rotating.torque_residual.end()), 0, 1e-12);
+  check("the fixed frame misses 1 % at this tolerance", omega_deviation(fixed, ref) > 0.01,
+        std::to_string(omega_deviation(fixed, ref)));
   return result();
 }

@@ -62,7 +62,7 @@ namespace vm_test
   struct OrganoidRun
   {
     std::vector<double> times, omega, torque_residual;
-    double steps = 0, evaluations = 0, wall = 0, integration = 0, integration_cpu = 0; // wall: dynamics, frames included
+    double steps = 0, evaluations = 0, factorisations = 0, wall = 0, integration = 0, integration_cpu = 0; // wall: dynamics, frames included
   };
 
   // `stepping`: entries of the subsection Time stepping, one "  set ... = ...\n" each.
@@ -92,6 +92,7 @@ namespace vm_test
     auto last         = [&](const std::string &name) { return c[name].empty() ? 0. : c[name].back(); };
     r.evaluations     = last("force evaluations");
     r.steps           = last("step");
+    r.factorisations  = last("factorisations");
     r.wall            = last("wall seconds");
     r.integration     = last("integration seconds");
     r.integration_cpu = last("integration CPU seconds");

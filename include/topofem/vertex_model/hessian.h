@@ -39,9 +39,11 @@ namespace topofem::vertex_model
   void
   tangent_bases(const std::vector<Vec3> &x, bool on_sphere, std::vector<JunctionBasis> &bases);
 
-  // Appends scale * H~ to `entries` in the junction bases B (block (m, n) is
-  // B_m^T H~_mn B_n; on the sphere this is the projected P H~ P in the
-  // tangent planes), unsorted, with repeated indices (to be summed).
+  // Appends the lower triangle (row >= column) of scale * H~ to `entries` in
+  // the junction bases B (block (m, n) is B_m^T H~_mn B_n; on the sphere this
+  // is the projected P H~ P in the tangent planes), unsorted, with repeated
+  // indices (to be summed). For a given network the entries come in the same
+  // order with the same indices (but for bonds of zero length or tension).
   void
   gauss_newton_hessian(const Network                    &network,
                        const std::vector<Vec3>          &x,

@@ -36,14 +36,19 @@ namespace topofem::vertex_model
     interpolate(const Dynamics &dynamics, double theta, State &out) const;
 
   protected:
-    // Called by the adaptive integrators at the end of an accepted step.
+    // Called by the adaptive integrators at the end of an accepted step. With
+    // a rotating frame (Rosenbrock), `start_rate` and `end` are in the frame
+    // that turns at `omega` about `centre` from the step's start, and the
+    // interpolant is turned back by exp(theta h omega^).
     void
-    keep_dense_output(const State &start, const State &start_rate, const State &end, double h);
+    keep_dense_output(const State &start, const State &start_rate, const State &end, double h,
+                      const Vec3 &omega = Vec3{}, const Vec3 &centre = Vec3{});
 
   private:
     bool  has_dense_output = false;
     State dense_start, dense_rate, dense_end;
     double dense_h = 0;
+    Vec3   dense_omega, dense_centre;
   };
 
   // y_{n+1} = P(y_n + dt f(y_n)); first order, TopoSPAM's scheme. dt is fixed.
@@ -92,10 +97,22 @@ namespace topofem::vertex_model
   // rigidly moved factorised positions, or after a rejected step. Step
   // control as Dormand–Prince (same error norm), exponent 1/2; a step that
   // folds a cell is rejected.
+  //
+  // With `rotating_frame`, each step is taken in the frame turning at the
+  // tissue's least-squares angular velocity Omega_n of f(y_n) (about the
+  // origin on the sphere, about the junctions' centroid otherwise): there
+  // the equations are z' = f(z) - Omega_n x (z - c) for the junctions and
+  // p' = f_p(z) - Omega_n x p, autonomous because f is equivariant under
+  // rotations (W is invariant, traction and polarity turn with the tissue).
+  // ROS2 advances z, and y_{n+1} = exp(h Omega_n^) z_{n+1}: the rigid
+  // rotation is exact, so it neither limits the step through the error
+  // estimate nor carries a phase error, and the step is set by the tissue's
+  // deformation and the polarity alone. Still second order (a change of
+  // variables per step).
   class Rosenbrock : public Integrator
   {
   public:
-    Rosenbrock(double tolerance, double length_scale, double dt_min, double dt_max);
+    Rosenbrock(double tolerance, double length_scale, double dt_min, double dt_max, bool rotating_frame);
     ~Rosenbrock() override;
     StepResult
     step(Dynamics &dynamics, State &state, double dt) override;
@@ -128,6 +145,7 @@ namespace topofem::vertex_model
     factorise(Dynamics &dynamics, const State &state, double dt);
 
     double                         tolerance, length_scale, dt_min, dt_max;
+    bool                           rotating_frame;
     std::unique_ptr<Factorisation> factor;
     State                          f0, f1, k1, k2, stage;
     unsigned long                  factorisations = 0;

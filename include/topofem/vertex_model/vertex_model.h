@@ -69,6 +69,7 @@ namespace topofem::vertex_model
       IntegratorKind       integrator     = IntegratorKind::explicit_euler;
       double               time_step = 0.2, end_time = 1, tolerance = 1e-6, dt_min = 1e-8, dt_max = 1;
       bool                 interpolate_frames = false; // adaptive: frames by dense output, steps not cut
+      bool                 rotating_frame     = true;  // Rosenbrock: steps in the co-rotating frame
       RelaxationParameters relaxation;
       bool                 initial_relaxation = false; // relax passively before the dynamics
       double               frame_interval = 1;
