@@ -1,3 +1,4 @@
+#include <topofem/vertex_model/envelope_ldlt.h>
 #include <topofem/vertex_model/hessian.h>
 #include <topofem/vertex_model/integrators.h>
 
@@ -223,6 +224,10 @@ namespace topofem::vertex_model
   {
     using Matrix = Eigen::SparseMatrix<double>;
     Matrix                                   matrix;
+    // The envelope factorisation for small systems, the general sparse one
+    // (AMD ordering) for large ones (envelope_ldlt.h).
+    EnvelopeLDLT                             envelope;
+    bool                                     use_envelope = false;
     Eigen::SimplicialLDLT<Matrix>            ldlt;
     std::vector<HessianEntry>                entries;
     std::vector<Eigen::Triplet<double>>      triplets;
@@ -289,7 +294,10 @@ namespace topofem::vertex_model
             rhs[d * m + a] = dot(bases[m].axis[a], v);
           normal_part[m] = d == 2 ? dot(bases[m].axis[2], v) * bases[m].axis[2] : Vec3{};
         }
-      solution = ldlt.solve(rhs);
+      if (use_envelope)
+        envelope.solve(rhs, solution);
+      else
+        solution = ldlt.solve(rhs);
       out.resize(in.size());
       for (std::size_t m = 0; m < in.size(); ++m)
         {
@@ -306,6 +314,9 @@ namespace topofem::vertex_model
   {
     constexpr double ros2_gamma = 1.0 + 0.70710678118654752440;
     constexpr double refactor_growth_factor = 5; // the step controller's largest growth
+    // Above ~1e8 multiply-adds (about 1000 cells on a sphere) the general
+    // sparse factorisation is faster (measured at 200, 1000 and 3000 cells).
+    constexpr double envelope_flop_limit = 1e8;
   }
 
   Rosenbrock::Rosenbrock(const double tolerance, const double length_scale, const double dt_min,
@@ -366,10 +377,14 @@ namespace topofem::vertex_model
         F.entry_place.resize(F.entries.size());
         for (std::size_t k = 0; k < F.entries.size(); ++k)
           F.entry_place[k] = place(F.entries[k].row, F.entries[k].column);
-        F.ldlt.analyzePattern(F.matrix);
+        F.envelope.analyze(F.matrix);
+        F.use_envelope = F.envelope.flops() <= envelope_flop_limit;
+        if (!F.use_envelope)
+          F.ldlt.analyzePattern(F.matrix);
       }
-    F.ldlt.factorize(F.matrix);
-    if (F.ldlt.info() != Eigen::Success)
+    const bool factorised = F.use_envelope ? F.envelope.factorize(F.matrix) :
+                                             (F.ldlt.factorize(F.matrix), F.ldlt.info() == Eigen::Success);
+    if (!factorised)
       throw std::runtime_error("Rosenbrock: the factorisation of I + gamma h H/xi failed");
     F.corner_vertex = net.corner_vertex;
     F.x             = state.x;

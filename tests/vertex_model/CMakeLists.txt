@@ -9,6 +9,7 @@ topofem_add_unit_test(vertex_rotation rotation.cc LIBRARIES ${VM_LIBS})
 topofem_add_unit_test(vertex_t1_transitions t1_transitions.cc LIBRARIES ${VM_LIBS})
 topofem_add_unit_test(vertex_t2_transitions t2_transitions.cc LIBRARIES ${VM_LIBS})
 topofem_add_unit_test(vertex_readers readers.cc LIBRARIES ${VM_LIBS})
+topofem_add_unit_test(vertex_envelope_ldlt envelope_ldlt.cc LIBRARIES ${VM_LIBS})
 
 set(CHECK ${TOPOFEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_statistics.py)
 # Single hexagon: area deviation decays at sqrt(3) K A0 / xi = 1.2 sqrt(3).
