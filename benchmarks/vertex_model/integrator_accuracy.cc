@@ -29,12 +29,12 @@ main(int argc, char **argv)
         << ref.steps << " steps, " << ref.integration << " s)\n\n"
         << "| integrator | setting | steps | force evaluations | factorisations | integration CPU s | integration wall s | dynamics wall s (frames included) | max rel. deviation of Omega_z |\n"
            "|---|---|---|---|---|---|---|---|---|\n";
-  // The CPU time of a run is the least of three (the machine is shared).
+  // The CPU time of a run is the least of five (the machine is shared).
   auto row = [&](const std::string &name, const std::string &setting, const std::string &stepping) {
     try
       {
         OrganoidRun r = run(stepping);
-        for (int repeat = 0; repeat < 2; ++repeat)
+        for (int repeat = 0; repeat < 4; ++repeat)
           {
             const OrganoidRun again = run(stepping);
             r.integration_cpu       = std::min(r.integration_cpu, again.integration_cpu);

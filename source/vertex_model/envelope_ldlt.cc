@@ -6,32 +6,47 @@ namespace topofem::vertex_model
 {
   namespace
   {
-    // Breadth-first search of the component of `start`, neighbours visited by
-    // increasing degree (Cuthill–McKee); appends to `order`, marks `level`.
-    // Returns the number of levels.
+    // The graph of the matrix's off-diagonal pattern, compressed rows.
+    struct Graph
+    {
+      std::vector<int> start, neighbour;
+      int
+      degree(const int u) const
+      {
+        return start[u + 1] - start[u];
+      }
+    };
+
+    // Breadth-first search of the component of `root` over unknowns not yet
+    // marked with `stamp`, neighbours visited by increasing degree
+    // (Cuthill–McKee); appends to `order`, records `level`. Returns the number
+    // of levels.
     int
-    cuthill_mckee(const std::vector<std::vector<int>> &adjacency, const int start, std::vector<int> &level,
+    cuthill_mckee(const Graph &g, const int root, const int stamp, std::vector<int> &mark, std::vector<int> &level,
                   std::vector<int> &order)
     {
       const std::size_t begin = order.size();
-      order.push_back(start);
-      level[start] = 0;
-      int               depth = 0;
-      std::vector<int>  next;
+      order.push_back(root);
+      mark[root]  = stamp;
+      level[root] = 0;
+      int depth   = 0;
       for (std::size_t head = begin; head < order.size(); ++head)
         {
-          const int u = order[head];
-          next.clear();
-          for (const int v : adjacency[u])
-            if (level[v] < 0)
-              {
-                level[v] = level[u] + 1;
-                depth    = std::max(depth, level[v]);
-                next.push_back(v);
-              }
-          std::stable_sort(next.begin(), next.end(),
-                           [&](const int a, const int b) { return adjacency[a].size() < adjacency[b].size(); });
-          order.insert(order.end(), next.begin(), next.end());
+          const int         u     = order[head];
+          const std::size_t added = order.size();
+          for (int k = g.start[u]; k < g.start[u + 1]; ++k)
+            {
+              const int v = g.neighbour[k];
+              if (mark[v] == stamp)
+                continue;
+              mark[v]  = stamp;
+              level[v] = level[u] + 1;
+              depth    = std::max(depth, level[v]);
+              // insertion by degree (the lists are short)
+              order.push_back(v);
+              for (std::size_t m = order.size() - 1; m > added && g.degree(order[m - 1]) > g.degree(v); --m)
+                std::swap(order[m - 1], order[m]);
+            }
         }
       return depth + 1;
     }
@@ -41,44 +56,55 @@ namespace topofem::vertex_model
   EnvelopeLDLT::analyze(const Matrix &lower)
   {
     n = lower.rows();
-    std::vector<std::vector<int>> adjacency(n);
+    Graph g;
+    g.start.assign(n + 1, 0);
     for (int c = 0; c < lower.outerSize(); ++c)
       for (Matrix::InnerIterator it(lower, c); it; ++it)
         if (it.row() != c)
-          {
-            adjacency[c].push_back(it.row());
-            adjacency[it.row()].push_back(c);
-          }
+          ++g.start[c + 1], ++g.start[it.row() + 1];
+    for (unsigned int u = 0; u < n; ++u)
+      g.start[u + 1] += g.start[u];
+    g.neighbour.resize(g.start[n]);
+    {
+      std::vector<int> fill(g.start.begin(), g.start.end() - 1);
+      for (int c = 0; c < lower.outerSize(); ++c)
+        for (Matrix::InnerIterator it(lower, c); it; ++it)
+          if (it.row() != c)
+            {
+              g.neighbour[fill[c]++]        = it.row();
+              g.neighbour[fill[it.row()]++] = c;
+            }
+    }
 
     // Reverse Cuthill–McKee from a pseudo-peripheral unknown of each component
     // (George–Liu: restart from the last level's least connected unknown while
-    // the number of levels grows).
-    std::vector<int> order, level(n, -1), scratch_level;
+    // the number of levels grows). Trial searches mark with their own stamps.
+    std::vector<int> order, trial, level(n, 0), mark(n, 0), done(n, 0);
     order.reserve(n);
-    std::vector<int> scratch;
+    trial.reserve(n);
+    int stamp = 1;
     for (unsigned int seed = 0; seed < n; ++seed)
       {
-        if (level[seed] >= 0)
+        if (done[seed])
           continue;
-        int start = seed;
-        int depth = 0;
+        int root = seed, depth = 0;
         for (int pass = 0; pass < 8; ++pass)
           {
-            scratch.clear();
-            scratch_level = level;
-            const int d   = cuthill_mckee(adjacency, start, scratch_level, scratch);
+            trial.clear();
+            const int d = cuthill_mckee(g, root, ++stamp, mark, level, trial);
             if (pass > 0 && d <= depth)
               break;
-            depth = d;
-            int best = scratch.back();
-            for (auto it = scratch.rbegin(); it != scratch.rend() && scratch_level[*it] == scratch_level[scratch.back()];
-                 ++it)
-              if (adjacency[*it].size() < adjacency[best].size())
+            depth    = d;
+            int best = trial.back();
+            for (auto it = trial.rbegin(); it != trial.rend() && level[*it] == level[trial.back()]; ++it)
+              if (g.degree(*it) < g.degree(best))
                 best = *it;
-            start = best;
+            root = best;
           }
         const std::size_t begin = order.size();
-        cuthill_mckee(adjacency, start, level, order);
+        cuthill_mckee(g, root, ++stamp, mark, level, order);
+        for (std::size_t k = begin; k < order.size(); ++k)
+          done[order[k]] = 1;
         std::reverse(order.begin() + begin, order.end());
       }
     new_index.assign(n, 0);

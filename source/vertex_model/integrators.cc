@@ -451,15 +451,18 @@ namespace topofem::vertex_model
           refactor = F.fit_rotation(state.x, dynamics.active().sphere_constraint) > 0.1 * length_scale;
         if (refactor)
           {
-            // A step that has grown by the controller's largest factor (5) since
-            // the factorisation grows freely: it is factorised at 5x the step
-            // (J_eff = (h_f/h) J <= 5 J, still second order), so that growing
+            // A growing step is expected to go on growing: it is factorised at
+            // r h, r = h/h_f its growth since the last factorisation (at most
+            // the controller's largest factor, 5; 5 for the first step), so
+            // J_eff = (h_f/h) J <= 5 J (still second order) and steady growth
             // costs one factorisation per two steps, not one per step. This
             // depends only on the step and the factorisation, which a
             // checkpoint keeps, so a resumed run refactorises alike.
-            const bool growing_freely =
-              !stale && (!usable || (grown && dt >= refactor_growth_factor * F.h * (1 - 1e-9)));
-            factorise(dynamics, state, growing_freely ? std::min(refactor_growth_factor * dt, dt_max) : dt);
+            const double growth = stale ? 1. :
+                                  !usable ? refactor_growth_factor :
+                                  grown   ? std::min(dt / F.h, refactor_growth_factor) :
+                                            1.;
+            factorise(dynamics, state, std::min(growth * dt, dt_max));
           }
         stale = false;
 
