@@ -117,14 +117,15 @@ namespace topofem::vertex_model
           {
             const unsigned int k = begin + i, j = (i + 1 == M) ? 0 : i + 1;
             const double t = Gamma * perimeter + (network.corner_neighbour[k] >= 0 ? 0.5 : 1.0) * Lambda;
-            if (t == 0 || l[i] <= 0)
-              continue;
+            // A bond of zero length or tension adds zeros, so that the entries'
+            // pattern and order depend on the network alone.
+            const double t_over_l = (t == 0 || l[i] <= 0) ? 0. : t / l[i];
             const unsigned int ends[2] = {corner[i], corner[j]};
             for (unsigned int r = 0; r < 2; ++r)
               for (unsigned int s = 0; s < 2; ++s)
                 {
                   const JunctionBasis &Br = B[ends[r]], &Bs = B[ends[s]];
-                  const double         f  = scale * (r == s ? 1.0 : -1.0) * t / l[i];
+                  const double         f  = scale * (r == s ? 1.0 : -1.0) * t_over_l;
                   if (ends[r] < ends[s])
                     continue; // lower triangle only
                   for (unsigned int p = 0; p < Br.dimension; ++p)

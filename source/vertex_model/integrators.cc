@@ -4,7 +4,6 @@
 
 // Eigen is header-only; included by path so that no target needs its directory.
 #include <eigen3/Eigen/Geometry>
-#include <eigen3/Eigen/Geometry>
 #include <eigen3/Eigen/LU>
 #include <eigen3/Eigen/SVD>
 #include <eigen3/Eigen/SparseCholesky>
@@ -382,8 +381,14 @@ namespace topofem::vertex_model
         if (!F.use_envelope)
           F.ldlt.analyzePattern(F.matrix);
       }
-    const bool factorised = F.use_envelope ? F.envelope.factorize(F.matrix) :
-                                             (F.ldlt.factorize(F.matrix), F.ldlt.info() == Eigen::Success);
+    bool factorised;
+    if (F.use_envelope)
+      factorised = F.envelope.factorize(F.matrix);
+    else
+      {
+        F.ldlt.factorize(F.matrix);
+        factorised = F.ldlt.info() == Eigen::Success;
+      }
     if (!factorised)
       throw std::runtime_error("Rosenbrock: the factorisation of I + gamma h H/xi failed");
     F.corner_vertex = net.corner_vertex;

@@ -43,7 +43,7 @@ namespace topofem::vertex_model
   // the junction bases B (block (m, n) is B_m^T H~_mn B_n; on the sphere this
   // is the projected P H~ P in the tangent planes), unsorted, with repeated
   // indices (to be summed). For a given network the entries come in the same
-  // order with the same indices (but for bonds of zero length or tension).
+  // order with the same indices (zero-length or tension-free bonds add zeros).
   void
   gauss_newton_hessian(const Network                    &network,
                        const std::vector<Vec3>          &x,
