@@ -1,5 +1,7 @@
 #include <topofem/vertex_model/hessian.h>
 
+#include <algorithm>
+
 namespace topofem::vertex_model
 {
   void
@@ -116,7 +118,11 @@ namespace topofem::vertex_model
         for (unsigned int i = 0; i < M; ++i)
           {
             const unsigned int k = begin + i, j = (i + 1 == M) ? 0 : i + 1;
-            const double t = Gamma * perimeter + (network.corner_neighbour[k] >= 0 ? 0.5 : 1.0) * Lambda;
+            // A negative tension (Lambda < 0, as in soft tissues) curves W downwards
+            // along the bond's normal: left out like K (A - A0) d^2A, so H~ stays
+            // positive semi-definite and I + c H~ positive definite.
+            const double t =
+              std::max(0., Gamma * perimeter + (network.corner_neighbour[k] >= 0 ? 0.5 : 1.0) * Lambda);
             // A bond of zero length or tension adds zeros, so that the entries'
             // pattern and order depend on the network alone.
             const double t_over_l = (t == 0 || l[i] <= 0) ? 0. : t / l[i];

@@ -12,7 +12,12 @@
 // 4. the rotating frame (the default) at tolerance 1: the organoid turns by
 //    0.6 rad in 200 time units, which the frame takes exactly, so at most 6
 //    steps reach Omega_z within 1 %; the same steps in the fixed frame
-//    miss 1 % (the rotation's own error), which shows the check can fail.
+//    miss 1 % (the rotation's own error), which shows the check can fail;
+// 5. a soft, flowing tissue with negative bond tension (Lambda = -0.75,
+//    Gamma = 0.1: p0 = 3.75) under traction 0.1: the Gauss–Newton matrix
+//    leaves negative tensions out, so every factorisation succeeds (an
+//    indefinite matrix would be refused), through many T1s, with the torque
+//    identity at every step.
 
 #include "check.h"
 #include "organoid_run.h"
@@ -103,5 +108,26 @@ main(int argc, char **argv)
               *std::max_element(rotating.torque_residual.begin(), rotating.torque_residual.end()), 0, 1e-12);
   check("the fixed frame misses 1 % at this tolerance", omega_deviation(fixed, ref) > 0.01,
         std::to_string(omega_deviation(fixed, ref)));
+
+  std::cout << "Soft tissue, negative bond tension, traction 0.1, to t = 100:\n";
+  {
+    const Columns c = run_scene(
+      "subsection Vertex model\n subsection Initial tissue\n  set Source = TopoSPAM file\n  set File name = " +
+        std::string(TOPOFEM_SOURCE_DIR) +
+        "/../shared/reference/topospam/vertex_model/input_files/random/200/random200v1.txt\n end\n"
+        " subsection Mechanics\n  set Perimeter stiffness = 0.1\n  set Bond tension = -0.75\n end\n"
+        " subsection Activity\n  set Traction = 0.1\n end\n"
+        " subsection Polarity\n  set Initial polarity = axisymmetric\n  set Alignment rate = 0.005\n end\n"
+        " subsection Time stepping\n  set Integrator = Rosenbrock\n  set Tolerance = 1e-2\n  set Time step = 0.1\n"
+        "  set Maximum time step = 50\n  set End time = 100\n end\n"
+        " subsection Output\n  set Frame interval = 10\n  set Write frames = false\n  set Plots = false\n end\nend\n",
+      "topofem_vm_rosenbrock_soft");
+    const std::vector<double> &t = c.at("time"), &t1 = c.at("T1 total"), &residual = c.at("max torque residual");
+    check("reaches t = 100", !t.empty() && std::abs(t.back() - 100) < 1e-9, std::to_string(t.empty() ? 0. : t.back()));
+    check("the tissue flows: more than 20 T1 transitions", !t1.empty() && t1.back() > 20,
+          std::to_string(t1.empty() ? 0. : t1.back()));
+    check_close("largest torque-identity residual (soft tissue)", *std::max_element(residual.begin(), residual.end()),
+                0, 1e-12);
+  }
   return result();
 }

@@ -6,10 +6,11 @@
 //
 // with gA = dA_a/dX and gL = dL_a/dX the exact gradients of the cell's area
 // and perimeter (including the centre's dependence on every junction), and
-// t_k = Gamma L_a + w_k Lambda the tension of the bond of corner k (w_k = 1/2
-// for an interior bond, seen from both cells; 1 at a border). The exact
-// Hessian has in addition K (A - A0) d^2A/dX^2, which is indefinite; it is
-// left out (Gauss–Newton), and so is the lumen term (treated explicitly).
+// t_k = max(0, Gamma L_a + w_k Lambda) the tension of the bond of corner k
+// (w_k = 1/2 for an interior bond, seen from both cells; 1 at a border). The
+// exact Hessian has in addition K (A - A0) d^2A/dX^2, which is indefinite; it
+// is left out (Gauss–Newton), and so are negative tensions (their curvature
+// is negative) and the lumen term (treated explicitly).
 // The stiff modes of the tissue (area and bond modes) are those of H~.
 //
 // With the sphere constraint each block (m, n) is projected on the tangent
