@@ -1451,15 +1451,15 @@ namespace topofem
         {
           stats.add("Cells", double(triangulation->n_global_active_cells()));
           if (prm.refinement.at_defects)
-              {
-                const std::vector<bool> cores = defect_core_cells(order_ghosted);
-                int                     level = std::numeric_limits<int>::max();
-                for (const auto &cell : triangulation->active_cell_iterators())
-                  if (cell->is_locally_owned() && cores[cell->active_cell_index()])
-                    level = std::min(level, cell->level());
-                level = Utilities::MPI::min(level, communicator);
-                stats.add("Min level at defects", level == std::numeric_limits<int>::max() ? -1. : double(level));
-              }
+            {
+              const std::vector<bool> cores = defect_core_cells(order_ghosted);
+              int                     level = std::numeric_limits<int>::max();
+              for (const auto &cell : triangulation->active_cell_iterators())
+                if (cell->is_locally_owned() && cores[cell->active_cell_index()])
+                  level = std::min(level, cell->level());
+              level = Utilities::MPI::min(level, communicator);
+              stats.add("Min level at defects", level == std::numeric_limits<int>::max() ? -1. : double(level));
+            }
         }
       stats.add("Wall time", wall_before + wall.wall_time());
       stats.end_row();

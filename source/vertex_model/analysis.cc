@@ -5,18 +5,19 @@
 namespace topofem::vertex_model
 {
   Vec3
-  rigid_rotation(const std::vector<Vec3> &x, const std::vector<Vec3> &v)
+  rigid_rotation(const std::vector<Vec3> &x, const std::vector<Vec3> &v, const Vec3 &centre)
   {
     double M[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
     Vec3   b;
     for (std::size_t m = 0; m < x.size(); ++m)
       {
-        const double r2    = dot(x[m], x[m]);
-        const double r[3] = {x[m].x, x[m].y, x[m].z};
+        const Vec3   d     = x[m] - centre;
+        const double r2    = dot(d, d);
+        const double r[3] = {d.x, d.y, d.z};
         for (int i = 0; i < 3; ++i)
           for (int j = 0; j < 3; ++j)
             M[i][j] += (i == j ? r2 : 0.) - r[i] * r[j];
-        b += cross(x[m], v[m]);
+        b += cross(d, v[m]);
       }
     return solve_3x3(M, b);
   }

@@ -1,3 +1,4 @@
+#include <topofem/vertex_model/analysis.h>
 #include <topofem/vertex_model/envelope_ldlt.h>
 #include <topofem/vertex_model/hessian.h>
 #include <topofem/vertex_model/integrators.h>
@@ -72,27 +73,6 @@ namespace topofem::vertex_model
         x = centre + apply(R, x - centre);
       for (Vec3 &p : s.p)
         p = apply(R, p);
-    }
-
-    // The least-squares angular velocity of the junction velocities v about c,
-    // (sum |r|^2 I - r r^T) Omega = sum r x v with r = x - c; zero if singular.
-    Vec3
-    least_squares_angular_velocity(const std::vector<Vec3> &x, const std::vector<Vec3> &v, const Vec3 &c)
-    {
-      Eigen::Matrix3d I = Eigen::Matrix3d::Zero();
-      Eigen::Vector3d b = Eigen::Vector3d::Zero();
-      for (std::size_t m = 0; m < x.size(); ++m)
-        {
-          const Vec3            r = x[m] - c, t = cross(r, v[m]);
-          const Eigen::Vector3d e(r.x, r.y, r.z);
-          I += e.squaredNorm() * Eigen::Matrix3d::Identity() - e * e.transpose();
-          b += Eigen::Vector3d(t.x, t.y, t.z);
-        }
-      const Eigen::FullPivLU<Eigen::Matrix3d> lu(I);
-      if (!lu.isInvertible())
-        return {};
-      const Eigen::Vector3d w = lu.solve(b);
-      return {w[0], w[1], w[2]};
     }
 
     // The rate seen in the frame turning at Omega about c: minus Omega x (x - c)
@@ -269,9 +249,7 @@ namespace topofem::vertex_model
       double worst = 0;
       for (std::size_t m = 0; m < y.size(); ++m)
         {
-          const Vec3            b = x[m] - cx;
-          const Eigen::Vector3d r = Q * Eigen::Vector3d(b.x, b.y, b.z);
-          worst = std::max(worst, norm(y[m] - cy - Vec3{r[0], r[1], r[2]}));
+          worst = std::max(worst, norm(y[m] - cy - apply(Q, x[m] - cx)));
         }
       return worst;
     }
@@ -285,10 +263,10 @@ namespace topofem::vertex_model
       const unsigned int d = bases.empty() ? 3 : bases[0].dimension;
       rhs.resize(d * in.size());
       normal_part.resize(in.size());
+      const Eigen::Matrix3d Qt = Q.transpose();
       for (std::size_t m = 0; m < in.size(); ++m)
         {
-          const Eigen::Vector3d b = Q.transpose() * Eigen::Vector3d(in[m].x, in[m].y, in[m].z);
-          const Vec3            v{b[0], b[1], b[2]};
+          const Vec3 v = apply(Qt, in[m]);
           for (unsigned int a = 0; a < d; ++a)
             rhs[d * m + a] = dot(bases[m].axis[a], v);
           normal_part[m] = d == 2 ? dot(bases[m].axis[2], v) * bases[m].axis[2] : Vec3{};
@@ -303,8 +281,7 @@ namespace topofem::vertex_model
           Vec3 v = normal_part[m];
           for (unsigned int a = 0; a < d; ++a)
             v += solution[d * m + a] * bases[m].axis[a];
-          const Eigen::Vector3d r = Q * Eigen::Vector3d(v.x, v.y, v.z);
-          out[m]                  = {r[0], r[1], r[2]};
+          out[m] = apply(Q, v);
         }
     }
   };
@@ -439,7 +416,7 @@ namespace topofem::vertex_model
               centre += x;
             centre *= 1.0 / std::max<std::size_t>(1, state.x.size());
           }
-        omega = least_squares_angular_velocity(state.x, f0.x, centre);
+        omega = rigid_rotation(state.x, f0.x, centre);
         subtract_rotation(state, omega, centre, f0);
       }
     bool stale = false;

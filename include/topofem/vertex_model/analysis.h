@@ -17,8 +17,9 @@
 
 namespace topofem::vertex_model
 {
+  // The least-squares Omega of v_m = Omega x (X_m - centre) (zero if the fit is singular).
   Vec3
-  rigid_rotation(const std::vector<Vec3> &x, const std::vector<Vec3> &v);
+  rigid_rotation(const std::vector<Vec3> &x, const std::vector<Vec3> &v, const Vec3 &centre = Vec3{});
 
   struct FrameAnalysis
   {
