@@ -209,7 +209,6 @@ namespace topofem::vertex_model
     bool                                     use_envelope = false;
     Eigen::SimplicialLDLT<Matrix>            ldlt;
     std::vector<HessianEntry>                entries;
-    std::vector<Eigen::Triplet<double>>      triplets;
     std::vector<int>                         entry_place, diagonal_place; // in matrix.valuePtr()
     std::vector<unsigned int>                corner_vertex; // the network factorised (pattern)
     std::vector<Vec3>                        x;             // positions at the factorisation
@@ -333,14 +332,14 @@ namespace topofem::vertex_model
       }
     else
       {
-        F.triplets.clear();
-        F.triplets.reserve(F.entries.size() + n);
+        std::vector<Eigen::Triplet<double>> triplets; // once per network
+        triplets.reserve(F.entries.size() + n);
         for (unsigned int i = 0; i < n; ++i)
-          F.triplets.emplace_back(i, i, 1.0);
+          triplets.emplace_back(i, i, 1.0);
         for (const HessianEntry &e : F.entries)
-          F.triplets.emplace_back(e.row, e.column, e.value);
+          triplets.emplace_back(e.row, e.column, e.value);
         F.matrix.resize(n, n);
-        F.matrix.setFromTriplets(F.triplets.begin(), F.triplets.end());
+        F.matrix.setFromTriplets(triplets.begin(), triplets.end());
         F.matrix.makeCompressed();
         auto place = [&](const unsigned int row, const unsigned int column) {
           const int *begin = F.matrix.innerIndexPtr() + F.matrix.outerIndexPtr()[column],

@@ -89,12 +89,10 @@ for r in segments:
     by_step.setdefault(r["step"], []).append(r)
 radial_means, spreads, z_misfit, speeds = [], [], 0.0, 0.0
 steps = [r["step"] for r in rows]
-cells = {s["Step"]: s.get("Cells") for s in stats}
-step_list = [s["Step"] for s in stats]
-def mesh_changed(step):  # noqa: E306
-    i = step_list.index(step)
-    return i > 0 and cells[step_list[i]] != cells[step_list[i - 1]]
-kept = [k for k in np.nonzero(window)[0] if k > 0 and not mesh_changed(steps[k])]
+# Rows of the statistics where the mesh has just changed (none on a uniform mesh).
+adapted = [i for i in range(1, len(stats)) if stats[i].get("Cells") != stats[i - 1].get("Cells")]
+mesh_changed_steps = {stats[i]["Step"] for i in adapted}
+kept = [k for k in np.nonzero(window)[0] if k > 0 and steps[k] not in mesh_changed_steps]
 for k in kept:
     S = by_step.get(steps[k], [])
     x = np.array([[float(r[c]) for c in "xyz"] for r in S])
@@ -119,7 +117,6 @@ if spread > 0.15:
 if z_misfit > a.z_tolerance * speeds:
     failures.append(f"the z velocities differ from the centroid's by {z_misfit:.3g}")
 if a.finest_level is not None:
-    adapted = [i for i in range(1, len(stats)) if stats[i]["Cells"] != stats[i - 1]["Cells"]]
     levels = [int(float(s["Min level at defects"])) for s in stats[adapted[0]:] if int(float(s["Disclination lines"])) > 0] \
         if adapted else []
     print(f"line cells at levels {sorted(set(levels))} after the first adaptation (step {stats[adapted[0]]['Step'] if adapted else '-'}); "
